@@ -2,14 +2,27 @@
 # default suite), `long` (large grids and long runs, excluded from the default suite).
 include(GoogleTest)
 
-# sloshkit_add_test(NAME n SOURCES s... LIBS l... LABELS lab... [TIMEOUT seconds])
+# Helpers shared by the tests (scratch directories, files, child processes): tests/support/*.hpp,
+# included as "support/<name>.hpp".
+add_library(sloshkit_test_support INTERFACE)
+target_include_directories(sloshkit_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# sloshkit_add_test(NAME n SOURCES s... LIBS l... LABELS lab... [TIMEOUT seconds] [RUNS_SLOSH])
+# RUNS_SLOSH: the test runs the slosh binary (support/run_slosh.hpp): builds it first and defines
+# SLOSH_BINARY and SLOSHKIT_SOURCE_DIR.
 function(sloshkit_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "RUNS_SLOSH" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main sloshkit_warnings)
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} sloshkit_test_support GTest::gtest
+    GTest::gtest_main sloshkit_warnings)
+  if(T_RUNS_SLOSH)
+    add_dependencies(${T_NAME} slosh)
+    target_compile_definitions(${T_NAME} PRIVATE SLOSH_BINARY="$<TARGET_FILE:slosh>"
+      SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
   # Passive OpenMP waiting: ctest -j2 runs two 2-thread tests on 2 cores, and spinning threads
   # then steal the cores their partners need (seen: 380 ms instead of 9 ms per advection step).
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}

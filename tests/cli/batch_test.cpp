@@ -15,11 +15,12 @@
 
 namespace fs = std::filesystem;
 using namespace ops_test;
+using namespace sloshkit::test_support;
 
 namespace {
 
 int count_lines(const fs::path& path) {
-  const std::string text = read_text(path);
+  const std::string text = read_file(path);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
@@ -43,27 +44,27 @@ int count_recorded(const std::vector<fs::path>& cases) {
 } // namespace
 
 TEST(BatchResume, KilledBatchResumesWithoutRerunningFinishedCases) {
-  ScratchDir scratch;
-  const auto cases = make_cases(scratch.path / "cases", 5);
-  const fs::path command = write_fake_case_command(scratch.path, 0.3);
+  const ScratchDirectory scratch;
+  const auto cases = make_cases(scratch.path() / "cases", 5);
+  const fs::path command = write_fake_case_command(scratch.path(), 0.3);
   const std::string override_command = "sh " + command.string() + " {case}";
 
   // Reference: the same batch run uninterrupted elsewhere.
-  const auto reference_cases = make_cases(scratch.path / "reference", 5);
-  const RunResult reference = run_slosh({"batch", (scratch.path / "reference").string(), "-j", "1",
-                                         "--case-command", override_command});
-  ASSERT_EQ(reference.exit_code, 0) << reference.output;
+  const auto reference_cases = make_cases(scratch.path() / "reference", 5);
+  const CommandResult reference = run_slosh({"batch", (scratch.path() / "reference").string(), "-j",
+                                             "1", "--case-command", override_command});
+  ASSERT_EQ(reference.exit_code, 0) << reference.output();
 
-  const pid_t batch = start_slosh({"batch", (scratch.path / "cases").string(), "-j", "1",
+  const pid_t batch = start_slosh({"batch", (scratch.path() / "cases").string(), "-j", "1",
                                    "--threads", "2", "--case-command", override_command},
-                                  scratch.path / "first.log");
+                                  scratch.path() / "first.log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (count_recorded(cases) < 2 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   kill(batch, SIGTERM);
   const int killed_code = wait_exit_code(batch);
-  EXPECT_EQ(killed_code, 130) << read_text(scratch.path / "first.log");
+  EXPECT_EQ(killed_code, 130) << read_file(scratch.path() / "first.log");
   const int finished_before = count_recorded(cases);
   std::cout << "measured: " << finished_before << " of 5 cases recorded when the batch was killed"
             << " (tolerance: at least 2 and fewer than 5)\n";
@@ -76,12 +77,12 @@ TEST(BatchResume, KilledBatchResumesWithoutRerunningFinishedCases) {
     }
   }
 
-  const RunResult rerun = run_slosh({"batch", (scratch.path / "cases").string(), "-j", "2",
-                                     "--threads", "2", "--case-command", override_command});
-  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
-  EXPECT_NE(rerun.output.find("complete from an earlier run: skipped"), std::string::npos);
+  const CommandResult rerun = run_slosh({"batch", (scratch.path() / "cases").string(), "-j", "2",
+                                         "--threads", "2", "--case-command", override_command});
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output();
+  EXPECT_NE(rerun.output().find("complete from an earlier run: skipped"), std::string::npos);
   if (finished_before <= 3) { // an ETA is printed while other cases remain
-    EXPECT_NE(rerun.output.find("; batch ETA "), std::string::npos) << rerun.output;
+    EXPECT_NE(rerun.output().find("; batch ETA "), std::string::npos) << rerun.output();
   }
   int reruns = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -93,9 +94,9 @@ TEST(BatchResume, KilledBatchResumesWithoutRerunningFinishedCases) {
       EXPECT_GE(runs, 1);
       reruns += runs;
     }
-    EXPECT_EQ(read_text(cases[i] / "out" / "summary.json"),
-              read_text(reference_cases[i] / "out" / "summary.json"));
-    EXPECT_NE(read_text(cases[i] / "runs.log").find("run 2"), std::string::npos)
+    EXPECT_EQ(read_file(cases[i] / "out" / "summary.json"),
+              read_file(reference_cases[i] / "out" / "summary.json"));
+    EXPECT_NE(read_file(cases[i] / "runs.log").find("run 2"), std::string::npos)
         << "OMP_NUM_THREADS not passed to the case";
   }
   std::cout << "measured: finished cases run exactly once after the rerun; " << reruns
@@ -111,134 +112,139 @@ TEST(BatchResume, KilledBatchResumesWithoutRerunningFinishedCases) {
     }
     return stripped;
   };
-  EXPECT_EQ(strip_wall_time(read_text(scratch.path / "cases" / "batch-summary.csv")),
-            strip_wall_time(read_text(scratch.path / "reference" / "batch-summary.csv")));
+  EXPECT_EQ(strip_wall_time(read_file(scratch.path() / "cases" / "batch-summary.csv")),
+            strip_wall_time(read_file(scratch.path() / "reference" / "batch-summary.csv")));
 
   // A third run does nothing; changing one input file reruns only that case.
   write_case(cases[3], 0.0042);
-  const RunResult third =
-      run_slosh({"batch", (scratch.path / "cases").string(), "--case-command", override_command});
-  ASSERT_EQ(third.exit_code, 0) << third.output;
-  EXPECT_NE(third.output.find("4 of 5 cases complete"), std::string::npos) << third.output;
-  EXPECT_NE(read_text(cases[3] / "out" / "summary.json").find("0.004032"), std::string::npos);
+  const CommandResult third =
+      run_slosh({"batch", (scratch.path() / "cases").string(), "--case-command", override_command});
+  ASSERT_EQ(third.exit_code, 0) << third.output();
+  EXPECT_NE(third.output().find("4 of 5 cases complete"), std::string::npos) << third.output();
+  EXPECT_NE(read_file(cases[3] / "out" / "summary.json").find("0.004032"), std::string::npos);
 }
 
 TEST(BatchFailure, FailingCaseIsRecordedAndTheOthersFinish) {
-  ScratchDir scratch;
-  auto cases = make_cases(scratch.path / "cases", 4);
+  const ScratchDirectory scratch;
+  auto cases = make_cases(scratch.path() / "cases", 4);
   write_case(cases[1], 0.003, true);
-  const fs::path command = write_fake_case_command(scratch.path, 0.05);
-  const RunResult result = run_slosh({"batch", (scratch.path / "cases").string(), "-j", "2",
-                                      "--case-command", "sh " + command.string() + " {case}"});
-  EXPECT_EQ(result.exit_code, 3) << result.output;
-  const std::string status = read_text(cases[1] / "out" / "batch-status.json");
+  const fs::path command = write_fake_case_command(scratch.path(), 0.05);
+  const CommandResult result = run_slosh({"batch", (scratch.path() / "cases").string(), "-j", "2",
+                                          "--case-command", "sh " + command.string() + " {case}"});
+  EXPECT_EQ(result.exit_code, 3) << result.output();
+  const std::string status = read_file(cases[1] / "out" / "batch-status.json");
   EXPECT_NE(status.find("\"state\": \"failed\""), std::string::npos) << status;
   EXPECT_NE(status.find("solver diverged at t = 1.5 s"), std::string::npos) << status;
   for (const std::size_t i : {0u, 2u, 3u}) {
-    EXPECT_NE(read_text(cases[i] / "out" / "batch-status.json").find("\"state\": \"ok\""),
+    EXPECT_NE(read_file(cases[i] / "out" / "batch-status.json").find("\"state\": \"ok\""),
               std::string::npos);
   }
-  const std::string summary = read_text(scratch.path / "cases" / "batch-summary.md");
+  const std::string summary = read_file(scratch.path() / "cases" / "batch-summary.md");
   EXPECT_NE(summary.find("4 cases: 3 ok, 1 failed"), std::string::npos) << summary;
   EXPECT_NE(summary.find("| case-1 | failed |"), std::string::npos) << summary;
-  const std::string csv = read_text(scratch.path / "cases" / "batch-summary.csv");
+  const std::string csv = read_file(scratch.path() / "cases" / "batch-summary.csv");
   EXPECT_NE(csv.find("peak_gamma_s.x"), std::string::npos) << csv;
   // The failed case runs again next time (it is not complete); the others do not.
-  const RunResult again = run_slosh({"batch", (scratch.path / "cases").string(), "--case-command",
-                                     "sh " + command.string() + " {case}"});
+  const CommandResult again = run_slosh({"batch", (scratch.path() / "cases").string(),
+                                         "--case-command", "sh " + command.string() + " {case}"});
   EXPECT_EQ(again.exit_code, 3);
   EXPECT_EQ(count_lines(cases[1] / "runs.log"), 2);
   EXPECT_EQ(count_lines(cases[0] / "runs.log"), 1);
 }
 
 TEST(BatchSlurm, ScriptPassesBashNAndRunsATaskLocally) {
-  ScratchDir scratch;
-  const auto cases = make_cases(scratch.path / "my cases", 3); // a space in the path on purpose
-  const fs::path command = write_fake_case_command(scratch.path, 0.05);
-  const fs::path script = scratch.path / "batch.slurm";
-  const RunResult emitted =
-      run_slosh({"batch", (scratch.path / "my cases").string(), "--threads", "2", "--emit-slurm",
+  const ScratchDirectory scratch;
+  const auto cases = make_cases(scratch.path() / "my cases", 3); // a space in the path on purpose
+  const fs::path command = write_fake_case_command(scratch.path(), 0.05);
+  const fs::path script = scratch.path() / "batch.slurm";
+  const CommandResult emitted =
+      run_slosh({"batch", (scratch.path() / "my cases").string(), "--threads", "2", "--emit-slurm",
                  script.string(), "--case-command", "sh '" + command.string() + "' {case}"});
-  ASSERT_EQ(emitted.exit_code, 0) << emitted.output;
-  const std::string text = read_text(script);
+  ASSERT_EQ(emitted.exit_code, 0) << emitted.output();
+  const std::string text = read_file(script);
   EXPECT_NE(text.find("#SBATCH --array=0-2"), std::string::npos) << text;
   EXPECT_NE(text.find("#SBATCH --cpus-per-task=2"), std::string::npos);
-  const RunResult syntax = run_program({"bash", "-n", script.string()});
-  EXPECT_EQ(syntax.exit_code, 0) << syntax.output;
+  const CommandResult syntax = run_command({"bash", "-n", script.string()});
+  EXPECT_EQ(syntax.exit_code, 0) << syntax.output();
   std::cout << "measured: bash -n exit code " << syntax.exit_code << " (required 0)\n";
 
-  const RunResult task = run_program({"bash", script.string()}, {"SLURM_ARRAY_TASK_ID=1"});
-  ASSERT_EQ(task.exit_code, 0) << task.output;
+  const CommandResult task = run_command({"bash", script.string()}, {"SLURM_ARRAY_TASK_ID=1"});
+  ASSERT_EQ(task.exit_code, 0) << task.output();
   EXPECT_FALSE(fs::exists(cases[0] / "out" / "batch-status.json"));
-  EXPECT_NE(read_text(cases[1] / "out" / "batch-status.json").find("\"state\": \"ok\""),
+  EXPECT_NE(read_file(cases[1] / "out" / "batch-status.json").find("\"state\": \"ok\""),
             std::string::npos);
   EXPECT_FALSE(fs::exists(cases[2] / "out" / "batch-status.json"));
-  EXPECT_NE(read_text(cases[1] / "runs.log").find("run 2"), std::string::npos);
+  EXPECT_NE(read_file(cases[1] / "runs.log").find("run 2"), std::string::npos);
   // The task runs the same per-case path as `slosh batch`: run again, it is skipped.
-  EXPECT_EQ(run_program({"bash", script.string()}, {"SLURM_ARRAY_TASK_ID=1"}).exit_code, 0);
+  EXPECT_EQ(run_command({"bash", script.string()}, {"SLURM_ARRAY_TASK_ID=1"}).exit_code, 0);
   EXPECT_EQ(count_lines(cases[1] / "runs.log"), 1);
-  EXPECT_EQ(run_program({"bash", script.string()}, {"SLURM_ARRAY_TASK_ID=7"}).exit_code, 2);
-  EXPECT_EQ(run_program({"bash", script.string()}).exit_code, 2);
+  EXPECT_EQ(run_command({"bash", script.string()}, {"SLURM_ARRAY_TASK_ID=7"}).exit_code, 2);
+  EXPECT_EQ(run_command({"bash", script.string()}).exit_code, 2);
 
   // The summary step: one case done, two not run.
-  const RunResult summary = run_program({"bash", script.string()}, {"SLOSH_BATCH_STEP=summary"});
-  EXPECT_EQ(summary.exit_code, 3) << summary.output;
+  const CommandResult summary =
+      run_command({"bash", script.string()}, {"SLOSH_BATCH_STEP=summary"});
+  EXPECT_EQ(summary.exit_code, 3) << summary.output();
   EXPECT_NE(
-      read_text(scratch.path / "my cases" / "batch-summary.md").find("1 ok, 0 failed, 2 not run"),
+      read_file(scratch.path() / "my cases" / "batch-summary.md").find("1 ok, 0 failed, 2 not run"),
       std::string::npos);
 }
 
 TEST(BatchSweep, SpicesatPlanAndTrainingSetGrids) {
-  ScratchDir scratch;
-  write_text(scratch.path / "base" / "case.toml",
+  const ScratchDirectory scratch;
+  write_file(scratch.path() / "base" / "case.toml",
              "[excitation]\naxes = \"x\"\ntorque = 0.006\nt_dur = 6.0\nt_dwell = 10.0\n"
              "[controller]\nkind = \"open_loop\"\n");
-  write_text(scratch.path / "base" / "model.toml", "model = \"four_coefficient\"\n");
-  write_text(scratch.path / "plan.toml",
+  write_file(scratch.path() / "base" / "model.toml", "model = \"four_coefficient\"\n");
+  write_file(scratch.path() / "plan.toml",
              "base = \"base\"\noutput = \"plan\"\nrepeats = 3\n"
              "name = \"{excitation.axes}-{controller.kind}-r{repeat}\"\n[parameters]\n"
              "\"excitation.axes\" = [\"x\", \"y\", \"z\", \"xy\", \"xz\", \"yz\", \"xyz\"]\n"
              "\"controller.kind\" = [\"open_loop\", \"pid\"]\n");
-  RunResult result = run_slosh({"sweep", (scratch.path / "plan.toml").string()});
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  CommandResult result = run_slosh({"sweep", (scratch.path() / "plan.toml").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.output();
   int generated = 0;
-  for (const auto& entry : fs::directory_iterator(scratch.path / "plan")) {
+  for (const auto& entry : fs::directory_iterator(scratch.path() / "plan")) {
     generated += fs::exists(entry.path() / "case.toml") && fs::exists(entry.path() / "model.toml");
   }
   std::cout << "measured: " << generated << " case directories (required 7 x 2 x 3 = 42)\n";
   EXPECT_EQ(generated, 42);
-  const std::string xyz = read_text(scratch.path / "plan" / "xyz-pid-r3" / "case.toml");
+  const std::string xyz = read_file(scratch.path() / "plan" / "xyz-pid-r3" / "case.toml");
   EXPECT_NE(xyz.find("axes = 'xyz'"), std::string::npos) << xyz;
   EXPECT_NE(xyz.find("kind = 'pid'"), std::string::npos) << xyz;
   EXPECT_NE(xyz.find("torque = 0.006"), std::string::npos) << xyz;
-  result = run_slosh({"sweep", (scratch.path / "plan.toml").string()});
-  EXPECT_NE(result.output.find("0 new or changed, 42 unchanged"), std::string::npos)
-      << result.output;
+  result = run_slosh({"sweep", (scratch.path() / "plan.toml").string()});
+  EXPECT_NE(result.output().find("0 new or changed, 42 unchanged"), std::string::npos)
+      << result.output();
 
-  write_text(scratch.path / "train.toml",
+  write_file(scratch.path() / "train.toml",
              "base = \"base\"\noutput = \"train\"\n[parameters]\n"
              "\"excitation.torque\" = { from = 0.002, to = 0.006, count = 3 }\n"
              "\"excitation.t_dur\" = { from = 5.0, to = 25.0, count = 3 }\n"
              "\"excitation.t_dwell\" = { from = 25.0, to = 40.0, count = 2 }\n");
-  result = run_slosh({"sweep", (scratch.path / "train.toml").string()});
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_EQ(std::distance(fs::directory_iterator(scratch.path / "train"), fs::directory_iterator{}),
-            18);
-  const std::string last = read_text(scratch.path / "train" / "case-017-25-40-0.006" / "case.toml");
+  result = run_slosh({"sweep", (scratch.path() / "train.toml").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(scratch.path() / "train"), fs::directory_iterator{}),
+      18);
+  const std::string last =
+      read_file(scratch.path() / "train" / "case-017-25-40-0.006" / "case.toml");
   EXPECT_NE(last.find("t_dwell = 40.0"), std::string::npos) << last;
   const auto torque_at = last.find("torque = ");
   ASSERT_NE(torque_at, std::string::npos) << last;
   EXPECT_EQ(std::stod(last.substr(torque_at + 9)), 0.006) << last; // the range end, exactly
 
-  write_text(scratch.path / "bad.toml",
+  write_file(scratch.path() / "bad.toml",
              "base = \"base\"\n[parameters]\n\"excitation.torque\" = 3\n");
-  result = run_slosh({"sweep", (scratch.path / "bad.toml").string()});
+  result = run_slosh({"sweep", (scratch.path() / "bad.toml").string()});
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("parameters.excitation.torque"), std::string::npos) << result.output;
-  write_text(scratch.path / "typo.toml",
+  EXPECT_NE(result.output().find("parameters.excitation.torque"), std::string::npos)
+      << result.output();
+  write_file(scratch.path() / "typo.toml",
              "base = \"base\"\noutput = \"typo\"\n[parameters]\n\"excitation.torq\" = [1.0]\n");
-  result = run_slosh({"sweep", (scratch.path / "typo.toml").string()});
+  result = run_slosh({"sweep", (scratch.path() / "typo.toml").string()});
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("not a case.toml parameter"), std::string::npos) << result.output;
-  EXPECT_FALSE(fs::exists(scratch.path / "typo")); // nothing written
+  EXPECT_NE(result.output().find("not a case.toml parameter"), std::string::npos)
+      << result.output();
+  EXPECT_FALSE(fs::exists(scratch.path() / "typo")); // nothing written
 }

@@ -1,37 +1,16 @@
 #pragma once
 // Scratch case directories for the case-file tests: a minimal valid case.toml, and edits of it.
 
-#include <cstdlib>
+#include "support/scratch_dir.hpp"
+#include "support/text_file.hpp"
+
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
-#include <unistd.h>
-
 namespace sloshkit::cli::testing {
 
-/// A fresh directory under the system temp dir, removed with its contents on destruction.
-class ScratchDirectory {
- public:
-  ScratchDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "sloshkit-cli-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      throw std::runtime_error("mkdtemp failed");
-    }
-    path_ = pattern;
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using test_support::ScratchDirectory;
 
 /// The smallest valid case: the SPICEsat tank at 70 % fill on a 3 mm grid.
 inline std::string minimal_case_toml() {
@@ -63,8 +42,7 @@ inline std::string edited_case_toml(const std::string& from, const std::string& 
 inline std::filesystem::path write_case(const std::filesystem::path& parent,
                                         const std::string& name, const std::string& toml) {
   const std::filesystem::path directory = parent / name;
-  std::filesystem::create_directories(directory);
-  std::ofstream(directory / "case.toml") << toml;
+  test_support::write_file(directory / "case.toml", toml);
   return directory;
 }
 

@@ -4,63 +4,44 @@
 
 #include "case_test_support.hpp"
 #include "sloshkit/cli/case.hpp"
+#include "support/expect_relative.hpp"
+#include "support/run_slosh.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
-
-#include <sys/wait.h>
 
 namespace {
 
 using namespace sloshkit::cli::testing;
+using namespace sloshkit::test_support;
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void expect_relative(const char* what, double measured, double expected, double tolerance) {
-  const double error = std::abs(measured / expected - 1.0);
-  std::printf("%s: measured %.12g, expected %.12g, relative error %.3g, tolerance %.3g\n", what,
-              measured, expected, error, tolerance);
-  EXPECT_LE(error, tolerance) << what;
-}
 
 TEST(CliSloshMesh, SpicesatCaseMatchesTheExactTank) {
   const ScratchDirectory scratch;
   const fs::path out = scratch.path() / "out";
-  const std::string command = std::string("'") + SLOSH_BINARY + "' mesh '" + SLOSHKIT_SOURCE_DIR +
-                              "/cases/spicesat' --output '" + out.string() + "' > '" +
-                              (scratch.path() / "stdout.txt").string() + "' 2>&1";
   const auto start = std::chrono::steady_clock::now();
-  const int raw = std::system(command.c_str());
+  const CommandResult result =
+      run_slosh({"mesh", source_path("cases/spicesat").string(), "--output", out.string()});
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string printed = read(scratch.path() / "stdout.txt");
+  const std::string printed = result.output();
   std::printf("%s(slosh mesh took %.2f s)\n", printed.c_str(), seconds);
-  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << printed;
+  ASSERT_EQ(result.exit_code, 0) << printed;
 
   for (const char* name :
        {"resolved.toml", "tank.stl", "tank.off", "tank.vtp", "grid.vti", "mesh.json"}) {
     ASSERT_TRUE(fs::is_regular_file(out / name)) << name;
     EXPECT_GT(fs::file_size(out / name), 100u) << name;
   }
-  EXPECT_EQ(read(out / "tank.stl").rfind("solid", 0), 0u);
-  EXPECT_EQ(read(out / "tank.off").rfind("OFF", 0), 0u);
-  EXPECT_NE(read(out / "grid.vti").find("<VTKFile type=\"ImageData\""), std::string::npos);
+  EXPECT_EQ(read_file(out / "tank.stl").rfind("solid", 0), 0u);
+  EXPECT_EQ(read_file(out / "tank.off").rfind("OFF", 0), 0u);
+  EXPECT_NE(read_file(out / "grid.vti").find("<VTKFile type=\"ImageData\""), std::string::npos);
 
-  const nlohmann::json mesh = nlohmann::json::parse(read(out / "mesh.json"));
+  const nlohmann::json mesh = nlohmann::json::parse(read_file(out / "mesh.json"));
   const double tank_volume = mesh["tank"]["volume_m3"];
   const double liquid_volume = mesh["liquid"]["volume_m3"];
   expect_relative("tank volume [m^3]", tank_volume, 941939.952e-9, 1e-8);
@@ -84,7 +65,7 @@ TEST(CliSloshMesh, SpicesatCaseMatchesTheExactTank) {
   EXPECT_GE(mesh["program"]["openmp_threads"].get<int>(), 1);
 
   // resolved.toml reads back as the same case.
-  const std::string resolved = read(out / "resolved.toml");
+  const std::string resolved = read_file(out / "resolved.toml");
   ASSERT_NE(resolved.find("\n[program]\n"), std::string::npos);
   EXPECT_NE(resolved.find("openmp_threads = "), std::string::npos);
   const fs::path again =

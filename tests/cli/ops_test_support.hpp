@@ -1,40 +1,14 @@
 #pragma once
-// Helpers for the end-to-end tests: a scratch directory, files, and running `slosh` as a child.
+// Fixtures for the end-to-end tests of the ops subcommands (batch, sweep): a fake per-case command
+// and case directories. Scratch directories, files and child processes: tests/support/.
+
+#include "support/run_slosh.hpp"
+#include "support/scratch_dir.hpp"
+#include "support/text_file.hpp"
 
 #include <filesystem>
-#include <string>
-#include <vector>
-
-#include <sys/types.h>
 
 namespace ops_test {
-
-/// A fresh directory under the system temp dir, removed by the destructor.
-struct ScratchDir {
-  ScratchDir();
-  ~ScratchDir();
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  std::filesystem::path path;
-};
-
-void write_text(const std::filesystem::path& path, const std::string& text);
-std::string read_text(const std::filesystem::path& path);
-
-struct RunResult {
-  int exit_code = -1; ///< -N for a signal N
-  std::string output; ///< stdout + stderr
-};
-
-/// Runs `slosh arguments...` (extra environment entries "NAME=value") to completion.
-RunResult run_slosh(const std::vector<std::string>& arguments,
-                    const std::vector<std::string>& environment = {});
-/// Runs any program to completion.
-RunResult run_program(const std::vector<std::string>& argv,
-                      const std::vector<std::string>& environment = {});
-/// Starts `slosh arguments...` in the background, output to `log`.
-pid_t start_slosh(const std::vector<std::string>& arguments, const std::filesystem::path& log);
-int wait_exit_code(pid_t pid);
 
 /// A fake per-case command: appends to <case>/runs.log, fails if case.toml contains "fail = true",
 /// prints progress, sleeps `seconds` in steps, and writes out/summary.json computed from

@@ -13,14 +13,8 @@ namespace {
 
 using sloshkit::cli::OutputFiles;
 using sloshkit::cli::testing::ScratchDirectory;
+using sloshkit::test_support::read_file;
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::size_t entries(const fs::path& directory) {
   std::size_t n = 0;
@@ -40,8 +34,8 @@ TEST(CliOutputFiles, CommitPutsEveryFileInPlace) {
     EXPECT_FALSE(fs::exists(out / "a.txt")) << "visible before commit";
     files.commit();
   }
-  EXPECT_EQ(read(out / "a.txt"), "alpha");
-  EXPECT_EQ(read(out / "b.txt"), "beta");
+  EXPECT_EQ(read_file(out / "a.txt"), "alpha");
+  EXPECT_EQ(read_file(out / "b.txt"), "beta");
   EXPECT_EQ(entries(out), 2u) << "temporaries left behind";
 }
 
@@ -58,7 +52,7 @@ TEST(CliOutputFiles, AFailingWriterLeavesThePreviousOutputsUntouched) {
         files.commit();
       },
       std::runtime_error);
-  EXPECT_EQ(read(out / "a.txt"), "old");
+  EXPECT_EQ(read_file(out / "a.txt"), "old");
   EXPECT_FALSE(fs::exists(out / "b.txt"));
   EXPECT_EQ(entries(out), 1u) << "temporaries left behind";
 }

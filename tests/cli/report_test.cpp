@@ -11,14 +11,15 @@
 
 namespace fs = std::filesystem;
 using namespace ops_test;
+using namespace sloshkit::test_support;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
 void write_synthetic_case(const fs::path& case_dir, double torque, bool with_pads) {
-  write_text(case_dir / "case.toml", "[excitation]\naxes = \"x\"\n");
-  write_text(case_dir / "reference.toml", "peak_force = 4.75e-2\npeak_torque = 5.77e-3\n"
+  write_file(case_dir / "case.toml", "[excitation]\naxes = \"x\"\n");
+  write_file(case_dir / "reference.toml", "peak_force = 4.75e-2\npeak_torque = 5.77e-3\n"
                                           "peak_pad_pressure_psi = 0.276\n");
   std::ostringstream history;
   history.precision(17);
@@ -48,25 +49,25 @@ void write_synthetic_case(const fs::path& case_dir, double torque, bool with_pad
       pads << "\n";
     }
   }
-  write_text(case_dir / "out" / "history.csv", history.str());
-  write_text(case_dir / "out" / "emm_history.csv", overlay.str());
+  write_file(case_dir / "out" / "history.csv", history.str());
+  write_file(case_dir / "out" / "emm_history.csv", overlay.str());
   if (with_pads) {
-    write_text(case_dir / "out" / "pads.csv", pads.str());
+    write_file(case_dir / "out" / "pads.csv", pads.str());
   }
 }
 
 } // namespace
 
 TEST(ReportSizingCommand, GyroMarginOfSinusoidalTorque) {
-  ScratchDir scratch;
-  const fs::path case_dir = scratch.path / "spicesat-x";
+  const ScratchDirectory scratch;
+  const fs::path case_dir = scratch.path() / "spicesat-x";
   write_synthetic_case(case_dir, 5.77e-3, true);
-  const RunResult result = run_slosh({"sizing", case_dir.string() + "/"}); // trailing slash
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_NE(result.output.find("# Sensor sizing: spicesat-x\n"), std::string::npos);
+  const CommandResult result = run_slosh({"sizing", case_dir.string() + "/"}); // trailing slash
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+  EXPECT_NE(result.output().find("# Sensor sizing: spicesat-x\n"), std::string::npos);
   // peak Omega_s = 2 G / (I w); sigma_Omega = 0.015 deg/s.
   const double expected_ratio = 2.0 * 5.77e-3 / (0.058 * 1.885) / (0.015 * kPi / 180.0);
-  const std::string csv = read_text(case_dir / "out" / "sizing.csv");
+  const std::string csv = read_file(case_dir / "out" / "sizing.csv");
   std::istringstream lines(csv);
   std::string line;
   std::getline(lines, line); // header
@@ -82,20 +83,20 @@ TEST(ReportSizingCommand, GyroMarginOfSinusoidalTorque) {
   std::cout << "gyro x margin ratio: measured " << ratio << ", expected " << expected_ratio
             << ", tolerance " << 1e-3 * expected_ratio << "\n";
   EXPECT_NEAR(ratio, expected_ratio, 1e-3 * expected_ratio);
-  EXPECT_NE(result.output.find("sigma_Omega = sqrt(sigma_v^2/dt + sigma_u^2 dt/3)"),
+  EXPECT_NE(result.output().find("sigma_Omega = sqrt(sigma_v^2/dt + sigma_u^2 dt/3)"),
             std::string::npos);
-  EXPECT_NE(result.output.find("| pressure pads | all |"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("liquid suite per experiment | 1.285 MB | 12.85 MB | 10"),
+  EXPECT_NE(result.output().find("| pressure pads | all |"), std::string::npos) << result.output();
+  EXPECT_NE(result.output().find("liquid suite per experiment | 1.285 MB | 12.85 MB | 10"),
             std::string::npos)
-      << result.output;
+      << result.output();
 
   // The case's own I_sat replaces the default: twice the inertia, half the rate disturbance.
-  write_text(case_dir / "case.toml", "[excitation]\naxes = \"x\"\n[spacecraft]\n"
+  write_file(case_dir / "case.toml", "[excitation]\naxes = \"x\"\n[spacecraft]\n"
                                      "inertia = [[0.116, 0, 0], [0, 0.116, 0], [0, 0, 0.116]]\n");
-  const RunResult heavier = run_slosh({"sizing", case_dir.string()});
-  ASSERT_EQ(heavier.exit_code, 0) << heavier.output;
-  EXPECT_NE(heavier.output.find("I_sat from case.toml"), std::string::npos) << heavier.output;
-  const std::string heavier_csv = read_text(case_dir / "out" / "sizing.csv");
+  const CommandResult heavier = run_slosh({"sizing", case_dir.string()});
+  ASSERT_EQ(heavier.exit_code, 0) << heavier.output();
+  EXPECT_NE(heavier.output().find("I_sat from case.toml"), std::string::npos) << heavier.output();
+  const std::string heavier_csv = read_file(case_dir / "out" / "sizing.csv");
   const auto second_line = heavier_csv.find('\n') + 1;
   std::vector<std::string> heavier_fields;
   std::istringstream heavier_row(
@@ -106,30 +107,32 @@ TEST(ReportSizingCommand, GyroMarginOfSinusoidalTorque) {
   ASSERT_GE(heavier_fields.size(), 11u);
   EXPECT_NEAR(std::stod(heavier_fields[7]), expected_ratio / 2.0, 1e-3 * expected_ratio);
 
-  write_text(scratch.path / "sensors.toml", "[gyro]\nsample_rate = 100\n");
-  const RunResult bad = run_slosh(
-      {"sizing", case_dir.string(), "--sensors", (scratch.path / "sensors.toml").string()});
+  write_file(scratch.path() / "sensors.toml", "[gyro]\nsample_rate = 100\n");
+  const CommandResult bad = run_slosh(
+      {"sizing", case_dir.string(), "--sensors", (scratch.path() / "sensors.toml").string()});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.output.find("gyro.sample_rate"), std::string::npos) << bad.output;
-  EXPECT_EQ(run_slosh({"sizing", (scratch.path / "nothing").string()}).exit_code, 2);
+  EXPECT_NE(bad.output().find("gyro.sample_rate"), std::string::npos) << bad.output();
+  EXPECT_EQ(run_slosh({"sizing", (scratch.path() / "nothing").string()}).exit_code, 2);
 }
 
 TEST(ReportHtml, CaseAndBatchPagesAreSelfContained) {
-  ScratchDir scratch;
-  write_synthetic_case(scratch.path / "batch" / "spicesat-x", 5.77e-3, true);
-  write_synthetic_case(scratch.path / "batch" / "spicesat-y", 1.44e-3, false);
+  const ScratchDirectory scratch;
+  write_synthetic_case(scratch.path() / "batch" / "spicesat-x", 5.77e-3, true);
+  write_synthetic_case(scratch.path() / "batch" / "spicesat-y", 1.44e-3, false);
   // No pads.csv here: the pad peak comes from out/summary.json.
-  write_text(scratch.path / "batch" / "spicesat-y" / "out" / "summary.json",
+  write_file(scratch.path() / "batch" / "spicesat-y" / "out" / "summary.json",
              "{\"peak_pad_pressure_psi\": 0.054, \"peak_slosh_torque_Nm\": {\"x\": 1.44e-3}}\n");
-  const RunResult sized = run_slosh({"sizing", (scratch.path / "batch" / "spicesat-y").string()});
-  ASSERT_EQ(sized.exit_code, 0) << sized.output;
-  EXPECT_NE(sized.output.find(
+  const CommandResult sized =
+      run_slosh({"sizing", (scratch.path() / "batch" / "spicesat-y").string()});
+  ASSERT_EQ(sized.exit_code, 0) << sized.output();
+  EXPECT_NE(sized.output().find(
                 "| pressure pads | all | peak pad \\|p - p_tare\\| | 0.054 psi | 0.02 psi | 2.7 |"),
             std::string::npos)
-      << sized.output;
-  const RunResult result = run_slosh({"report", (scratch.path / "batch").string()});
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  const std::string page = read_text(scratch.path / "batch" / "spicesat-x" / "out" / "report.html");
+      << sized.output();
+  const CommandResult result = run_slosh({"report", (scratch.path() / "batch").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+  const std::string page =
+      read_file(scratch.path() / "batch" / "spicesat-x" / "out" / "report.html");
   EXPECT_NE(page.find("<svg"), std::string::npos);
   EXPECT_NE(page.find("Wheel torque"), std::string::npos);
   EXPECT_NE(page.find("Body rates"), std::string::npos);
@@ -140,9 +143,9 @@ TEST(ReportHtml, CaseAndBatchPagesAreSelfContained) {
   EXPECT_NE(page.find("<i>reference</i>"), std::string::npos);
   EXPECT_EQ(page.find("src=\"http"), std::string::npos); // nothing external
   const std::string other =
-      read_text(scratch.path / "batch" / "spicesat-y" / "out" / "report.html");
+      read_file(scratch.path() / "batch" / "spicesat-y" / "out" / "report.html");
   EXPECT_EQ(other.find("Pad pressure relative to tare"), std::string::npos); // no pads.csv
-  const std::string batch = read_text(scratch.path / "batch" / "batch-report.html");
+  const std::string batch = read_file(scratch.path() / "batch" / "batch-report.html");
   EXPECT_NE(batch.find("href=\"spicesat-x/out/report.html\""), std::string::npos);
   EXPECT_NE(batch.find("Sensor sizing over the batch"), std::string::npos);
   std::cout << "measured: case page " << page.size() << " bytes, batch page " << batch.size()

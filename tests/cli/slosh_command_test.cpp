@@ -3,47 +3,21 @@
 // docs/case_files.md matches `slosh schema --markdown`; command-line misuse is exit status 2.
 
 #include "case_test_support.hpp"
+#include "support/run_slosh.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
 
 namespace {
 
 using namespace sloshkit::cli::testing;
+using sloshkit::test_support::CommandResult;
+using sloshkit::test_support::read_file;
+using sloshkit::test_support::run_slosh;
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct RunResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-RunResult run_slosh(const ScratchDirectory& scratch, const std::string& arguments) {
-  const fs::path out = scratch.path() / "stdout.txt";
-  const fs::path err = scratch.path() / "stderr.txt";
-  const std::string command = std::string("'") + SLOSH_BINARY + "' " + arguments + " > '" +
-                              out.string() + "' 2> '" + err.string() + "'";
-  const int raw = std::system(command.c_str());
-  RunResult result;
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  result.out = read(out);
-  result.err = read(err);
-  return result;
-}
 
 struct BadCase {
   std::string kind;
@@ -83,9 +57,9 @@ TEST(CliSloshCommand, BadCasesExitWithStatus2AndOneMessageAndWriteNothing) {
     if (!bad.toml.empty()) {
       std::ofstream(directory / "case.toml") << bad.toml;
     }
-    const RunResult result = run_slosh(scratch, "mesh '" + directory.string() + "'");
-    std::printf("%-24s exit %d | %s", bad.kind.c_str(), result.status, result.err.c_str());
-    EXPECT_EQ(result.status, 2) << bad.kind;
+    const CommandResult result = run_slosh({"mesh", directory.string()});
+    std::printf("%-24s exit %d | %s", bad.kind.c_str(), result.exit_code, result.err.c_str());
+    EXPECT_EQ(result.exit_code, 2) << bad.kind;
     EXPECT_EQ(result.err.rfind("slosh: " + directory.string() + "/case.toml", 0), 0u)
         << bad.kind << ": " << result.err;
     EXPECT_NE(result.err.find(bad.expected), std::string::npos) << bad.kind << ": " << result.err;
@@ -97,9 +71,8 @@ TEST(CliSloshCommand, BadCasesExitWithStatus2AndOneMessageAndWriteNothing) {
 
 TEST(CliSloshCommand, MissingCaseDirectory) {
   const ScratchDirectory scratch;
-  const RunResult result =
-      run_slosh(scratch, "mesh '" + (scratch.path() / "nowhere").string() + "'");
-  EXPECT_EQ(result.status, 2);
+  const CommandResult result = run_slosh({"mesh", (scratch.path() / "nowhere").string()});
+  EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("nowhere: no such case directory"), std::string::npos) << result.err;
 }
 
@@ -108,35 +81,31 @@ TEST(CliSloshCommand, AnUnwritableOutputIsStatus3AndWritesNothing) {
   const fs::path directory = write_case(scratch.path(), "coarse",
                                         edited_case_toml("cell_size = 0.003", "cell_size = 0.01"));
   std::ofstream(scratch.path() / "not_a_directory") << "x";
-  const RunResult result =
-      run_slosh(scratch, "mesh '" + directory.string() + "' --output '" +
-                             (scratch.path() / "not_a_directory" / "out").string() + "'");
-  EXPECT_EQ(result.status, 3) << result.err;
+  const CommandResult result = run_slosh({"mesh", directory.string(), "--output",
+                                          (scratch.path() / "not_a_directory" / "out").string()});
+  EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find("slosh: failed: cannot create the output directory"), std::string::npos)
       << result.err;
   EXPECT_TRUE(result.out.empty()) << result.out;
 }
 
 TEST(CliSloshCommand, CommandLineMisuseIsStatus2) {
-  const ScratchDirectory scratch;
-  EXPECT_EQ(run_slosh(scratch, "no_such_command").status, 2);
-  EXPECT_EQ(run_slosh(scratch, "mesh").status, 2);
-  EXPECT_EQ(run_slosh(scratch, "--help").status, 0);
+  EXPECT_EQ(run_slosh({"no_such_command"}).exit_code, 2);
+  EXPECT_EQ(run_slosh({"mesh"}).exit_code, 2);
+  EXPECT_EQ(run_slosh({"--help"}).exit_code, 0);
 }
 
 TEST(CliSloshCommand, CheckAcceptsTheShippedCase) {
-  const ScratchDirectory scratch;
-  const RunResult result =
-      run_slosh(scratch, std::string("check '") + SLOSHKIT_SOURCE_DIR + "/cases/spicesat'");
-  EXPECT_EQ(result.status, 0) << result.err;
+  const CommandResult result =
+      run_slosh({"check", std::string(SLOSHKIT_SOURCE_DIR) + "/cases/spicesat"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("case.toml: ok"), std::string::npos) << result.out;
 }
 
 TEST(CliSloshCommand, CaseFilesDocumentationIsGeneratedFromTheSchema) {
-  const ScratchDirectory scratch;
-  const RunResult result = run_slosh(scratch, "schema --markdown");
-  ASSERT_EQ(result.status, 0) << result.err;
-  EXPECT_EQ(result.out, read(fs::path(SLOSHKIT_SOURCE_DIR) / "docs" / "case_files.md"))
+  const CommandResult result = run_slosh({"schema", "--markdown"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, read_file(fs::path(SLOSHKIT_SOURCE_DIR) / "docs" / "case_files.md"))
       << "docs/case_files.md is stale: regenerate it with "
          "`build/bin/slosh schema --markdown > docs/case_files.md`";
 }

@@ -16,10 +16,7 @@ sloshkit_add_test(NAME coupling_spring_mass_test SOURCES spring_mass_test.cpp
 
 # `slosh run` end to end (needs the slosh binary).
 sloshkit_add_test(NAME coupling_slosh_run_test SOURCES slosh_run_test.cpp
-  LIBS nlohmann_json::nlohmann_json LABELS validation)
-add_dependencies(coupling_slosh_run_test slosh)
-target_compile_definitions(coupling_slosh_run_test PRIVATE SLOSH_BINARY="$<TARGET_FILE:slosh>"
-  SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LIBS nlohmann_json::nlohmann_json LABELS validation RUNS_SLOSH)
 
 # The CFD plant (vof_solver behind SloshPlant): rigid-body loads, checkpoint, free-floating momentum.
 sloshkit_add_test(NAME coupling_cfd_plant_test SOURCES cfd_plant_test.cpp

@@ -2,55 +2,31 @@
 // single-axis equation I_sat Omega' = Gamma_rw + Gamma_s holding row by row in history.csv (which
 // checks that the command took I_sat = 0.058 kg m^2 from the case, with the frozen liquid counted
 // once), an exact restart from a checkpoint, and exit status 2 for a bad EMM model file.
+#include "support/run_slosh.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct Scratch {
-  fs::path path;
-  Scratch() {
-    path = fs::temp_directory_path() /
-           ("sloshkit-run-test-" + std::to_string(static_cast<long>(::getpid())));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-int run_slosh(const std::string& arguments, const fs::path& log) {
-  const std::string command =
-      std::string("'") + SLOSH_BINARY + "' " + arguments + " > '" + log.string() + "' 2>&1";
-  const int raw = std::system(command.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
+using sloshkit::test_support::CommandResult;
+using sloshkit::test_support::read_file;
+using sloshkit::test_support::run_slosh;
+using sloshkit::test_support::ScratchDirectory;
+using sloshkit::test_support::source_path;
+using sloshkit::test_support::split_csv_row;
 
 fs::path copy_case(const fs::path& into) {
-  const fs::path source = fs::path(SLOSHKIT_SOURCE_DIR) / "cases" / "spicesat-emm-x";
+  const fs::path source = source_path("cases/spicesat-emm-x");
   fs::create_directories(into);
   for (const char* name : {"case.toml", "emm.toml"}) {
     fs::copy_file(source / name, into / name, fs::copy_options::overwrite_existing);
@@ -58,30 +34,19 @@ fs::path copy_case(const fs::path& into) {
   return into;
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) {
-    fields.push_back(field);
-  }
-  return fields;
-}
-
 } // namespace
 
 TEST(SloshRun, SpicesatEmmCaseEndToEnd) {
-  const Scratch scratch;
-  const fs::path out = scratch.path / "out";
-  const int status = run_slosh(std::string("run '") + SLOSHKIT_SOURCE_DIR +
-                                   "/cases/spicesat-emm-x' --quiet --output '" + out.string() + "'",
-                               scratch.path / "log.txt");
-  ASSERT_EQ(status, 0) << read(scratch.path / "log.txt");
+  const ScratchDirectory scratch;
+  const fs::path out = scratch.path() / "out";
+  const CommandResult run = run_slosh(
+      {"run", source_path("cases/spicesat-emm-x").string(), "--quiet", "--output", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.output();
   for (const fs::path name : {"resolved.toml", "history.csv", "summary.json", "sensors/gyro.csv",
                               "sensors/accelerometer.csv"}) {
     EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
   }
-  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(read_file(out / "summary.json"));
   const double peak = summary["peak_slosh_torque_Nm"]["x"];
   const double drift = summary["angular_momentum_drift_relative"];
   EXPECT_GT(peak, 1e-3);
@@ -92,7 +57,7 @@ TEST(SloshRun, SpicesatEmmCaseEndToEnd) {
   std::ifstream history(out / "history.csv");
   std::string line;
   std::getline(history, line);
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_row(line);
   const auto column = [&](const std::string& name) {
     for (std::size_t i = 0; i < header.size(); ++i) {
       if (header[i] == name) {
@@ -108,7 +73,7 @@ TEST(SloshRun, SpicesatEmmCaseEndToEnd) {
   double worst = 0.0;
   int rows = 0;
   while (std::getline(history, line)) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = split_csv_row(line);
     const double residual = 0.058 * std::stod(f[rate]) - std::stod(f[wheel]) - std::stod(f[slosh]);
     worst = std::max(worst, std::abs(residual));
     ++rows;
@@ -121,25 +86,25 @@ TEST(SloshRun, SpicesatEmmCaseEndToEnd) {
 }
 
 TEST(SloshRun, RestartFromCheckpointIsExact) {
-  const Scratch scratch;
-  const fs::path case_dir = copy_case(scratch.path / "case");
-  std::string text = read(case_dir / "case.toml");
+  const ScratchDirectory scratch;
+  const fs::path case_dir = copy_case(scratch.path() / "case");
+  std::string text = read_file(case_dir / "case.toml");
   text.replace(text.find("duration = 100.0"), 16, "duration = 100.0\ncheckpoint_interval = 40.0");
   std::ofstream(case_dir / "case.toml") << text;
-  const std::string arguments = "run '" + case_dir.string() + "' --quiet";
-  ASSERT_EQ(run_slosh(arguments, scratch.path / "log1.txt"), 0) << read(scratch.path / "log1.txt");
-  const std::string whole = read(case_dir / "out" / "history.csv");
+  const CommandResult first = run_slosh({"run", case_dir.string(), "--quiet"});
+  ASSERT_EQ(first.exit_code, 0) << first.output();
+  const std::string whole = read_file(case_dir / "out" / "history.csv");
   ASSERT_TRUE(fs::is_regular_file(case_dir / "out" / "checkpoint.txt"));
-  ASSERT_EQ(run_slosh(arguments + " --restart", scratch.path / "log2.txt"), 0)
-      << read(scratch.path / "log2.txt");
-  EXPECT_EQ(read(case_dir / "out" / "history.csv"), whole);
+  const CommandResult restarted = run_slosh({"run", case_dir.string(), "--quiet", "--restart"});
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.output();
+  EXPECT_EQ(read_file(case_dir / "out" / "history.csv"), whole);
 }
 
 TEST(SloshRun, BadModelFileIsExitStatus2) {
-  const Scratch scratch;
-  const fs::path case_dir = copy_case(scratch.path / "case");
+  const ScratchDirectory scratch;
+  const fs::path case_dir = copy_case(scratch.path() / "case");
   std::ofstream(case_dir / "emm.toml") << "model = \"four_coefficient\"\n[x]\nA_s = 0.02\nB = 1\n";
-  const fs::path log = scratch.path / "log.txt";
-  EXPECT_EQ(run_slosh("run '" + case_dir.string() + "' --quiet", log), 2);
-  EXPECT_NE(read(log).find("x.B"), std::string::npos) << read(log);
+  const CommandResult run = run_slosh({"run", case_dir.string(), "--quiet"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("x.B"), std::string::npos) << run.output();
 }

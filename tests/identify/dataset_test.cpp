@@ -6,6 +6,8 @@
 #include "sloshkit/identify/scoring.hpp"
 #include "sloshkit/identify/svg_plot.hpp"
 
+#include "support/thrown_message.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,12 +24,7 @@ Dataset parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::thrown_message<std::invalid_argument>([&] { parse(text); });
 }
 
 TEST(IdentifyDataset, ReadsNamesUnitsAndValues) {

@@ -3,6 +3,8 @@
 // coefficients are the true ones, a report with the score table and an SVG plot; bad input must
 // throw with the column named.
 #include "commands.hpp"
+#include "support/scratch_dir.hpp"
+#include "support/text_file.hpp"
 #include "synthetic_emm.hpp"
 
 #include "sloshkit/identify/dataset.hpp"
@@ -43,13 +45,6 @@ void run(const std::vector<std::string>& arguments) {
   app.parse(reversed);
 }
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 double value_of(const std::string& toml, const std::string& key) {
   const auto at = toml.find("\n" + key + " = ");
   EXPECT_NE(at, std::string::npos) << key;
@@ -57,9 +52,8 @@ double value_of(const std::string& toml, const std::string& key) {
 }
 
 TEST(IdentifyCommand, FitsWritesModelReportAndPlot) {
-  const fs::path dir = fs::temp_directory_path() / "sloshkit_identify_command_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
   const test::EmmTruth truth;
   write_history(dir / "a.csv",
                 test::make_emm_history("a", {0.004, 10.0, 30.0}, truth, 70.0, 0.02, 0.0, 1), true);
@@ -72,18 +66,18 @@ TEST(IdentifyCommand, FitsWritesModelReportAndPlot) {
   run({"identify", "--train", (dir / "a.csv").string(), (dir / "b.csv").string(), "--test",
        (dir / "c.csv").string(), "--axis", "x", "-o", (dir / "out").string()});
   std::cout.rdbuf(previous);
-  const std::string model = read(dir / "out" / "emm_model.toml");
+  const std::string model = test_support::read_file(dir / "out" / "emm_model.toml");
   const double k = value_of(model, "K_s");
   const double c = value_of(model, "C_s");
   const double error = std::max(std::abs(k / truth.k - 1.0), std::abs(c / truth.c - 1.0));
   std::cout << "slosh identify (noise-free CSVs): max relative error of C_s, K_s: measured "
             << error << ", tolerance 1e-6\n";
   EXPECT_LT(error, 1e-6);
-  const std::string report = read(dir / "out" / "report.md");
+  const std::string report = test_support::read_file(dir / "out" / "report.md");
   EXPECT_NE(report.find("resampled at its median step"), std::string::npos);
   EXPECT_NE(report.find("| held-out | extrapolation |"), std::string::npos);
   EXPECT_NE(report.find("Solve_Succeeded"), std::string::npos);
-  EXPECT_EQ(read(dir / "out" / "plot.svg").rfind("<svg", 0), 0U);
+  EXPECT_EQ(test_support::read_file(dir / "out" / "plot.svg").rfind("<svg", 0), 0U);
   try {
     run({"identify", "--train", (dir / "a.csv").string(), "--axis", "y", "-o",
          (dir / "bad").string()});
@@ -92,7 +86,6 @@ TEST(IdentifyCommand, FitsWritesModelReportAndPlot) {
     EXPECT_NE(std::string(e.what()).find("no column 'omega_y'"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "bad" / "report.md"));
-  fs::remove_all(dir);
 }
 
 } // namespace

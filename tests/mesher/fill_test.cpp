@@ -5,12 +5,15 @@
 #include "sloshkit/mesher/fill.hpp"
 #include "sloshkit/mesher/tank.hpp"
 
+#include "support/expect_relative.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 using namespace sloshkit::mesher;
+using sloshkit::test_support::expect_relative;
 
 namespace {
 
@@ -24,13 +27,6 @@ TankSpec spicesat_spec(TankAxis axis) {
   spec.axis = axis;
   spec.centre = Eigen::Vector3d(0.15, 0.01, -0.02);
   return spec;
-}
-
-void expect_relative(const char* what, double measured, double expected, double tolerance) {
-  const double error = std::abs(measured / expected - 1.0);
-  std::printf("%s: measured %.12g, expected %.12g, relative error %.3g, tolerance %.3g\n", what,
-              measured, expected, error, tolerance);
-  EXPECT_LE(error, tolerance) << what;
 }
 
 } // namespace

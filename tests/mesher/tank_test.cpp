@@ -3,6 +3,9 @@
 
 #include "sloshkit/mesher/tank.hpp"
 
+#include "support/expect_relative.hpp"
+#include "support/thrown_message.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +13,8 @@
 #include <string>
 
 using namespace sloshkit::mesher;
+using sloshkit::test_support::expect_relative;
+using sloshkit::test_support::thrown_message;
 
 namespace {
 
@@ -26,20 +31,8 @@ TankSpec spicesat_spec() {
   return spec;
 }
 
-void expect_relative(const char* what, double measured, double expected, double tolerance) {
-  const double error = std::abs(measured / expected - 1.0);
-  std::printf("%s: measured %.12g, expected %.12g, relative error %.3g, tolerance %.3g\n", what,
-              measured, expected, error, tolerance);
-  EXPECT_LE(error, tolerance) << what;
-}
-
 std::string message_of(const TankSpec& spec) {
-  try {
-    const Tank tank(spec);
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
+  return thrown_message<std::invalid_argument>([&] { const Tank tank(spec); });
 }
 
 } // namespace

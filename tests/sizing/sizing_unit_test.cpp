@@ -5,6 +5,8 @@
 #include "sloshkit/sizing/sensor_suite.hpp"
 #include "sloshkit/sizing/sizing_checks.hpp"
 
+#include "support/thrown_message.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,12 +22,7 @@ SensorSuite parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return sloshkit::test_support::thrown_message<std::invalid_argument>([&] { parse(text); });
 }
 } // namespace
 
