@@ -98,60 +98,53 @@ void Collocation::term_jacobian(const BilinearTerm& term, const double* v, int h
   }
 }
 
-void Collocation::constraint_values(const double* v, double* g) const {
+template <class Visit> void Collocation::for_each_defect(Visit&& visit) const {
   const int nx = model_.states;
   for (std::size_t h = 0; h < histories_.size(); ++h) {
     const CollocationHistory& history = histories_[h];
     const auto intervals = static_cast<int>(history.time.size() - 1) / 2;
-    const auto hi = static_cast<int>(h);
     for (int j = 0; j < intervals; ++j) {
       const int first = 2 * j;
       const double interval = history.time(first + 2) - history.time(first);
       for (int defect = 0; defect < 2; ++defect) {
         for (int i = 0; i < nx; ++i) {
-          double value = 0.0;
-          for (const NodeWeight& linear : defect_linear(defect)) {
-            value += linear.weight * v[state_variable(hi, first + linear.node, i)];
-          }
-          for (const NodeWeight& node : defect_weights(defect, interval)) {
-            double f = 0.0;
-            for (const BilinearTerm& term : model_.derivative[static_cast<std::size_t>(i)]) {
-              f += term_value(term, v, hi, first + node.node);
-            }
-            value += node.weight / state_scale_(i) * f;
-          }
-          g[row_offset_[h] + (2 * j + defect) * nx + i] = value;
+          visit(DefectRow{static_cast<int>(h), first, interval, defect, i,
+                          row_offset_[h] + (2 * j + defect) * nx + i});
         }
       }
     }
   }
 }
 
+void Collocation::constraint_values(const double* v, double* g) const {
+  for_each_defect([&](const DefectRow& d) {
+    double value = 0.0;
+    for (const NodeWeight& linear : defect_linear(d.defect)) {
+      value += linear.weight * v[state_variable(d.history, d.first + linear.node, d.state)];
+    }
+    for (const NodeWeight& node : defect_weights(d.defect, d.interval)) {
+      double f = 0.0;
+      for (const BilinearTerm& term : model_.derivative[static_cast<std::size_t>(d.state)]) {
+        f += term_value(term, v, d.history, d.first + node.node);
+      }
+      value += node.weight / state_scale_(d.state) * f;
+    }
+    g[d.row] = value;
+  });
+}
+
 void Collocation::constraint_jacobian(const double* v, Triplets& out) const {
-  const int nx = model_.states;
-  for (std::size_t h = 0; h < histories_.size(); ++h) {
-    const CollocationHistory& history = histories_[h];
-    const auto intervals = static_cast<int>(history.time.size() - 1) / 2;
-    const auto hi = static_cast<int>(h);
-    for (int j = 0; j < intervals; ++j) {
-      const int first = 2 * j;
-      const double interval = history.time(first + 2) - history.time(first);
-      for (int defect = 0; defect < 2; ++defect) {
-        for (int i = 0; i < nx; ++i) {
-          const int row = row_offset_[h] + (2 * j + defect) * nx + i;
-          for (const NodeWeight& linear : defect_linear(defect)) {
-            out.add(row, state_variable(hi, first + linear.node, i), linear.weight);
-          }
-          for (const NodeWeight& node : defect_weights(defect, interval)) {
-            for (const BilinearTerm& term : model_.derivative[static_cast<std::size_t>(i)]) {
-              term_jacobian(term, v, hi, first + node.node, row, node.weight / state_scale_(i),
-                            out);
-            }
-          }
-        }
+  for_each_defect([&](const DefectRow& d) {
+    for (const NodeWeight& linear : defect_linear(d.defect)) {
+      out.add(d.row, state_variable(d.history, d.first + linear.node, d.state), linear.weight);
+    }
+    for (const NodeWeight& node : defect_weights(d.defect, d.interval)) {
+      for (const BilinearTerm& term : model_.derivative[static_cast<std::size_t>(d.state)]) {
+        term_jacobian(term, v, d.history, d.first + node.node, d.row,
+                      node.weight / state_scale_(d.state), out);
       }
     }
-  }
+  });
 }
 
 Eigen::VectorXd Collocation::residuals(const double* v) const {
@@ -196,32 +189,19 @@ void Collocation::objective_gradient(const double* v, double* gradient) const {
 
 void Collocation::hessian(const double* v, double objective_factor, const double* lambda,
                           Triplets& out) const {
-  const int nx = model_.states;
   // Constraints: only parameter x state products have second derivatives.
-  for (std::size_t h = 0; h < histories_.size(); ++h) {
-    const CollocationHistory& history = histories_[h];
-    const auto intervals = static_cast<int>(history.time.size() - 1) / 2;
-    const auto hi = static_cast<int>(h);
-    for (int j = 0; j < intervals; ++j) {
-      const int first = 2 * j;
-      const double interval = history.time(first + 2) - history.time(first);
-      for (int defect = 0; defect < 2; ++defect) {
-        for (int i = 0; i < nx; ++i) {
-          const int row = row_offset_[h] + (2 * j + defect) * nx + i;
-          const double multiplier = lambda == nullptr ? 0.0 : lambda[row];
-          for (const NodeWeight& node : defect_weights(defect, interval)) {
-            for (const BilinearTerm& term : model_.derivative[static_cast<std::size_t>(i)]) {
-              if (term.parameter >= 0 && term.state >= 0) {
-                out.add(state_variable(hi, first + node.node, term.state), term.parameter,
-                        multiplier * node.weight / state_scale_(i) * term.coefficient *
-                            parameter_scale_(term.parameter) * state_scale_(term.state));
-              }
-            }
-          }
+  for_each_defect([&](const DefectRow& d) {
+    const double multiplier = lambda == nullptr ? 0.0 : lambda[d.row];
+    for (const NodeWeight& node : defect_weights(d.defect, d.interval)) {
+      for (const BilinearTerm& term : model_.derivative[static_cast<std::size_t>(d.state)]) {
+        if (term.parameter >= 0 && term.state >= 0) {
+          out.add(state_variable(d.history, d.first + node.node, term.state), term.parameter,
+                  multiplier * node.weight / state_scale_(d.state) * term.coefficient *
+                      parameter_scale_(term.parameter) * state_scale_(term.state));
         }
       }
     }
-  }
+  });
   // Objective: (grad r grad r^T + r Hessian(r)) * factor / n for every observation.
   const double factor = objective_factor / observations_;
   const Eigen::VectorXd r = residuals(v);

@@ -89,6 +89,20 @@ class Collocation {
   Eigen::MatrixXd sensitivity(const Eigen::VectorXd& v) const;
 
  private:
+  // One defect equation: state `state`'s defect `defect` (0: midpoint, 1: end) on the interval of
+  // history `history` that starts at sample `first` and lasts `interval` s; `row` is its
+  // constraint index.
+  struct DefectRow {
+    int history;
+    int first;
+    double interval;
+    int defect;
+    int state;
+    int row;
+  };
+  // Calls visit(const DefectRow&) for every defect equation, in constraint order.
+  template <class Visit> void for_each_defect(Visit&& visit) const;
+
   double term_value(const BilinearTerm& term, const double* v, int history, int sample) const;
   // Adds d(weight * term)/dv to row `row`.
   void term_jacobian(const BilinearTerm& term, const double* v, int history, int sample, int row,
