@@ -89,8 +89,9 @@ class Loader {
                     ", got " + kind_of(node));
   }
 
-  Eigen::Vector3d vector_of(const Parameter& p, const toml::node& node, SourcePosition where,
-                            const std::string& expected) const {
+  /// The node as an array of three elements (vector components or matrix rows).
+  const toml::array& three_elements(const Parameter& p, const toml::node& node,
+                                    SourcePosition where, const std::string& expected) const {
     const toml::array* array = node.as_array();
     if (array == nullptr || array->size() != 3) {
       fail(where, p.name + " = " + show(node) + " has the wrong type; expected " + expected +
@@ -98,9 +99,15 @@ class Loader {
                       (array ? "an array of " + std::to_string(array->size()) + " elements"
                              : kind_of(node)));
     }
+    return *array;
+  }
+
+  Eigen::Vector3d vector_of(const Parameter& p, const toml::node& node, SourcePosition where,
+                            const std::string& expected) const {
+    const toml::array& array = three_elements(p, node, where, expected);
     Eigen::Vector3d v;
     for (std::size_t k = 0; k < 3; ++k) {
-      const toml::node& element = *array->get(k);
+      const toml::node& element = *array.get(k);
       if (!element.is_number()) {
         fail(where, p.name + " = " + show(node) + " has the wrong type; expected " + expected +
                         ", got an array holding " + kind_of(element));
@@ -184,16 +191,10 @@ class Loader {
       return v;
     }
     case ParameterType::matrix3: {
-      const toml::array* rows = node.as_array();
-      if (rows == nullptr || rows->size() != 3) {
-        fail(where, p.name + " = " + show(node) + " has the wrong type; expected " + expected +
-                        ", got " +
-                        (rows ? "an array of " + std::to_string(rows->size()) + " elements"
-                              : kind_of(node)));
-      }
+      const toml::array& rows = three_elements(p, node, where, expected);
       Eigen::Matrix3d m;
       for (std::size_t row = 0; row < 3; ++row) {
-        const Eigen::Vector3d r = vector_of(p, *rows->get(row), where, expected);
+        const Eigen::Vector3d r = vector_of(p, *rows.get(row), where, expected);
         if (!r.allFinite()) {
           fail(where, out_of_range + "finite components");
         }

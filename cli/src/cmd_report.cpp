@@ -25,18 +25,7 @@ struct ReportArguments {
 };
 
 void run_report(const ReportArguments& arguments) {
-  sizing::SensorSuite suite = sizing::spicesat_sensor_suite();
-  if (!arguments.sensors.empty()) {
-    std::ifstream in(arguments.sensors);
-    if (!in) {
-      throw CLI::RuntimeError("slosh report: cannot read " + arguments.sensors, 2);
-    }
-    try {
-      suite = sizing::read_sensor_suite(in, arguments.sensors);
-    } catch (const std::invalid_argument& error) {
-      throw CLI::RuntimeError(std::string("slosh report: ") + error.what(), 2);
-    }
-  }
+  sizing::SensorSuite suite = report::sensor_suite_of_option(arguments.sensors, "report");
   std::vector<fs::path> cases;
   try {
     cases = batch::discover_cases({arguments.target});

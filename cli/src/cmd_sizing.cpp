@@ -55,18 +55,7 @@ std::optional<double> peak_pad_pressure(const fs::path& case_dir) {
 }
 
 void run_sizing(const SizingArguments& arguments) {
-  sizing::SensorSuite suite = sizing::spicesat_sensor_suite();
-  if (!arguments.sensors.empty()) {
-    std::ifstream in(arguments.sensors);
-    if (!in) {
-      throw CLI::RuntimeError("slosh sizing: cannot read " + arguments.sensors, 2);
-    }
-    try {
-      suite = sizing::read_sensor_suite(in, arguments.sensors);
-    } catch (const std::invalid_argument& error) {
-      throw CLI::RuntimeError(std::string("slosh sizing: ") + error.what(), 2);
-    }
-  }
+  sizing::SensorSuite suite = report::sensor_suite_of_option(arguments.sensors, "sizing");
   if (arguments.print_sensors) {
     std::cout << sizing::sensor_suite_toml(suite);
     return;

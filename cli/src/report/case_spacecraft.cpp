@@ -1,12 +1,30 @@
-// I_sat from case.toml for the sizing checks (see case_spacecraft.hpp).
+// The sensor suite and I_sat from case.toml for the sizing checks (see case_spacecraft.hpp).
 #include "report/case_spacecraft.hpp"
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Eigenvalues>
 #include <toml++/toml.h>
 
+#include <fstream>
+#include <stdexcept>
 #include <vector>
 
 namespace sloshkit::cli::report {
+
+sizing::SensorSuite sensor_suite_of_option(const std::string& path, const std::string& command) {
+  if (path.empty()) {
+    return sizing::spicesat_sensor_suite();
+  }
+  std::ifstream in(path);
+  if (!in) {
+    throw CLI::RuntimeError("slosh " + command + ": cannot read " + path, 2);
+  }
+  try {
+    return sizing::read_sensor_suite(in, path);
+  } catch (const std::invalid_argument& error) {
+    throw CLI::RuntimeError("slosh " + command + ": " + error.what(), 2);
+  }
+}
 
 std::string apply_case_spacecraft(const std::filesystem::path& case_dir,
                                   sizing::SensorSuite& suite) {
