@@ -8,6 +8,8 @@
 // input's peak within or beyond the training inputs' peak). Outputs in --output, all or nothing:
 //   emm_model.toml (EMM; the coupling's EMM plant reads it) or sindy_model.txt / dmd_model.txt,
 //   report.md (tables), plot.svg (measured against predicted for every scored history).
+// An EMM fit that Ipopt does not converge (e.g. --max-iterations reached) is a solver failure:
+// report.md and plot.svg are still written, the model file is not, and the exit status is 3.
 #include "commands.hpp"
 #include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/cli/output_files.hpp"
@@ -21,12 +23,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +38,7 @@ namespace sloshkit::cli {
 namespace {
 
 namespace id = sloshkit::identify;
+namespace fs = std::filesystem;
 
 struct IdentifyOptions {
   std::string model = "four_coefficient";
@@ -46,6 +51,7 @@ struct IdentifyOptions {
   std::vector<std::string> axes{"x"};
   std::string axis; // the axis being fitted (set per axis from `axes`)
   double lever_arm = 0.15;
+  int max_iterations = id::EmmFitOptions{}.max_iterations;
   std::vector<std::string> states;
   std::vector<std::string> inputs;
   std::vector<std::string> channels;
@@ -242,6 +248,7 @@ id::EmmFitResult run_emm_axis(const IdentifyOptions& given, const Histories& his
   fit_options.kind =
       options.model == "spring_mass" ? id::EmmKind::spring_mass : id::EmmKind::four_coefficient;
   fit_options.lever_arm = options.lever_arm;
+  fit_options.max_iterations = options.max_iterations;
   const auto start = std::chrono::steady_clock::now();
   const id::EmmFitResult fit = id::fit_emm(train, fit_options);
   const double seconds =
@@ -264,6 +271,11 @@ id::EmmFitResult run_emm_axis(const IdentifyOptions& given, const Histories& his
   report << "## Model: " << options.model << " (axis " << options.axis << ")\n\n";
   report << "Output-error fit, Hermite-Simpson collocation, Ipopt (MUMPS): **" << fit.ipopt_status
          << "** after " << fit.iterations << " iterations, " << fixed(seconds, 3) << " s.\n\n";
+  if (!fit.converged) {
+    report << "**Not converged** (--max-iterations " << options.max_iterations
+           << "): the coefficients below are Ipopt's last iterate, not a fit; no model file is "
+              "written.\n\n";
+  }
   report << "| coefficient | value | standard error | equation-error start |\n|---|---|---|---|\n";
   for (Eigen::Index a = 0; a < fit.parameters.size(); ++a) {
     report << "| " << fit.parameter_names[static_cast<std::size_t>(a)] << " | "
@@ -284,8 +296,11 @@ id::EmmFitResult run_emm_axis(const IdentifyOptions& given, const Histories& his
   return fit;
 }
 
-void run_emm(const IdentifyOptions& options, const Histories& histories, OutputFiles& files,
-             std::ostream& report, std::vector<Scored>& scored) {
+// Returns one message per axis whose fit did not converge; emm_model.toml is staged only when
+// every axis converged.
+std::vector<std::string> run_emm(const IdentifyOptions& options, const Histories& histories,
+                                 OutputFiles& files, std::ostream& report,
+                                 std::vector<Scored>& scored) {
   if (options.axes.size() > 1 &&
       (!options.rate.empty() || !options.torque.empty() || !options.rate_derivative.empty())) {
     throw InputError("--rate, --rate-derivative and --torque name one axis's columns; with several "
@@ -306,7 +321,19 @@ void run_emm(const IdentifyOptions& options, const Histories& histories, OutputF
     one.axis = axis;
     axes.push_back({axis, run_emm_axis(one, histories, report, scored)});
   }
-  files.stage("emm_model.toml", [&](std::ostream& out) { id::write_emm_model_file(out, axes); });
+  std::vector<std::string> failures;
+  for (const id::EmmAxisModel& done : axes) {
+    if (!done.fit.converged) {
+      failures.push_back("the EMM fit of axis " + done.axis + " did not converge: Ipopt returned " +
+                         done.fit.ipopt_status + " after " + std::to_string(done.fit.iterations) +
+                         " iterations (--max-iterations " + std::to_string(options.max_iterations) +
+                         ")");
+    }
+  }
+  if (failures.empty()) {
+    files.stage("emm_model.toml", [&](std::ostream& out) { id::write_emm_model_file(out, axes); });
+  }
+  return failures;
 }
 
 void run_sindy(const IdentifyOptions& options, const Histories& histories, OutputFiles& files,
@@ -536,8 +563,9 @@ void run_identify(const IdentifyOptions& options) {
     report << "Note: " << note << ".\n\n";
   }
   std::vector<Scored> scored;
+  std::vector<std::string> failures;
   if (options.model == "four_coefficient" || options.model == "spring_mass") {
-    run_emm(options, histories, files, report, scored);
+    failures = run_emm(options, histories, files, report, scored);
   } else if (options.model == "sindy") {
     run_sindy(options, histories, files, report, scored);
   } else {
@@ -552,6 +580,15 @@ void run_identify(const IdentifyOptions& options) {
   std::cout << report.str();
   for (const auto& path : files.paths()) {
     std::cout << "wrote " << path.string() << "\n";
+  }
+  // A solver failure (exit status 3) once the report that shows it is written.
+  if (!failures.empty()) {
+    std::string message;
+    for (const std::string& failure : failures) {
+      message += (message.empty() ? "" : "; ") + failure;
+    }
+    throw std::runtime_error(message + "; no model file written (see " +
+                             (fs::path(options.output) / "report.md").string() + ")");
   }
 }
 
@@ -592,6 +629,11 @@ void add_identify_command(CLI::App& app) {
   cmd->add_option("--lever-arm", options->lever_arm,
                   "spring_mass: attachment point distance from the axis [m]")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", options->max_iterations,
+                  "EMM: Ipopt iteration limit; a fit that does not converge within it is a "
+                  "solver failure (exit status 3, report written, no model file)")
+      ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--states", options->states, "SINDy/DMDc: state columns")->delimiter(',');
   cmd->add_option("--inputs", options->inputs, "SINDy/DMDc: input columns")->delimiter(',');

@@ -1,8 +1,9 @@
 // End to end: `slosh identify` on synthetic history CSVs in the coupling's column names (two
 // training manoeuvres, one held-out manoeuvre, a shortened last step) must write a model file whose
 // coefficients are the true ones, a report with the score table and an SVG plot; bad input must
-// throw with the column named.
+// throw with the column named; an iteration limit that stops Ipopt early must exit with status 3.
 #include "commands.hpp"
+#include "support/run_slosh.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/text_file.hpp"
 #include "synthetic_emm.hpp"
@@ -86,6 +87,31 @@ TEST(IdentifyCommand, FitsWritesModelReportAndPlot) {
     EXPECT_NE(std::string(e.what()).find("no column 'omega_y'"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "bad" / "report.md"));
+}
+
+// An iteration limit too small to converge: `slosh identify` exits with status 3 and names the
+// Ipopt status, still writes the report (marked not converged) and writes no model file.
+TEST(IdentifyCommand, IterationLimitIsSolverFailure) {
+  const test_support::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
+  const test::EmmTruth truth;
+  write_history(dir / "a.csv",
+                test::make_emm_history("a", {0.004, 10.0, 30.0}, truth, 70.0, 0.02, 0.05, 1),
+                false);
+  const fs::path out = dir / "out";
+  const test_support::CommandResult result =
+      test_support::run_slosh({"identify", "--train", (dir / "a.csv").string(), "--axis", "x",
+                               "--max-iterations", "1", "-o", out.string()});
+  std::cout << "slosh identify --max-iterations 1: exit status " << result.exit_code
+            << ", stderr: " << result.err;
+  EXPECT_EQ(result.exit_code, 3) << result.output();
+  EXPECT_NE(result.err.find("did not converge: Ipopt returned Maximum_Iterations_Exceeded"),
+            std::string::npos)
+      << result.err;
+  const std::string report = test_support::read_file(out / "report.md");
+  EXPECT_NE(report.find("Maximum_Iterations_Exceeded"), std::string::npos) << report;
+  EXPECT_NE(report.find("**Not converged**"), std::string::npos) << report;
+  EXPECT_FALSE(fs::exists(out / "emm_model.toml"));
 }
 
 } // namespace
