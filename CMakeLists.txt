@@ -13,14 +13,6 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SloshkitWarnings)
 include(SloshkitDependencies)
 
-# The program version recorded in every output (resolved.toml, summary.json).
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" OUTPUT_VARIABLE SLOSHKIT_GIT_VERSION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SLOSHKIT_GIT_VERSION)
-  set(SLOSHKIT_GIT_VERSION "unknown")
-endif()
-
 enable_testing()
 
 # Data flows mesher -> vof_solver <-> coupling -> identify; the slosh command sits on top.

@@ -1,6 +1,13 @@
 # The `slosh` command: thin subcommands on top of the module libraries, and the case-file library
 # (schema, loader, resolved.toml, atomic outputs) that the subcommands and the tests share.
 configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sloshkit/version.hpp @ONLY)
+# The git hash, refreshed at every build (rewritten only when it changes).
+add_custom_target(sloshkit_git_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/sloshkit/git_version.hpp
+    -P ${PROJECT_SOURCE_DIR}/cmake/SloshkitGitVersion.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/sloshkit/git_version.hpp
+  COMMENT "git version" VERBATIM)
 
 add_library(sloshkit_case
   src/case.cpp
@@ -59,3 +66,5 @@ target_include_directories(sloshkit_cli_ops PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file CLI11::CLI11
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json sloshkit_warnings)
 target_link_libraries(slosh PRIVATE sloshkit_cli_ops)
+add_dependencies(slosh sloshkit_git_version)
+add_dependencies(sloshkit_cli_ops sloshkit_git_version)
