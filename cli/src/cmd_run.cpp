@@ -19,6 +19,7 @@
 // run.dt_max the coupling step (the flow solver sub-cycles within it).
 #include "command_support.hpp"
 #include "commands.hpp"
+#include "model_file.hpp"
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/cli/mesher_inputs.hpp"
@@ -56,116 +57,7 @@ struct RunOptions {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Model files (TOML). Every key is checked; a message names the file, the key and what is allowed.
-
-toml::table parse_model_file(const fs::path& file) {
-  try {
-    return toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    std::ostringstream message;
-    message << file.string() << ":" << e.source().begin.line << ":" << e.source().begin.column
-            << ": " << e.description();
-    throw InputError(message.str());
-  }
-}
-
-void reject_unknown_keys(const toml::table& table, const std::set<std::string>& allowed,
-                         const fs::path& file, const std::string& prefix) {
-  for (const auto& [key, node] : table) {
-    const std::string name(key.str());
-    if (allowed.count(name) == 0) {
-      std::string list;
-      for (const std::string& a : allowed) {
-        list += (list.empty() ? "" : ", ") + a;
-      }
-      throw InputError(file.string() + ": unknown key '" + prefix + name + "' (allowed: " + list +
-                       ")");
-    }
-  }
-}
-
-double required_number(const toml::table& table, const std::string& key, const fs::path& file,
-                       const std::string& prefix) {
-  const std::optional<double> value = table[key].value<double>();
-  if (!value) {
-    throw InputError(file.string() + ": missing or non-numeric key '" + prefix + key + "'");
-  }
-  return *value;
-}
-
-Eigen::Vector3d required_vector(const toml::table& table, const std::string& key,
-                                const fs::path& file) {
-  const toml::array* array = table[key].as_array();
-  if (array == nullptr || array->size() != 3) {
-    throw InputError(file.string() + ": key '" + key + "' must be an array of three numbers");
-  }
-  Eigen::Vector3d v;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const std::optional<double> x = (*array)[i].value<double>();
-    if (!x) {
-      throw InputError(file.string() + ": key '" + key + "' must be an array of three numbers");
-    }
-    v(static_cast<Eigen::Index>(i)) = *x;
-  }
-  return v;
-}
-
-void require_model(const toml::table& table, const std::string& expected, const fs::path& file) {
-  const std::optional<std::string> model = table["model"].value<std::string>();
-  if (!model || *model != expected) {
-    throw InputError(file.string() + ": key 'model' must be \"" + expected + "\", got " +
-                     (model ? "\"" + *model + "\"" : std::string("nothing")));
-  }
-}
-
-/// The EMM model file of COMMON.md: model = "four_coefficient", tables [x], [y], [z] with
-/// A_s, B_s, C_s, K_s (an absent axis has no slosh).
-coupling::EmmModel read_emm_model(const fs::path& file) {
-  const toml::table table = parse_model_file(file);
-  reject_unknown_keys(table, {"model", "x", "y", "z"}, file, "");
-  require_model(table, "four_coefficient", file);
-  coupling::EmmModel model;
-  const char* axes[] = {"x", "y", "z"};
-  for (std::size_t i = 0; i < 3; ++i) {
-    const toml::table* axis = table[axes[i]].as_table();
-    if (table.contains(axes[i]) && axis == nullptr) {
-      throw InputError(file.string() + ": '" + axes[i] + "' must be a table [" + axes[i] + "]");
-    }
-    if (axis == nullptr) {
-      continue;
-    }
-    const std::string prefix = std::string(axes[i]) + ".";
-    reject_unknown_keys(*axis, {"A_s", "B_s", "C_s", "K_s"}, file, prefix);
-    model.axes[i] = coupling::EmmAxisCoefficients{
-        required_number(*axis, "A_s", file, prefix), required_number(*axis, "B_s", file, prefix),
-        required_number(*axis, "C_s", file, prefix), required_number(*axis, "K_s", file, prefix)};
-  }
-  try {
-    coupling::validate(model);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(file.string() + ": " + e.what());
-  }
-  return model;
-}
-
-/// Pendulum / spring-mass model file: model = "spring_mass", mass [kg], natural_frequency
-/// [rad/s], damping_ratio [-], attachment_point [m from O], normal_axis (the mass moves normal to
-/// it).
-coupling::SpringMassParams read_pendulum_model(const fs::path& file) {
-  const toml::table table = parse_model_file(file);
-  reject_unknown_keys(
-      table,
-      {"model", "mass", "natural_frequency", "damping_ratio", "attachment_point", "normal_axis"},
-      file, "");
-  require_model(table, "spring_mass", file);
-  coupling::SpringMassParams p;
-  p.mass = required_number(table, "mass", file, "");
-  p.natural_frequency = required_number(table, "natural_frequency", file, "");
-  p.damping_ratio = required_number(table, "damping_ratio", file, "");
-  p.attachment_point = required_vector(table, "attachment_point", file);
-  p.normal_axis = required_vector(table, "normal_axis", file);
-  return p;
-}
+// Tables (CSV); the model files (TOML) are read in model_file.cpp.
 
 coupling::VectorTable read_table_file(const fs::path& file, const std::string& what) {
   std::ifstream in(file);
@@ -383,7 +275,8 @@ void run_case(const RunOptions& options) {
     plant = std::make_unique<coupling::EmmPlant>(read_emm_model(the_case.plant.model_file), liquid);
     config.dry_body = dry;
   } else {
-    coupling::SpringMassParams p = read_pendulum_model(the_case.plant.model_file);
+    coupling::SpringMassParams p =
+        read_pendulum_model(the_case.plant.model_file, the_case.tank.centre_from_cog);
     try {
       plant = std::make_unique<coupling::SpringMassPlant>(p);
     } catch (const std::invalid_argument& e) {

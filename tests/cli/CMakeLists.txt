@@ -16,3 +16,6 @@ foreach(ops_test batch_test report_test)
     LIBS sloshkit::sizing LABELS unit TIMEOUT 120 RUNS_SLOSH)
 endforeach()
 
+# The pendulum plant reading the spring-mass file of `slosh identify` (written by identify's writer).
+sloshkit_add_test(NAME cli_pendulum_model_file_test SOURCES pendulum_model_file_test.cpp
+  LIBS sloshkit::identify LABELS validation RUNS_SLOSH TIMEOUT 120)
