@@ -10,12 +10,14 @@ sloshkit_add_test(NAME cli_slosh_command_test SOURCES slosh_command_test.cpp LAB
 sloshkit_add_test(NAME cli_mesh_spicesat_test SOURCES mesh_spicesat_test.cpp
   LIBS sloshkit::case_file nlohmann_json::nlohmann_json LABELS validation RUNS_SLOSH)
 
+# The pendulum plant reading the spring-mass file of `slosh identify` (written by identify's writer).
+sloshkit_add_test(NAME cli_pendulum_model_file_test SOURCES pendulum_model_file_test.cpp
+  LIBS sloshkit::identify LABELS validation RUNS_SLOSH TIMEOUT 120)
+
 # End-to-end tests of the ops subcommands (batch, sweep, sizing, report) through the slosh binary.
 foreach(ops_test batch_test report_test)
   sloshkit_add_test(NAME cli_${ops_test} SOURCES ${ops_test}.cpp ops_test_support.cpp
     LIBS sloshkit::sizing LABELS unit TIMEOUT 120 RUNS_SLOSH)
+  target_compile_definitions(cli_${ops_test} PRIVATE SLOSH_EXECUTABLE="$<TARGET_FILE:slosh>")
+  add_dependencies(cli_${ops_test} slosh)
 endforeach()
-
-# The pendulum plant reading the spring-mass file of `slosh identify` (written by identify's writer).
-sloshkit_add_test(NAME cli_pendulum_model_file_test SOURCES pendulum_model_file_test.cpp
-  LIBS sloshkit::identify LABELS validation RUNS_SLOSH TIMEOUT 120)

@@ -2,47 +2,78 @@
 // 6 mm cells, the start of the +x torque pulse): exit status, history.csv with finite values in
 // every column, the liquid volume error below 1e-12 in every row, and a slosh torque about x that
 // the pulse has produced.
-#include "support/run_slosh.hpp"
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-using sloshkit::test_support::CommandResult;
-using sloshkit::test_support::read_file;
-using sloshkit::test_support::run_slosh;
-using sloshkit::test_support::ScratchDirectory;
-using sloshkit::test_support::source_path;
-using sloshkit::test_support::split_csv_row;
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Scratch {
+  fs::path path;
+  Scratch() {
+    path = fs::temp_directory_path() /
+           ("sloshkit-run-cfd-test-" + std::to_string(static_cast<long>(::getpid())));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Scratch() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) {
+    fields.push_back(field);
+  }
+  return fields;
+}
 
 } // namespace
 
 TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
-  const ScratchDirectory scratch;
-  const fs::path case_dir = scratch.path() / "case";
+  const Scratch scratch;
+  const fs::path case_dir = scratch.path / "case";
   fs::create_directories(case_dir);
-  fs::copy_file(source_path("cases/spicesat-x-coarse/case.toml"), case_dir / "case.toml");
-  const CommandResult run = run_slosh({"run", case_dir.string(), "--quiet"});
-  ASSERT_EQ(run.exit_code, 0) << run.output();
+  fs::copy_file(fs::path(SLOSHKIT_SOURCE_DIR) / "cases" / "spicesat-x-coarse" / "case.toml",
+                case_dir / "case.toml");
+  const std::string command = std::string("'") + SLOSH_BINARY + "' run '" + case_dir.string() +
+                              "' --quiet > '" + (scratch.path / "log.txt").string() + "' 2>&1";
+  const int raw = std::system(command.c_str());
+  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  ASSERT_EQ(status, 0) << read(scratch.path / "log.txt");
   const fs::path out = case_dir / "out";
   ASSERT_TRUE(fs::is_regular_file(out / "history.csv"));
-  const nlohmann::json summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
   EXPECT_EQ(summary["plant"], "cfd");
 
   std::ifstream history(out / "history.csv");
   std::string line;
   std::getline(history, line);
-  const std::vector<std::string> header = split_csv_row(line);
+  const std::vector<std::string> header = split(line);
   std::size_t volume = header.size();
   std::size_t slosh = header.size();
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -60,7 +91,7 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
   double worst_volume = 0.0;
   double peak_slosh = 0.0;
   while (std::getline(history, line)) {
-    const std::vector<std::string> f = split_csv_row(line);
+    const std::vector<std::string> f = split(line);
     ASSERT_EQ(f.size(), header.size()) << line;
     for (const std::string& value : f) {
       non_finite += std::isfinite(std::stod(value)) ? 0 : 1;
