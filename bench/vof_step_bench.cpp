@@ -14,8 +14,10 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <string>
@@ -52,6 +54,25 @@ std::vector<double> settled_fill(const sloshkit::mesher::CutCellGrid& grid, doub
   return c;
 }
 
+// FNV-1a hash of the bits of the state: equal hashes for 1 and 2 threads (and before/after a
+// refactoring) show bit-identical results.
+std::uint64_t state_hash(const sloshkit::vof::FluidState& state) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  auto add = [&hash](const std::vector<double>& values) {
+    for (double value : values) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &value, sizeof bits);
+      hash = (hash ^ bits) * 1099511628211ULL;
+    }
+  };
+  add(state.volume_fraction);
+  add(state.pressure);
+  for (const std::vector<double>& u : state.face_velocity) {
+    add(u);
+  }
+  return hash;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -66,8 +87,9 @@ int main(int argc, char** argv) {
   spec.axis = mesher::TankAxis::x;
   const mesher::Tank tank(spec);
 
-  std::printf("spacing_mm,cells,open_cells,threads,steps,ms_per_step,vof_ms,momentum_ms,"
-              "poisson_ms,other_ms,poisson_iterations,cells_steps_per_s,mean_dt_ms,limit\n");
+  std::printf(
+      "spacing_mm,cells,open_cells,threads,steps,ms_per_step,vof_ms,momentum_ms,"
+      "poisson_ms,other_ms,poisson_iterations,cells_steps_per_s,mean_dt_ms,state_hash,limit\n");
   for (double spacing_mm : spacings) {
     mesher::CutCellGrid grid = mesher::build_cut_cell_grid(tank, 1e-3 * spacing_mm);
     mesher::close_small_cells(grid, 0.1);
@@ -107,13 +129,13 @@ int main(int argc, char** argv) {
       for (const auto& [name, count] : limits) {
         limit_text += name + " x" + std::to_string(count) + " ";
       }
-      std::printf("%.2f,%zu,%zu,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.3e,%.3f,%s\n", spacing_mm,
-                  grid.cell_count(), open_cells, static_cast<int>(thread_count), steps,
+      std::printf("%.2f,%zu,%zu,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.3e,%.3f,%016llx,%s\n",
+                  spacing_mm, grid.cell_count(), open_cells, static_cast<int>(thread_count), steps,
                   1e3 * wall / steps, 1e3 * sum.vof / steps, 1e3 * sum.momentum / steps,
                   1e3 * sum.poisson / steps, 1e3 * sum.properties / steps,
                   static_cast<double>(iterations) / steps,
                   static_cast<double>(grid.cell_count()) * steps / wall, 1e3 * dt_sum / steps,
-                  limit_text.c_str());
+                  static_cast<unsigned long long>(state_hash(state)), limit_text.c_str());
       std::fflush(stdout);
     }
   }

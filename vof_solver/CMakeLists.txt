@@ -22,7 +22,13 @@ add_library(sloshkit_vof_solver STATIC
   src/wall_loads.cpp
   # surface tension (branch surface-tension)
   src/surface_tension.cpp
+  # the flow step and its phases (branch perf)
   src/flow_solver.cpp
+  src/time_step_control.cpp
+  src/fluid_advection.cpp
+  src/face_accelerations.cpp
+  src/projection.cpp
+  src/step_diagnostics.cpp
   src/checkpoint.cpp
   src/vtk_output.cpp
   # curvature (branch vof-advection)

@@ -13,46 +13,35 @@ void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGe
   const bool rotating = frame.angular_velocity.squaredNorm() > 0.0;
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
-    acceleration[ue].resize(grid.face_count(e)); // every entry written below (0 on walls)
-    const Eigen::Vector3i n = grid.face_extent(e);
-    const Eigen::Vector3i unit_e = Eigen::Vector3i::Unit(e);
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < n.z(); ++k) {
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const std::size_t fi = grid.face_index(e, i, j, k);
-          if (!mac.open[ue][fi]) {
-            acceleration[ue][fi] = 0.0;
+    std::vector<double>& out = acceleration[ue];
+    out.assign(grid.face_count(e), 0.0);
+    for_each_open_face(grid, mac, e, [&](const OpenFace& face) {
+      double a = position_acceleration(frame, face_centre(grid, e, face.i, face.j, face.k))[e];
+      if (rotating) {
+        // Velocity vector at the face: own component, the others averaged from the four d faces
+        // of the two adjacent cells.
+        Eigen::Vector3d u = Eigen::Vector3d::Zero();
+        u[e] = velocity[ue][face.index];
+        const Eigen::Vector3i right(face.i, face.j, face.k);
+        const Eigen::Vector3i left = right - Eigen::Vector3i::Unit(e);
+        for (int d = 0; d < 3; ++d) {
+          if (d == e) {
             continue;
           }
-          double a = position_acceleration(frame, face_centre(grid, e, i, j, k))[e];
-          if (rotating) {
-            // Velocity vector at the face: own component, the others averaged from the four
-            // d faces of the two adjacent cells.
-            Eigen::Vector3d u = Eigen::Vector3d::Zero();
-            u[e] = velocity[ue][fi];
-            const Eigen::Vector3i right(i, j, k);
-            const Eigen::Vector3i left = right - unit_e;
-            for (int d = 0; d < 3; ++d) {
-              if (d == e) {
-                continue;
-              }
-              const auto ud = static_cast<std::size_t>(d);
-              const Eigen::Vector3i step = Eigen::Vector3i::Unit(d);
-              double sum = 0.0;
-              for (const Eigen::Vector3i& c : {left, right}) {
-                const Eigen::Vector3i up = c + step;
-                sum += velocity[ud][grid.face_index(d, c.x(), c.y(), c.z())] +
-                       velocity[ud][grid.face_index(d, up.x(), up.y(), up.z())];
-              }
-              u[d] = 0.25 * sum;
-            }
-            a -= two_w.cross(u)[e];
+          const auto ud = static_cast<std::size_t>(d);
+          const Eigen::Vector3i step = Eigen::Vector3i::Unit(d);
+          double sum = 0.0;
+          for (const Eigen::Vector3i& c : {left, right}) {
+            const Eigen::Vector3i up = c + step;
+            sum += velocity[ud][grid.face_index(d, c.x(), c.y(), c.z())] +
+                   velocity[ud][grid.face_index(d, up.x(), up.y(), up.z())];
           }
-          acceleration[ue][fi] = a;
+          u[d] = 0.25 * sum;
         }
+        a -= two_w.cross(u)[e];
       }
-    }
+      out[face.index] = a;
+    });
   }
 }
 

@@ -37,6 +37,51 @@ void compute_cell_masses(const mesher::CutCellGrid& grid, const std::vector<doub
 void compute_face_masses(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                          const std::vector<double>& cell_mass, FaceArray& face_mass);
 
+/// An open face as for_each_open_face hands it to the visitor: its index in the face array, the
+/// indices of the cells below (left) and above (right) it along its normal, its grid position.
+struct OpenFace {
+  std::size_t index;
+  std::size_t left;
+  std::size_t right;
+  int i;
+  int j;
+  int k;
+};
+
+/// Calls visit(const OpenFace&) for every open face normal to e, in (k, j, i) order. With
+/// `in_parallel` the k slabs are shared among the OpenMP threads (static schedule), so `visit` must
+/// only write data of its own face (or of its own slab, face.k); without it the faces are visited
+/// in order on the calling thread (for order-dependent sums).
+template <typename Visit>
+void for_each_open_face(const mesher::CutCellGrid& grid, const MacGeometry& mac, int e,
+                        Visit&& visit, bool in_parallel = true) {
+  const std::vector<unsigned char>& open = mac.open[static_cast<std::size_t>(e)];
+  const Eigen::Vector3i n = grid.face_extent(e);
+  const auto face_row = static_cast<std::size_t>(n.x());
+  const auto face_slab = face_row * static_cast<std::size_t>(n.y());
+  const auto cell_row = static_cast<std::size_t>(grid.cells.x());
+  const auto cell_slab = cell_row * static_cast<std::size_t>(grid.cells.y());
+  // Open faces have both cells inside the grid, so right - step is a valid index there.
+  const std::size_t step = e == 0 ? 1 : e == 1 ? cell_row : cell_slab;
+#pragma omp parallel for schedule(static) if (in_parallel)
+  for (int k = 0; k < n.z(); ++k) {
+    for (int j = 0; j < n.y(); ++j) {
+      const std::size_t face_start =
+          face_row * static_cast<std::size_t>(j) + face_slab * static_cast<std::size_t>(k);
+      const std::size_t cell_start =
+          cell_row * static_cast<std::size_t>(j) + cell_slab * static_cast<std::size_t>(k);
+      for (int i = 0; i < n.x(); ++i) {
+        const std::size_t f = face_start + static_cast<std::size_t>(i);
+        if (!open[f]) {
+          continue;
+        }
+        const std::size_t right = cell_start + static_cast<std::size_t>(i);
+        visit(OpenFace{f, right - step, right, i, j, k});
+      }
+    }
+  }
+}
+
 /// Centre of face (d, i, j, k), m.
 inline Eigen::Vector3d face_centre(const mesher::CutCellGrid& grid, int d, int i, int j, int k) {
   Eigen::Vector3d x = grid.origin + grid.spacing * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);

@@ -76,23 +76,13 @@ WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry&
 
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
-    const Eigen::Vector3i n = grid.face_extent(e);
-    std::vector<Partial> face_slab(static_cast<std::size_t>(n.z()));
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < n.z(); ++k) {
-      Partial& part = face_slab[static_cast<std::size_t>(k)];
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const std::size_t f = grid.face_index(e, i, j, k);
-          if (!mac.open[ue][f]) {
-            continue;
-          }
-          const Eigen::Vector3d on_wall = -viscous_force[ue][f] * Eigen::Vector3d::Unit(e);
-          part.viscous_force += on_wall;
-          part.viscous_moment += face_centre(grid, e, i, j, k).cross(on_wall);
-        }
-      }
-    }
+    std::vector<Partial> face_slab(static_cast<std::size_t>(grid.face_extent(e).z()));
+    for_each_open_face(grid, mac, e, [&](const OpenFace& face) {
+      Partial& part = face_slab[static_cast<std::size_t>(face.k)];
+      const Eigen::Vector3d on_wall = -viscous_force[ue][face.index] * Eigen::Vector3d::Unit(e);
+      part.viscous_force += on_wall;
+      part.viscous_moment += face_centre(grid, e, face.i, face.j, face.k).cross(on_wall);
+    });
     for (const Partial& part : face_slab) {
       slab.back().viscous_force += part.viscous_force;
       slab.back().viscous_moment += part.viscous_moment;

@@ -1,0 +1,39 @@
+// The predictor velocity; the equation is in face_accelerations.hpp.
+
+#include "face_accelerations.hpp"
+
+#include "surface_tension.hpp"
+
+#include "sloshkit/vof_solver/height_function.hpp"
+
+namespace sloshkit::vof::detail {
+
+void predict_velocity(const mesher::CutCellGrid& grid, const MacGeometry& mac, const Fluids& fluids,
+                      double dt, const std::vector<double>& c, const FaceArray& viscous_force,
+                      const FaceArray& face_mass, const FaceArray& body_acceleration,
+                      const FaceArray& beta, FaceArray& capillary, FaceArray& velocity) {
+  const bool with_capillary = fluids.surface_tension > 0.0;
+  if (with_capillary) {
+    // Curvature of c^{n+1}: the capillary force and the pressure gradient then act on the same
+    // interface with the same beta_f.
+    const CurvatureField kappa = vof::curvature(grid, c);
+    compute_surface_tension_acceleration(grid, mac, c, kappa, fluids.surface_tension, beta,
+                                         capillary);
+  }
+  for (int e = 0; e < 3; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    const std::vector<unsigned char>& open = mac.open[ue];
+    const auto faces = static_cast<std::ptrdiff_t>(grid.face_count(e));
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t n = 0; n < faces; ++n) {
+      const auto f = static_cast<std::size_t>(n);
+      if (open[f]) {
+        const double capillary_acceleration = with_capillary ? capillary[ue][f] : 0.0;
+        velocity[ue][f] += dt * (viscous_force[ue][f] / face_mass[ue][f] +
+                                 body_acceleration[ue][f] + capillary_acceleration);
+      }
+    }
+  }
+}
+
+} // namespace sloshkit::vof::detail

@@ -1,0 +1,64 @@
+// Split VOF sweeps with the consistent momentum transport (the statement is in
+// fluid_advection.hpp). For sweep d, the mass flux through each d face is
+//   Phi_f = rho_l F_f + rho_g (Q_f - F_f),   Q_f = a_f h^2 u_f dt,
+// F_f the geometric liquid volume flux of the VOF sweep, so the face masses after the sweep
+// (from c^{s+1}) and the momentum fluxes close the same mass balance (Arrufat et al. 2021, sec. 3).
+
+#include "fluid_advection.hpp"
+
+#include "sloshkit/vof_solver/vof_advection.hpp"
+
+#include <chrono>
+
+namespace sloshkit::vof::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+} // namespace
+
+AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                             const Fluids& fluids, const std::array<int, 3>& order, double dt,
+                             const FaceArray& velocity_step_start, std::vector<double>& c,
+                             FaceArray& velocity, FaceArray& face_mass, AdvectionWork& work) {
+  const double h = grid.spacing;
+  AdvectionResult result;
+  // c_c of Weymouth & Yue: fixed from c^n over the three sweeps.
+  work.indicator = cell_centred_indicator(c);
+  for (int d : order) {
+    const auto ud = static_cast<std::size_t>(d);
+    const Clock::time_point vof_start = Clock::now();
+    advect_sweep(grid, d, velocity_step_start[ud], dt, work.indicator, c, work.liquid_flux);
+    result.vof_seconds += seconds_since(vof_start);
+
+    const Clock::time_point transport_start = Clock::now();
+    const std::vector<double>& aperture = grid.open_area_fraction[ud];
+    const std::vector<double>& u = velocity_step_start[ud];
+    const std::vector<unsigned char>& open = mac.open[ud];
+    work.mass_flux.resize(work.liquid_flux.size());
+    const double area_dt = h * h * dt;
+    const auto faces = static_cast<std::ptrdiff_t>(work.liquid_flux.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t n = 0; n < faces; ++n) {
+      const auto f = static_cast<std::size_t>(n);
+      const double volume = open[f] ? aperture[f] * u[f] * area_dt : 0.0;
+      work.mass_flux[f] = fluids.liquid_density * work.liquid_flux[f] +
+                          fluids.gas_density * (volume - work.liquid_flux[f]);
+    }
+    compute_cell_masses(grid, c, fluids.liquid_density, fluids.gas_density, work.cell_mass);
+    compute_face_masses(grid, mac, work.cell_mass, work.mass_after);
+    const WallExchange exchange =
+        transport_momentum_sweep(grid, mac, d, work.mass_flux, face_mass, work.mass_after,
+                                 velocity_step_start, velocity, work.scratch);
+    result.wall_exchange.momentum += exchange.momentum;
+    result.wall_exchange.angular_momentum += exchange.angular_momentum;
+    face_mass.swap(work.mass_after);
+    result.momentum_seconds += seconds_since(transport_start);
+  }
+  return result;
+}
+
+} // namespace sloshkit::vof::detail

@@ -1,0 +1,20 @@
+#pragma once
+// Adaptive time step of the flow solver (internal):
+//   dt = min(dt_max, advective CFL, viscous, body-force, capillary limits),
+// each limit stated in time_step_control.cpp.
+
+#include "mac_geometry.hpp"
+
+#include "sloshkit/vof_solver/flow_solver.hpp"
+
+namespace sloshkit::vof::detail {
+
+/// Fills report.limit_dt, report.active_limit, report.dt and report.cfl for the step-start state:
+/// face velocity `velocity`, cell viscosities and edge viscosities from c^n, face masses M^n.
+void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac, const Fluids& fluids,
+                      const SolverOptions& options, const FaceArray& velocity,
+                      const std::vector<double>& viscosity, const FaceArray& edge_viscosity,
+                      const FaceArray& face_mass, const FrameMotion& frame, double dt_max,
+                      StepReport& report);
+
+} // namespace sloshkit::vof::detail
