@@ -13,3 +13,7 @@ target_link_libraries(vof_step_bench PRIVATE sloshkit::vof_solver OpenMP::OpenMP
 # geometric VOF advection (branch vof-advection)
 add_executable(vof_advection_bench vof_advection_bench.cpp)
 target_link_libraries(vof_advection_bench PRIVATE sloshkit::vof_solver OpenMP::OpenMP_CXX sloshkit_warnings)
+
+# Which cells set the advective time-step limit on the SPICEsat tank: docs/vof_solver.md.
+add_executable(vof_step_bench_limits vof_step_bench_limits.cpp)
+target_link_libraries(vof_step_bench_limits PRIVATE sloshkit::vof_solver sloshkit_warnings)

@@ -4,6 +4,7 @@
 // by phase (VOF, momentum, Poisson), Poisson iterations, the active dt limit and cells x steps per
 // second, for each spacing and thread count.
 // Usage: vof_step_bench [spacings in mm, default 3,1.5] [threads, default 1,2] [steps, default 100]
+//        [small_cell_merge_fraction, default the solver's]
 
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/tank.hpp"
@@ -80,6 +81,10 @@ int main(int argc, char** argv) {
   const std::vector<double> spacings = parse_list(argc > 1 ? argv[1] : "3,1.5");
   const std::vector<double> threads = parse_list(argc > 2 ? argv[2] : "1,2");
   const int steps = argc > 3 ? std::atoi(argv[3]) : 100;
+  vof::SolverOptions options;
+  if (argc > 4) {
+    options.small_cell_merge_fraction = std::atof(argv[4]);
+  }
 
   mesher::TankSpec spec;
   spec.inside_diameter = 0.09;
@@ -100,7 +105,7 @@ int main(int argc, char** argv) {
     const std::vector<double> c = settled_fill(grid, 0.7);
     for (double thread_count : threads) {
       omp_set_num_threads(static_cast<int>(thread_count));
-      vof::FlowSolver solver(grid, vof::Fluids{});
+      vof::FlowSolver solver(grid, vof::Fluids{}, options);
       vof::FluidState state = solver.make_state(c);
       vof::FrameMotion frame;
       frame.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);

@@ -68,10 +68,12 @@ struct FlowSolver::Impl {
   Fluids fluids;
   SolverOptions options;
   detail::MacGeometry mac;
+  SweepMerging merging;
   PressurePoissonSolver poisson;
 
   // Work arrays, kept across steps to avoid reallocation.
   std::vector<double> c;
+  std::vector<double> indicator;
   std::vector<double> viscosity;
   std::vector<double> pressure;
   FaceArray velocity;
@@ -86,7 +88,7 @@ struct FlowSolver::Impl {
 
   Impl(mesher::CutCellGrid g, Fluids f, SolverOptions o)
       : grid(std::move(g)), fluids(f), options(o), mac(detail::make_mac_geometry(grid)),
-        poisson(grid, o.poisson) {}
+        merging(make_sweep_merging(grid, o.small_cell_merge_fraction)), poisson(grid, o.poisson) {}
 
   void check_state(const FluidState& state) const {
     if (state.volume_fraction.size() != grid.cell_count() ||
@@ -117,6 +119,9 @@ FlowSolver::FlowSolver(mesher::CutCellGrid grid, Fluids fluids, SolverOptions op
   if (!(options.advective_cfl > 0.0 && options.advective_cfl <= 0.5)) {
     throw std::invalid_argument("FlowSolver: advective_cfl must be in (0, 0.5] (the split VOF "
                                 "sweeps are bounded up to 0.5)");
+  }
+  if (!(options.small_cell_merge_fraction >= 0.0 && options.small_cell_merge_fraction < 1.0)) {
+    throw std::invalid_argument("FlowSolver: small_cell_merge_fraction must be in [0, 1)");
   }
   if (!(options.viscous_safety > 0.0 && options.viscous_safety <= 1.0) ||
       !(options.body_force_safety > 0.0 && options.body_force_safety <= 1.0)) {
@@ -216,8 +221,11 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   const Eigen::Vector3d momentum_before =
       detail::total_momentum(grid, s.face_mass, state.face_velocity);
   const double volume_before = vof::liquid_volume(grid, state.volume_fraction);
-  detail::choose_time_step(grid, s.mac, fluids, s.options, state.face_velocity, s.viscosity,
-                           s.edge_viscosity, s.face_mass, frame, dt_max, report);
+  // c_c of Weymouth & Yue, fixed from c^n over the three sweeps, and this step's small-cell groups.
+  s.indicator = cell_centred_indicator(state.volume_fraction);
+  update_sweep_merging(grid, s.indicator, s.merging);
+  detail::choose_time_step(grid, s.mac, s.merging, fluids, s.options, state.face_velocity,
+                           s.viscosity, s.edge_viscosity, s.face_mass, frame, dt_max, report);
   const double dt = report.dt;
   const double properties_seconds = seconds_since(start);
 
@@ -234,8 +242,9 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   detail::AdvectionResult advection;
   try {
     advection =
-        detail::advect_fluid(grid, s.mac, fluids, sweep_order(static_cast<int>(state.step_index)),
-                             dt, state.face_velocity, s.c, s.velocity, s.face_mass, s.advection);
+        detail::advect_fluid(grid, s.mac, s.merging, s.indicator, fluids,
+                             sweep_order(static_cast<int>(state.step_index)), dt,
+                             state.face_velocity, s.c, s.velocity, s.face_mass, s.advection);
   } catch (const std::invalid_argument& error) {
     throw SolverError(std::string("VOF sweep failed: ") + error.what(), state.step_index,
                       state.time, dt);

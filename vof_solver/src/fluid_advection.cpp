@@ -21,17 +21,16 @@ double seconds_since(Clock::time_point start) {
 } // namespace
 
 AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                             const SweepMerging& merging, const std::vector<double>& indicator,
                              const Fluids& fluids, const std::array<int, 3>& order, double dt,
                              const FaceArray& velocity_step_start, std::vector<double>& c,
                              FaceArray& velocity, FaceArray& face_mass, AdvectionWork& work) {
   const double h = grid.spacing;
   AdvectionResult result;
-  // c_c of Weymouth & Yue: fixed from c^n over the three sweeps.
-  work.indicator = cell_centred_indicator(c);
   for (int d : order) {
     const auto ud = static_cast<std::size_t>(d);
     const Clock::time_point vof_start = Clock::now();
-    advect_sweep(grid, d, velocity_step_start[ud], dt, work.indicator, c, work.liquid_flux);
+    advect_sweep(grid, d, velocity_step_start[ud], dt, indicator, c, work.liquid_flux, &merging);
     result.vof_seconds += seconds_since(vof_start);
 
     const Clock::time_point transport_start = Clock::now();

@@ -1,6 +1,6 @@
 // The time-step limits of the flow step:
-//   advective  dt <= cfl V_open / max(Q_in, Q_out) per cell and sweep (vof_advection.hpp; the split
-//              sweeps stay bounded up to 0.5),
+//   advective  dt <= cfl V / max(Q_in, Q_out) per cell and sweep, V the open volume of the cell or
+//              of its merged group (vof_advection.hpp; the split sweeps stay bounded up to 0.5),
 //   viscous    dt <= safety / (2 max_f D_f), D_f the diagonal of the explicit viscous operator
 //              (viscous_stress.hpp),
 //   body force dt <= safety sqrt(h / max |a|) (grid-scale gravity-wave stability),
@@ -20,7 +20,8 @@
 
 namespace sloshkit::vof::detail {
 
-void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac, const Fluids& fluids,
+void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                      const SweepMerging& merging, const Fluids& fluids,
                       const SolverOptions& options, const FaceArray& velocity,
                       const std::vector<double>& viscosity, const FaceArray& edge_viscosity,
                       const FaceArray& face_mass, const FrameMotion& frame, double dt_max,
@@ -30,7 +31,7 @@ void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac, c
   std::array<double, 5>& limit = report.limit_dt;
   limit.fill(infinity);
   limit[static_cast<std::size_t>(TimeStepLimit::caller_maximum)] = dt_max;
-  const double courant_per_second = max_sweep_courant_number(grid, velocity, 1.0);
+  const double courant_per_second = max_sweep_courant_number(grid, velocity, 1.0, &merging);
   if (courant_per_second > 0.0) {
     limit[static_cast<std::size_t>(TimeStepLimit::advective)] =
         options.advective_cfl / courant_per_second;

@@ -6,12 +6,14 @@
 #include "mac_geometry.hpp"
 
 #include "sloshkit/vof_solver/flow_solver.hpp"
+#include "sloshkit/vof_solver/vof_advection.hpp"
 
 namespace sloshkit::vof::detail {
 
 /// Fills report.limit_dt, report.active_limit, report.dt and report.cfl for the step-start state:
 /// face velocity `velocity`, cell viscosities and edge viscosities from c^n, face masses M^n.
-void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac, const Fluids& fluids,
+void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                      const SweepMerging& merging, const Fluids& fluids,
                       const SolverOptions& options, const FaceArray& velocity,
                       const std::vector<double>& viscosity, const FaceArray& edge_viscosity,
                       const FaceArray& face_mass, const FrameMotion& frame, double dt_max,

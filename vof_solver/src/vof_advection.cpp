@@ -21,6 +21,15 @@
 // c_c * sum_faces Q = 0 for a discretely solenoidal velocity: the liquid volume is conserved to
 // round-off.
 //
+// Small cells (SweepMerging, vof_advection.hpp): in sweep d a group of linked cells along d is
+// updated as one cell of volume V_G. The donor limit above is applied to the group (its holdings
+// c_G V_G, c_G the volume-weighted mean at the sweep start, and the outflows through its two end
+// faces); after the cell update the liquid fluxes through the group's inner faces are corrected
+// so that every member holds c_G. That is the update of one cell of volume V_G, so the
+// boundedness argument holds with V_G in place of V, and the per-sweep limit becomes
+// max(Q_in, Q_out) <= V_G / 2 over the end faces (plus |u| dt / h <= 1/2 on every face, which keeps
+// each donor slab inside its cell). Everything stays a face flux: conservation is unaffected.
+//
 // Threads: fluxes are computed per face and cells updated from their own two faces, so the result
 // does not depend on the number of threads.
 
@@ -30,6 +39,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -39,6 +49,8 @@ namespace sloshkit::vof {
 namespace {
 
 constexpr double courant_limit = 0.5;
+/// Guards a division by a liquid outflow that can be 0 (m^3; far below any real flux).
+constexpr double tiny_volume = 1e-300;
 /// Below this many cells a sweep runs on one thread: thread start-up and barriers would cost more
 /// than the work.
 constexpr std::size_t parallel_threshold = 16384;
@@ -83,7 +95,23 @@ struct SweepContext {
   /// PLIC planes, written and read only for interfacial cells (left uninitialised elsewhere: the
   /// array is as large as the grid and filling it would cost more than the reconstruction).
   std::unique_ptr<RawPlane[]> planes;
+  /// Merged groups along the sweep direction (null: none) and their c_G at the sweep start.
+  const std::vector<SweepMerging::Group>* groups = nullptr;
+  const std::vector<std::int32_t>* group_of_cell = nullptr;
+  std::vector<double> group_c;
 };
+
+std::size_t cell_stride(const mesher::CutCellGrid& grid, int d) {
+  const auto cx = static_cast<std::size_t>(grid.cells.x());
+  return d == 0 ? 1 : d == 1 ? cx : cx * static_cast<std::size_t>(grid.cells.y());
+}
+
+Eigen::Vector3i cell_position(const mesher::CutCellGrid& grid, std::size_t n) {
+  const auto cx = static_cast<std::size_t>(grid.cells.x());
+  const auto cy = static_cast<std::size_t>(grid.cells.y());
+  return Eigen::Vector3i(static_cast<int>(n % cx), static_cast<int>((n / cx) % cy),
+                         static_cast<int>(n / (cx * cy)));
+}
 
 /// Geometric liquid outflow of cell `cell` (grid indices) through its face on `side`, if the flow
 /// leaves the cell there; 0 otherwise.
@@ -105,6 +133,61 @@ double geometric_outflow(const SweepContext& s, const Eigen::Vector3i& cell, int
   return std::abs(q) * slab_fraction(plane, s.c[n], s.direction, side, tau);
 }
 
+/// The donor limit applied to a liquid outflow `mine` through one face with volume `q_mine`, the
+/// donor (cell or group) also losing `other` liquid and `q_other_out` volume through its other
+/// face, holding `liquid_held` and `gas_held`: the outflows are scaled down to what it holds.
+double limit_outflow(double mine, double q_mine, double other, double q_other_out,
+                     double liquid_held, double gas_held) {
+  double liquid = mine;
+  if (mine + other > liquid_held) {
+    // (A holding that is negative by round-off gives no outflow, not 0 / 0; the same for gas.)
+    liquid = mine * std::max(liquid_held, 0.0) / std::max(mine + other, tiny_volume);
+  } else {
+    const double gas_out = (q_mine - mine) + (q_other_out - other);
+    if (gas_out > gas_held) {
+      liquid = q_mine - (q_mine - mine) * std::max(gas_held, 0.0) / std::max(gas_out, tiny_volume);
+    }
+  }
+  return std::clamp(liquid, 0.0, q_mine);
+}
+
+/// Liquid outflow of cell n (position x) through its face on `side` if the flow leaves it there.
+double cell_outflow(const SweepContext& s, std::size_t n, const Eigen::Vector3i& x, int side) {
+  if (!interfacial(s.c[n])) {
+    Eigen::Vector3i face = x;
+    if (side > 0) {
+      face[s.direction] += 1;
+    }
+    const double q = s.volume_flux[s.grid.face_index(s.direction, face.x(), face.y(), face.z())];
+    return q * side > 0.0 ? std::abs(q) * s.c[n] : 0.0;
+  }
+  return geometric_outflow(s, x, side);
+}
+
+/// Liquid volume through face f whose donor n is a member of merged group g (see the file
+/// comment): inner faces get a provisional c_G Q (corrected after the update), end faces the
+/// donor's outflow limited by the group's holdings.
+double merged_face_liquid_flux(const SweepContext& s, std::size_t f, std::size_t n, std::size_t g,
+                               int side) {
+  const SweepMerging::Group& group = (*s.groups)[g];
+  const std::size_t stride = cell_stride(s.grid, s.direction);
+  const std::size_t upper_face = group.lower_face + static_cast<std::size_t>(group.count) * stride;
+  const double q = s.volume_flux[f];
+  const double c_group = s.group_c[g];
+  const bool end_face = (side < 0 && f == group.lower_face) || (side > 0 && f == upper_face);
+  if (!end_face) {
+    return q * c_group;
+  }
+  const std::size_t other_cell =
+      side > 0 ? group.first : group.first + static_cast<std::size_t>(group.count - 1) * stride;
+  const double q_other = s.volume_flux[side > 0 ? group.lower_face : upper_face];
+  const double mine = cell_outflow(s, n, cell_position(s.grid, n), side);
+  const double other = cell_outflow(s, other_cell, cell_position(s.grid, other_cell), -side);
+  const double q_other_out = q_other * (-side) > 0.0 ? std::abs(q_other) : 0.0;
+  return side * limit_outflow(mine, std::abs(q), other, q_other_out, c_group * group.open_volume,
+                              (1.0 - c_group) * group.open_volume);
+}
+
 /// Liquid volume through face `face` (+ along +d), from its donor cell.
 double face_liquid_flux(const SweepContext& s, const Eigen::Vector3i& face) {
   const std::size_t f = s.grid.face_index(s.direction, face.x(), face.y(), face.z());
@@ -118,6 +201,9 @@ double face_liquid_flux(const SweepContext& s, const Eigen::Vector3i& face) {
     donor[s.direction] -= 1;
   }
   const std::size_t n = s.grid.cell_index(donor.x(), donor.y(), donor.z());
+  if (s.group_of_cell != nullptr && (*s.group_of_cell)[n] >= 0) {
+    return merged_face_liquid_flux(s, f, n, static_cast<std::size_t>((*s.group_of_cell)[n]), side);
+  }
   if (!interfacial(s.c[n])) {
     // Uniform donor: F = c Q; its outflow c Q_out <= c V cannot exceed what it holds.
     return q * s.c[n];
@@ -133,18 +219,8 @@ double face_liquid_flux(const SweepContext& s, const Eigen::Vector3i& face) {
   const double q_mine = std::abs(q);
   const double q_other_out = q_other * (-side) > 0.0 ? std::abs(q_other) : 0.0;
   const double open_volume = s.grid.open_volume_fraction[n] * s.grid.cell_volume();
-  const double liquid_held = s.c[n] * open_volume;
-  const double gas_held = (1.0 - s.c[n]) * open_volume;
-  double liquid = mine;
-  if (mine + other > liquid_held) {
-    liquid = mine * liquid_held / (mine + other);
-  } else {
-    const double gas_out = (q_mine - mine) + (q_other_out - other);
-    if (gas_out > gas_held) {
-      liquid = q_mine - (q_mine - mine) * gas_held / gas_out;
-    }
-  }
-  return side * std::clamp(liquid, 0.0, q_mine);
+  return side * limit_outflow(mine, q_mine, other, q_other_out, s.c[n] * open_volume,
+                              (1.0 - s.c[n]) * open_volume);
 }
 
 void check_sizes(const mesher::CutCellGrid& grid, int direction,
@@ -167,7 +243,7 @@ void check_sizes(const mesher::CutCellGrid& grid, int direction,
 /// max over open cells of max(Q_in, Q_out) / V for one direction; throws on flow through the
 /// domain boundary or into closed cells.
 double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
-                            const std::vector<double>& volume_flux) {
+                            const std::vector<double>& volume_flux, const SweepMerging* merging) {
   // The two boundary layers of faces normal to d (serial: O(n^2) faces).
   const Eigen::Vector3i faces = grid.face_extent(d);
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
@@ -191,6 +267,10 @@ double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
                                 "(zero normal velocity or zero open area there)");
   }
   const int cx = grid.cells.x(), cy = grid.cells.y(), cz = grid.cells.z();
+  const std::vector<std::int32_t>* group_of_cell =
+      merging != nullptr && !merging->group_of_cell[static_cast<std::size_t>(d)].empty()
+          ? &merging->group_of_cell[static_cast<std::size_t>(d)]
+          : nullptr;
   double worst = 0.0;
   int closed_with_flow = 0;
 #pragma omp parallel for collapse(2) schedule(static) reduction(max : worst) if (grid.cell_count() >= parallel_threshold)                      \
@@ -204,8 +284,11 @@ double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
         const double q_high = volume_flux[grid.face_index(d, upper.x(), upper.y(), upper.z())];
         const double q_in = std::max(q_low, 0.0) + std::max(-q_high, 0.0);
         const double q_out = std::max(-q_low, 0.0) + std::max(q_high, 0.0);
-        const double open_volume =
-            grid.open_volume_fraction[grid.cell_index(i, j, k)] * grid.cell_volume();
+        const std::size_t n = grid.cell_index(i, j, k);
+        if (group_of_cell != nullptr && (*group_of_cell)[n] >= 0) {
+          continue; // counted with its group below
+        }
+        const double open_volume = grid.open_volume_fraction[n] * grid.cell_volume();
         if (open_volume > 0.0) {
           worst = std::max(worst, std::max(q_in, q_out) / open_volume);
         } else if (q_in > 0.0 || q_out > 0.0) {
@@ -217,6 +300,25 @@ double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
   if (closed_with_flow > 0) {
     throw std::invalid_argument("vof advection: " + std::to_string(closed_with_flow) +
                                 " closed cells (open volume 0) have flow through their faces");
+  }
+  if (group_of_cell != nullptr) {
+    // Groups: the end faces against V_G; every face: |u| dt / h = |Q| / (a_f h^3).
+    const std::size_t stride = cell_stride(grid, d);
+    for (const SweepMerging::Group& group : merging->groups[static_cast<std::size_t>(d)]) {
+      const double q_low = volume_flux[group.lower_face];
+      const double q_high =
+          volume_flux[group.lower_face + static_cast<std::size_t>(group.count) * stride];
+      const double q_in = std::max(q_low, 0.0) + std::max(-q_high, 0.0);
+      const double q_out = std::max(-q_low, 0.0) + std::max(q_high, 0.0);
+      worst = std::max(worst, std::max(q_in, q_out) / group.open_volume);
+    }
+    const std::vector<double>& aperture = grid.open_area_fraction[static_cast<std::size_t>(d)];
+    const double cell_volume = grid.cell_volume();
+    for (std::size_t f = 0; f < volume_flux.size(); ++f) {
+      if (volume_flux[f] != 0.0) {
+        worst = std::max(worst, std::abs(volume_flux[f]) / (aperture[f] * cell_volume));
+      }
+    }
   }
   return worst;
 }
@@ -237,6 +339,115 @@ std::vector<double> face_volume_flux(const mesher::CutCellGrid& grid, int d,
 
 } // namespace
 
+SweepMerging make_sweep_merging(const mesher::CutCellGrid& grid, double min_open_fraction) {
+  if (!(min_open_fraction >= 0.0 && min_open_fraction < 1.0)) {
+    throw std::invalid_argument("make_sweep_merging: min_open_fraction must be in [0, 1)");
+  }
+  if (grid.open_volume_fraction.size() != grid.cell_count()) {
+    throw std::invalid_argument("make_sweep_merging: the grid needs one open fraction per cell");
+  }
+  SweepMerging merging;
+  merging.min_open_fraction = min_open_fraction;
+  if (min_open_fraction == 0.0) {
+    return merging;
+  }
+  const std::vector<double>& volume = grid.open_volume_fraction;
+  auto big = [&](std::size_t n) { return volume[n] >= min_open_fraction; };
+  for (int d = 0; d < 3; ++d) {
+    const auto ud = static_cast<std::size_t>(d);
+    const std::vector<double>& aperture = grid.open_area_fraction[ud];
+    const std::size_t stride = cell_stride(grid, d);
+    merging.group_of_cell[ud].assign(grid.cell_count(), -1);
+    for (int k = 0; k < grid.cells.z(); ++k) {
+      for (int j = 0; j < grid.cells.y(); ++j) {
+        for (int i = 0; i < grid.cells.x(); ++i) {
+          const std::size_t n = grid.cell_index(i, j, k);
+          if (!(volume[n] > 0.0) || big(n)) {
+            continue;
+          }
+          const int along = Eigen::Vector3i(i, j, k)[d];
+          SweepMerging::SmallCell small;
+          small.cell = n;
+          small.lower_face = grid.face_index(d, i, j, k);
+          if (along > 0 && big(n - stride)) {
+            small.aperture_low = aperture[small.lower_face];
+          }
+          if (along + 1 < grid.cells[d] && big(n + stride)) {
+            small.aperture_high = aperture[small.lower_face + stride];
+          }
+          if (small.aperture_low > 0.0 || small.aperture_high > 0.0) {
+            merging.small_cells[ud].push_back(small);
+          }
+        }
+      }
+    }
+  }
+  return merging;
+}
+
+void update_sweep_merging(const mesher::CutCellGrid& grid,
+                          const std::vector<double>& c_cell_centred_indicator,
+                          SweepMerging& merging) {
+  if (c_cell_centred_indicator.size() != grid.cell_count()) {
+    throw std::invalid_argument("update_sweep_merging: need one indicator value per cell");
+  }
+  const std::vector<double>& volume = grid.open_volume_fraction;
+  const double cell_volume = grid.cell_volume();
+  for (int d = 0; d < 3; ++d) {
+    const auto ud = static_cast<std::size_t>(d);
+    std::vector<SweepMerging::Group>& groups = merging.groups[ud];
+    std::vector<std::int32_t>& group_of_cell = merging.group_of_cell[ud];
+    if (group_of_cell.empty()) {
+      continue; // no merging
+    }
+    if (group_of_cell.size() != grid.cell_count()) {
+      throw std::invalid_argument("update_sweep_merging: the merging was made for another grid");
+    }
+    const std::size_t stride = cell_stride(grid, d);
+    for (const SweepMerging::Group& group : groups) {
+      for (int m = 0; m < group.count; ++m) {
+        group_of_cell[group.first + static_cast<std::size_t>(m) * stride] = -1;
+      }
+    }
+    groups.clear();
+    for (const SweepMerging::SmallCell& small : merging.small_cells[ud]) {
+      const std::size_t n = small.cell;
+      const double phase = c_cell_centred_indicator[n];
+      const double a_low =
+          c_cell_centred_indicator[n - (small.aperture_low > 0.0 ? stride : 0)] == phase
+              ? small.aperture_low
+              : 0.0;
+      const double a_high =
+          c_cell_centred_indicator[n + (small.aperture_high > 0.0 ? stride : 0)] == phase
+              ? small.aperture_high
+              : 0.0;
+      if (!(a_low > 0.0 || a_high > 0.0)) {
+        continue;
+      }
+      const bool up = a_high >= a_low;
+      const std::size_t master = up ? n + stride : n - stride;
+      std::int32_t& index = group_of_cell[master];
+      if (index < 0) {
+        SweepMerging::Group group;
+        group.first = master;
+        group.lower_face = up ? small.lower_face + stride : small.lower_face - stride;
+        group.count = 1;
+        group.open_volume = volume[master] * cell_volume;
+        index = static_cast<std::int32_t>(groups.size());
+        groups.push_back(group);
+      }
+      SweepMerging::Group& group = groups[static_cast<std::size_t>(index)];
+      if (up) { // the small cell lies below its master: it becomes the lowest member
+        group.first = n;
+        group.lower_face = small.lower_face;
+      }
+      group.count += 1;
+      group.open_volume += volume[n] * cell_volume;
+      group_of_cell[n] = index;
+    }
+  }
+}
+
 std::vector<double> cell_centred_indicator(const std::vector<double>& c) {
   std::vector<double> indicator(c.size());
   for (std::size_t n = 0; n < c.size(); ++n) {
@@ -246,8 +457,8 @@ std::vector<double> cell_centred_indicator(const std::vector<double>& c) {
 }
 
 double max_sweep_courant_number(const mesher::CutCellGrid& grid,
-                                const std::array<std::vector<double>, 3>& face_velocity,
-                                double dt) {
+                                const std::array<std::vector<double>, 3>& face_velocity, double dt,
+                                const SweepMerging* merging) {
   double worst = 0.0;
   for (int d = 0; d < 3; ++d) {
     const std::vector<double>& u = face_velocity[static_cast<std::size_t>(d)];
@@ -255,7 +466,8 @@ double max_sweep_courant_number(const mesher::CutCellGrid& grid,
       throw std::invalid_argument(
           "max_sweep_courant_number: face velocity must have grid.face_count(d) entries");
     }
-    worst = std::max(worst, sweep_courant_number(grid, d, face_volume_flux(grid, d, u, dt)));
+    worst =
+        std::max(worst, sweep_courant_number(grid, d, face_volume_flux(grid, d, u, dt), merging));
   }
   return worst;
 }
@@ -263,7 +475,7 @@ double max_sweep_courant_number(const mesher::CutCellGrid& grid,
 void advect_sweep(const mesher::CutCellGrid& grid, int direction,
                   const std::vector<double>& face_velocity_d, double dt,
                   const std::vector<double>& c_cell_centred_indicator, std::vector<double>& c,
-                  std::vector<double>& liquid_volume_flux_d) {
+                  std::vector<double>& liquid_volume_flux_d, const SweepMerging* merging) {
   check_sizes(grid, direction, face_velocity_d, c, "advect_sweep");
   if (c_cell_centred_indicator.size() != c.size()) {
     throw std::invalid_argument(
@@ -273,9 +485,17 @@ void advect_sweep(const mesher::CutCellGrid& grid, int direction,
     throw std::invalid_argument("advect_sweep: dt must be positive and finite");
   }
   const int d = direction;
-  SweepContext s{grid, d, face_velocity_d, dt, c, face_volume_flux(grid, d, face_velocity_d, dt),
-                 {}};
-  const double courant = sweep_courant_number(grid, d, s.volume_flux);
+  SweepContext s{
+      grid, d,       face_velocity_d, dt, c, face_volume_flux(grid, d, face_velocity_d, dt),
+      {},   nullptr, nullptr,         {}};
+  if (merging != nullptr && !merging->group_of_cell[static_cast<std::size_t>(d)].empty()) {
+    if (merging->group_of_cell[static_cast<std::size_t>(d)].size() != grid.cell_count()) {
+      throw std::invalid_argument("advect_sweep: the merging was made for another grid");
+    }
+    s.groups = &merging->groups[static_cast<std::size_t>(d)];
+    s.group_of_cell = &merging->group_of_cell[static_cast<std::size_t>(d)];
+  }
+  const double courant = sweep_courant_number(grid, d, s.volume_flux, merging);
   if (courant > courant_limit * (1.0 + 1e-12)) {
     std::ostringstream message;
     message << "advect_sweep: the per-sweep Courant number along direction " << d << " is "
@@ -292,8 +512,25 @@ void advect_sweep(const mesher::CutCellGrid& grid, int direction,
   const int fx = faces.x(), fy = faces.y(), fz = faces.z();
   const int cx = grid.cells.x(), cy = grid.cells.y(), cz = grid.cells.z();
   const double cell_volume = grid.cell_volume();
+  const std::size_t stride = cell_stride(grid, d);
+  const auto group_count =
+      s.groups != nullptr ? static_cast<std::ptrdiff_t>(s.groups->size()) : std::ptrdiff_t{0};
+  s.group_c.resize(static_cast<std::size_t>(group_count));
+  // Mean c of a group, sum c_i V_i / V_G, in member order.
+  auto group_mean = [&](const SweepMerging::Group& group) {
+    double liquid = 0.0;
+    for (int m = 0; m < group.count; ++m) {
+      const std::size_t n = group.first + static_cast<std::size_t>(m) * stride;
+      liquid += c[n] * grid.open_volume_fraction[n] * cell_volume;
+    }
+    return liquid / group.open_volume;
+  };
 #pragma omp parallel if (grid.cell_count() >= parallel_threshold)
   {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t g = 0; g < group_count; ++g) {
+      s.group_c[static_cast<std::size_t>(g)] = group_mean((*s.groups)[static_cast<std::size_t>(g)]);
+    }
 #pragma omp for collapse(2) schedule(static)
     for (int k = 0; k < cz; ++k) {
       for (int j = 0; j < cy; ++j) {
@@ -334,6 +571,23 @@ void advect_sweep(const mesher::CutCellGrid& grid, int direction,
         }
       }
     }
+    // Groups: inner-face fluxes corrected so that every member ends with c_G (the flux through
+    // the face above member m carries the members' excess over c_G up to m).
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t g = 0; g < group_count; ++g) {
+      const SweepMerging::Group& group = (*s.groups)[static_cast<std::size_t>(g)];
+      const double c_group = group_mean(group);
+      double excess = 0.0;
+      for (int m = 0; m < group.count; ++m) {
+        const std::size_t n = group.first + static_cast<std::size_t>(m) * stride;
+        if (m + 1 < group.count) {
+          excess += (c[n] - c_group) * grid.open_volume_fraction[n] * cell_volume;
+          liquid_volume_flux_d[group.lower_face + static_cast<std::size_t>(m + 1) * stride] +=
+              excess;
+        }
+        c[n] = c_group;
+      }
+    }
   }
 }
 
@@ -352,13 +606,18 @@ std::array<int, 3> sweep_order(int step_index) {
 
 void advect_volume_fraction(const mesher::CutCellGrid& grid,
                             const std::array<std::vector<double>, 3>& face_velocity, double dt,
-                            int step_index, std::vector<double>& c, VofFluxes* fluxes_out) {
+                            int step_index, std::vector<double>& c, VofFluxes* fluxes_out,
+                            SweepMerging* merging) {
   const std::vector<double> indicator = cell_centred_indicator(c);
+  if (merging != nullptr) {
+    update_sweep_merging(grid, indicator, *merging);
+  }
   std::vector<double> scratch;
   for (const int d : sweep_order(step_index)) {
     std::vector<double>& flux =
         fluxes_out ? fluxes_out->liquid_volume[static_cast<std::size_t>(d)] : scratch;
-    advect_sweep(grid, d, face_velocity[static_cast<std::size_t>(d)], dt, indicator, c, flux);
+    advect_sweep(grid, d, face_velocity[static_cast<std::size_t>(d)], dt, indicator, c, flux,
+                 merging);
   }
 }
 

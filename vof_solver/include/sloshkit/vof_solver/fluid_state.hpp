@@ -44,6 +44,9 @@ struct SolverOptions {
   double viscous_safety = 0.8; ///< dt <= safety h^2 / (6 max(mu/rho)) (explicit viscous stability)
   double body_force_safety =
       0.5; ///< dt <= safety sqrt(h / max|a|) (grid-scale gravity-wave stability)
+  /// Cells with a smaller open-volume fraction are merged with a neighbour in each VOF sweep
+  /// (vof::SweepMerging), so they no longer cap the advective dt; in [0, 1), 0 = no merging.
+  double small_cell_merge_fraction = 0.5;
   PoissonOptions poisson = default_projection_poisson_options(); ///< pressure solver
   double max_velocity = 100.0; ///< m/s; a larger face velocity is reported as blow-up
 };

@@ -17,6 +17,8 @@
 #include "sloshkit/mesher/cut_cell_grid.hpp"
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace sloshkit::vof {
@@ -30,14 +32,60 @@ struct VofFluxes {
   std::array<std::vector<double>, 3> liquid_volume;
 };
 
+/// Small-cell merging along the sweep direction: the cell merging of Kirkpatrick, Armfield & Kent
+/// 2003 (JCP 184:1) applied in each 1-D sweep, for the small-cell time-step problem of cut cells
+/// (Colella, Graves, Keen & Modiano 2006, JCP 211:347). For sweep d, an open cell with open-volume
+/// fraction below `min_open_fraction` ("small") joins the neighbour along d across the open d face
+/// with the larger aperture, if that neighbour is not small and has the same cell-centred
+/// indicator c_c this step (so that a group is transported like one cell of one phase); a master
+/// cell takes at most one small cell on each side. In a sweep a group acts as one cell of volume
+/// V_G = sum V_i: its donor limit and its Courant number max(Q_in, Q_out) / V_G use only the
+/// group's two end faces, and after the update the fluxes through its inner faces are set so that
+/// every member ends with c_G = sum c_i V_i / V_G. The correction is a flux, so the liquid volume
+/// and the mass-momentum consistency (momentum_transport.hpp) hold exactly. A small cell without
+/// an open d face has no d flux, hence no limit, in that sweep; one that finds no master keeps its
+/// own Courant number.
+struct SweepMerging {
+  struct Group {
+    std::size_t first = 0;      ///< cell index of the lowest member along d
+    std::size_t lower_face = 0; ///< index of its lower d face (the group's lower end face)
+    int count = 0;              ///< members first + m * stride_d, m < count (2 or 3)
+    double open_volume = 0.0;   ///< V_G, m^3
+  };
+  /// A small cell and its two candidate masters along d (aperture 0: none on that side).
+  struct SmallCell {
+    std::size_t cell = 0;
+    std::size_t lower_face = 0;
+    double aperture_low = 0.0;
+    double aperture_high = 0.0;
+  };
+  double min_open_fraction = 0.0;
+  std::array<std::vector<SmallCell>, 3> small_cells; ///< fixed by the grid
+  std::array<std::vector<Group>, 3> groups;          ///< of the current step
+  /// Per direction, per cell: index into groups[d], -1 if the cell is not merged along d (empty
+  /// without merging).
+  std::array<std::vector<std::int32_t>, 3> group_of_cell;
+};
+
+/// The small cells of every direction; min_open_fraction in [0, 1) (0: no merging).
+SweepMerging make_sweep_merging(const mesher::CutCellGrid& grid, double min_open_fraction);
+
+/// Forms this step's groups from the cell-centred indicator (cell_centred_indicator of c^n).
+void update_sweep_merging(const mesher::CutCellGrid& grid,
+                          const std::vector<double>& c_cell_centred_indicator,
+                          SweepMerging& merging);
+
 /// The cell-centred indicator c_c of Weymouth & Yue: 1 where c > 1/2, else 0. Compute it once from
 /// c at the start of a step and pass it unchanged to the three sweeps.
 std::vector<double> cell_centred_indicator(const std::vector<double>& c);
 
 /// Largest per-sweep Courant number max(Q_in, Q_out) / V_open over all open cells and directions
 /// (see the CFL limit above) for the given face velocities and dt. The advection needs it <= 0.5.
+/// With `merging`, groups count as one cell (see SweepMerging) and every open face also needs
+/// |u_f| dt / h <= the same bound (the donor slab of a face stays inside one cell width).
 double max_sweep_courant_number(const mesher::CutCellGrid& grid,
-                                const std::array<std::vector<double>, 3>& face_velocity, double dt);
+                                const std::array<std::vector<double>, 3>& face_velocity, double dt,
+                                const SweepMerging* merging = nullptr);
 
 /// One split sweep along `direction` (0, 1, 2): reconstructs the interface (PLIC) from c, computes
 /// the geometric liquid flux through every face normal to `direction` and updates c in place.
@@ -49,19 +97,21 @@ double max_sweep_courant_number(const mesher::CutCellGrid& grid,
 void advect_sweep(const mesher::CutCellGrid& grid, int direction,
                   const std::vector<double>& face_velocity_d, double dt,
                   const std::vector<double>& c_cell_centred_indicator, std::vector<double>& c,
-                  std::vector<double>& liquid_volume_flux_d);
+                  std::vector<double>& liquid_volume_flux_d, const SweepMerging* merging = nullptr);
 
 /// The sweep order used at a given step (step_index >= 0): even steps x y z, odd steps z y x, so
 /// each pair of steps is symmetric (Strang-like).
 std::array<int, 3> sweep_order(int step_index);
 
-/// A whole advection step: c_c from c, then three sweeps in sweep_order(step_index). The face
+/// A whole advection step: c_c from c, then three sweeps in sweep_order(step_index) (with
+/// `merging`: its groups updated from c_c first). The face
 /// velocity must be discretely divergence free (sum over a cell's faces of a_f u_f = 0) for the
 /// liquid volume to be conserved. If `fluxes_out` is not null it receives the per-face liquid
 /// volume fluxes of each sweep.
 void advect_volume_fraction(const mesher::CutCellGrid& grid,
                             const std::array<std::vector<double>, 3>& face_velocity, double dt,
-                            int step_index, std::vector<double>& c, VofFluxes* fluxes_out);
+                            int step_index, std::vector<double>& c, VofFluxes* fluxes_out,
+                            SweepMerging* merging = nullptr);
 
 /// Liquid volume sum c a_v h^3 (m^3), summed in a fixed order (independent of the thread count).
 double liquid_volume(const mesher::CutCellGrid& grid, const std::vector<double>& c);
