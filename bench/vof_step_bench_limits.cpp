@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
   // The groups the solver forms this step (small cells merged along each sweep direction).
   vof::SweepMerging merging =
       vof::make_sweep_merging(grid, solver.options().small_cell_merge_fraction);
-  vof::update_sweep_merging(grid, vof::cell_centred_indicator(state.volume_fraction), merging);
+  std::vector<double> indicator = vof::cell_centred_indicator(state.volume_fraction);
+  vof::update_sweep_merging(grid, indicator, merging);
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
     const std::vector<std::int32_t>& group_of_cell = merging.group_of_cell[ud];

@@ -382,14 +382,41 @@ SweepMerging make_sweep_merging(const mesher::CutCellGrid& grid, double min_open
       }
     }
   }
+  // Preferred master of each small cell: the candidate across the largest aperture (first found on
+  // ties, in direction order then lower before upper).
+  std::vector<double> best(grid.cell_count(), 0.0);
+  std::vector<std::size_t> master(grid.cell_count(), 0);
+  std::vector<std::size_t> order;
+  for (int d = 0; d < 3; ++d) {
+    const std::size_t stride = cell_stride(grid, d);
+    for (const SweepMerging::SmallCell& small : merging.small_cells[static_cast<std::size_t>(d)]) {
+      if (best[small.cell] == 0.0) {
+        order.push_back(small.cell);
+      }
+      if (small.aperture_low > best[small.cell]) {
+        best[small.cell] = small.aperture_low;
+        master[small.cell] = small.cell - stride;
+      }
+      if (small.aperture_high > best[small.cell]) {
+        best[small.cell] = small.aperture_high;
+        master[small.cell] = small.cell + stride;
+      }
+    }
+  }
+  std::sort(order.begin(), order.end());
+  for (std::size_t n : order) {
+    merging.preferred_master.push_back({n, master[n]});
+  }
   return merging;
 }
 
 void update_sweep_merging(const mesher::CutCellGrid& grid,
-                          const std::vector<double>& c_cell_centred_indicator,
-                          SweepMerging& merging) {
+                          std::vector<double>& c_cell_centred_indicator, SweepMerging& merging) {
   if (c_cell_centred_indicator.size() != grid.cell_count()) {
     throw std::invalid_argument("update_sweep_merging: need one indicator value per cell");
+  }
+  for (const std::array<std::size_t, 2>& pair : merging.preferred_master) {
+    c_cell_centred_indicator[pair[0]] = c_cell_centred_indicator[pair[1]];
   }
   const std::vector<double>& volume = grid.open_volume_fraction;
   const double cell_volume = grid.cell_volume();
@@ -608,7 +635,7 @@ void advect_volume_fraction(const mesher::CutCellGrid& grid,
                             const std::array<std::vector<double>, 3>& face_velocity, double dt,
                             int step_index, std::vector<double>& c, VofFluxes* fluxes_out,
                             SweepMerging* merging) {
-  const std::vector<double> indicator = cell_centred_indicator(c);
+  std::vector<double> indicator = cell_centred_indicator(c);
   if (merging != nullptr) {
     update_sweep_merging(grid, indicator, *merging);
   }

@@ -61,7 +61,10 @@ struct SweepMerging {
   };
   double min_open_fraction = 0.0;
   std::array<std::vector<SmallCell>, 3> small_cells; ///< fixed by the grid
-  std::array<std::vector<Group>, 3> groups;          ///< of the current step
+  /// Each small cell with the non-small neighbour across its largest open face (fixed by the grid):
+  /// the small cell takes that neighbour's indicator (see update_sweep_merging).
+  std::vector<std::array<std::size_t, 2>> preferred_master;
+  std::array<std::vector<Group>, 3> groups; ///< of the current step
   /// Per direction, per cell: index into groups[d], -1 if the cell is not merged along d (empty
   /// without merging).
   std::array<std::vector<std::int32_t>, 3> group_of_cell;
@@ -70,10 +73,12 @@ struct SweepMerging {
 /// The small cells of every direction; min_open_fraction in [0, 1) (0: no merging).
 SweepMerging make_sweep_merging(const mesher::CutCellGrid& grid, double min_open_fraction);
 
-/// Forms this step's groups from the cell-centred indicator (cell_centred_indicator of c^n).
+/// Forms this step's groups from the cell-centred indicator (cell_centred_indicator of c^n). A
+/// small cell first takes the indicator of its preferred master: c_c only has to be fixed over the
+/// three sweeps for conservation, and a small cell is transported as part of its master's group,
+/// whose phase is the master's.
 void update_sweep_merging(const mesher::CutCellGrid& grid,
-                          const std::vector<double>& c_cell_centred_indicator,
-                          SweepMerging& merging);
+                          std::vector<double>& c_cell_centred_indicator, SweepMerging& merging);
 
 /// The cell-centred indicator c_c of Weymouth & Yue: 1 where c > 1/2, else 0. Compute it once from
 /// c at the start of a step and pass it unchanged to the three sweeps.
