@@ -91,7 +91,7 @@ struct SweepContext {
   const std::vector<double>& velocity;
   double dt;
   const std::vector<double>& c;
-  std::vector<double> volume_flux; // Q per face, m^3
+  std::unique_ptr<double[]> volume_flux; // Q per face, m^3
   /// PLIC planes, written and read only for interfacial cells (left uninitialised elsewhere: the
   /// array is as large as the grid and filling it would cost more than the reconstruction).
   std::unique_ptr<RawPlane[]> planes;
@@ -240,10 +240,14 @@ void check_sizes(const mesher::CutCellGrid& grid, int direction,
   }
 }
 
-/// max over open cells of max(Q_in, Q_out) / V for one direction; throws on flow through the
-/// domain boundary or into closed cells.
+/// max over open cells (or merged groups) of max(Q_in, Q_out) / V for one direction, with
+/// Q = a_f h^2 u_f dt computed on the fly from the face velocity (area_dt = h^2 dt); throws on flow
+/// through the domain boundary or into closed cells. Linear strides: this runs six times a step.
 double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
-                            const std::vector<double>& volume_flux, const SweepMerging* merging) {
+                            const std::vector<double>& face_velocity_d, double area_dt,
+                            const SweepMerging* merging) {
+  const std::vector<double>& aperture = grid.open_area_fraction[static_cast<std::size_t>(d)];
+  auto flux = [&](std::size_t f) { return aperture[f] * area_dt * face_velocity_d[f]; };
   // The two boundary layers of faces normal to d (serial: O(n^2) faces).
   const Eigen::Vector3i faces = grid.face_extent(d);
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
@@ -255,7 +259,7 @@ double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
         f[d] = along;
         f[t1] = a;
         f[t2] = b;
-        if (volume_flux[grid.face_index(d, f.x(), f.y(), f.z())] != 0.0) {
+        if (flux(grid.face_index(d, f.x(), f.y(), f.z())) != 0.0) {
           ++boundary_flow;
         }
       }
@@ -267,31 +271,37 @@ double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
                                 "(zero normal velocity or zero open area there)");
   }
   const int cx = grid.cells.x(), cy = grid.cells.y(), cz = grid.cells.z();
+  const std::size_t stride = cell_stride(grid, d); // also the face stride along d
   const std::vector<std::int32_t>* group_of_cell =
       merging != nullptr && !merging->group_of_cell[static_cast<std::size_t>(d)].empty()
           ? &merging->group_of_cell[static_cast<std::size_t>(d)]
           : nullptr;
+  const double cell_volume = grid.cell_volume();
   double worst = 0.0;
   int closed_with_flow = 0;
 #pragma omp parallel for collapse(2) schedule(static) reduction(max : worst) if (grid.cell_count() >= parallel_threshold)                      \
     reduction(+ : closed_with_flow)
   for (int k = 0; k < cz; ++k) {
     for (int j = 0; j < cy; ++j) {
+      const std::size_t cell_start = grid.cell_index(0, j, k);
+      const std::size_t face_start = grid.face_index(d, 0, j, k);
       for (int i = 0; i < cx; ++i) {
-        Eigen::Vector3i upper(i, j, k);
-        upper[d] += 1;
-        const double q_low = volume_flux[grid.face_index(d, i, j, k)];
-        const double q_high = volume_flux[grid.face_index(d, upper.x(), upper.y(), upper.z())];
-        const double q_in = std::max(q_low, 0.0) + std::max(-q_high, 0.0);
-        const double q_out = std::max(-q_low, 0.0) + std::max(q_high, 0.0);
-        const std::size_t n = grid.cell_index(i, j, k);
+        const std::size_t n = cell_start + static_cast<std::size_t>(i);
+        const std::size_t f = face_start + static_cast<std::size_t>(i);
+        const double q_low = flux(f);
+        const double q_high = flux(f + stride);
+        if (q_low == 0.0 && q_high == 0.0) {
+          continue;
+        }
         if (group_of_cell != nullptr && (*group_of_cell)[n] >= 0) {
           continue; // counted with its group below
         }
-        const double open_volume = grid.open_volume_fraction[n] * grid.cell_volume();
+        const double q_in = std::max(q_low, 0.0) + std::max(-q_high, 0.0);
+        const double q_out = std::max(-q_low, 0.0) + std::max(q_high, 0.0);
+        const double open_volume = grid.open_volume_fraction[n] * cell_volume;
         if (open_volume > 0.0) {
           worst = std::max(worst, std::max(q_in, q_out) / open_volume);
-        } else if (q_in > 0.0 || q_out > 0.0) {
+        } else {
           ++closed_with_flow;
         }
       }
@@ -302,34 +312,32 @@ double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
                                 " closed cells (open volume 0) have flow through their faces");
   }
   if (group_of_cell != nullptr) {
-    // Groups: the end faces against V_G; every face: |u| dt / h = |Q| / (a_f h^3).
-    const std::size_t stride = cell_stride(grid, d);
+    // Groups: the end faces against V_G; every open face: |u| dt / h.
     for (const SweepMerging::Group& group : merging->groups[static_cast<std::size_t>(d)]) {
-      const double q_low = volume_flux[group.lower_face];
-      const double q_high =
-          volume_flux[group.lower_face + static_cast<std::size_t>(group.count) * stride];
+      const double q_low = flux(group.lower_face);
+      const double q_high = flux(group.lower_face + static_cast<std::size_t>(group.count) * stride);
       const double q_in = std::max(q_low, 0.0) + std::max(-q_high, 0.0);
       const double q_out = std::max(-q_low, 0.0) + std::max(q_high, 0.0);
       worst = std::max(worst, std::max(q_in, q_out) / group.open_volume);
     }
-    const std::vector<double>& aperture = grid.open_area_fraction[static_cast<std::size_t>(d)];
-    const double cell_volume = grid.cell_volume();
-    for (std::size_t f = 0; f < volume_flux.size(); ++f) {
-      if (volume_flux[f] != 0.0) {
-        worst = std::max(worst, std::abs(volume_flux[f]) / (aperture[f] * cell_volume));
+    for (std::size_t f = 0; f < face_velocity_d.size(); ++f) {
+      const double q = flux(f);
+      if (q != 0.0) {
+        worst = std::max(worst, std::abs(q) / (aperture[f] * cell_volume));
       }
     }
   }
   return worst;
 }
 
-std::vector<double> face_volume_flux(const mesher::CutCellGrid& grid, int d,
-                                     const std::vector<double>& face_velocity_d, double dt) {
+/// Q = a_f h^2 u dt on every face normal to d, m^3 (not zero-filled first: every entry is written).
+std::unique_ptr<double[]> face_volume_flux(const mesher::CutCellGrid& grid, int d,
+                                           const std::vector<double>& face_velocity_d, double dt) {
   const std::vector<double>& aperture = grid.open_area_fraction[static_cast<std::size_t>(d)];
   const double area_dt = grid.spacing * grid.spacing * dt;
-  std::vector<double> q(face_velocity_d.size());
-  const long count = static_cast<long>(q.size());
-#pragma omp parallel for schedule(static) if (q.size() >= parallel_threshold)
+  std::unique_ptr<double[]> q(new double[face_velocity_d.size()]);
+  const long count = static_cast<long>(face_velocity_d.size());
+#pragma omp parallel for schedule(static) if (face_velocity_d.size() >= parallel_threshold)
   for (long f = 0; f < count; ++f) {
     const std::size_t uf = static_cast<std::size_t>(f);
     q[uf] = aperture[uf] * area_dt * face_velocity_d[uf];
@@ -493,8 +501,8 @@ double max_sweep_courant_number(const mesher::CutCellGrid& grid,
       throw std::invalid_argument(
           "max_sweep_courant_number: face velocity must have grid.face_count(d) entries");
     }
-    worst =
-        std::max(worst, sweep_courant_number(grid, d, face_volume_flux(grid, d, u, dt), merging));
+    worst = std::max(worst,
+                     sweep_courant_number(grid, d, u, grid.spacing * grid.spacing * dt, merging));
   }
   return worst;
 }
@@ -522,7 +530,8 @@ void advect_sweep(const mesher::CutCellGrid& grid, int direction,
     s.groups = &merging->groups[static_cast<std::size_t>(d)];
     s.group_of_cell = &merging->group_of_cell[static_cast<std::size_t>(d)];
   }
-  const double courant = sweep_courant_number(grid, d, s.volume_flux, merging);
+  const double courant =
+      sweep_courant_number(grid, d, face_velocity_d, grid.spacing * grid.spacing * dt, merging);
   if (courant > courant_limit * (1.0 + 1e-12)) {
     std::ostringstream message;
     message << "advect_sweep: the per-sweep Courant number along direction " << d << " is "
@@ -534,7 +543,7 @@ void advect_sweep(const mesher::CutCellGrid& grid, int direction,
   // One parallel region, three work-shared loops (planes, face fluxes, cell update): few barriers,
   // which matters on a machine shared by other jobs.
   s.planes.reset(new RawPlane[grid.cell_count()]);
-  liquid_volume_flux_d.assign(grid.face_count(d), 0.0);
+  liquid_volume_flux_d.resize(grid.face_count(d)); // every entry is written below
   const Eigen::Vector3i faces = grid.face_extent(d);
   const int fx = faces.x(), fy = faces.y(), fz = faces.z();
   const int cx = grid.cells.x(), cy = grid.cells.y(), cz = grid.cells.z();
