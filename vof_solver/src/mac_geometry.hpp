@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace sloshkit::vof::detail {
@@ -48,13 +49,14 @@ struct OpenFace {
   int k;
 };
 
-/// Calls visit(const OpenFace&) for every open face normal to e, in (k, j, i) order. With
-/// `in_parallel` the k slabs are shared among the OpenMP threads (static schedule), so `visit` must
-/// only write data of its own face (or of its own slab, face.k); without it the faces are visited
-/// in order on the calling thread (for order-dependent sums).
-template <typename Visit>
-void for_each_open_face(const mesher::CutCellGrid& grid, const MacGeometry& mac, int e,
-                        Visit&& visit, bool in_parallel = true) {
+/// Calls visit(const OpenFace&) for every open face normal to e, in (k, j, i) order, and
+/// visit_closed(f) for every other face f normal to e (so an output array needs no fill first).
+/// With `in_parallel` the k slabs are shared among the OpenMP threads (static schedule), so `visit`
+/// must only write data of its own face (or of its own slab, face.k); without it the faces are
+/// visited in order on the calling thread (for order-dependent sums).
+template <typename Visit, typename VisitClosed>
+void for_each_face(const mesher::CutCellGrid& grid, const MacGeometry& mac, int e, Visit&& visit,
+                   VisitClosed&& visit_closed, bool in_parallel = true) {
   const std::vector<unsigned char>& open = mac.open[static_cast<std::size_t>(e)];
   const Eigen::Vector3i n = grid.face_extent(e);
   const auto face_row = static_cast<std::size_t>(n.x());
@@ -73,6 +75,7 @@ void for_each_open_face(const mesher::CutCellGrid& grid, const MacGeometry& mac,
       for (int i = 0; i < n.x(); ++i) {
         const std::size_t f = face_start + static_cast<std::size_t>(i);
         if (!open[f]) {
+          visit_closed(f);
           continue;
         }
         const std::size_t right = cell_start + static_cast<std::size_t>(i);
@@ -80,6 +83,14 @@ void for_each_open_face(const mesher::CutCellGrid& grid, const MacGeometry& mac,
       }
     }
   }
+}
+
+/// for_each_face without a visitor for the closed faces.
+template <typename Visit>
+void for_each_open_face(const mesher::CutCellGrid& grid, const MacGeometry& mac, int e,
+                        Visit&& visit, bool in_parallel = true) {
+  for_each_face(
+      grid, mac, e, std::forward<Visit>(visit), [](std::size_t) {}, in_parallel);
 }
 
 /// Centre of face (d, i, j, k), m.

@@ -21,11 +21,14 @@ void compute_face_density_coefficients(const mesher::CutCellGrid& grid, const Ma
   const double density_jump = fluids.liquid_density - fluids.gas_density;
   for (int e = 0; e < 3; ++e) {
     std::vector<double>& out = beta[static_cast<std::size_t>(e)];
-    out.assign(grid.face_count(e), 0.0);
-    for_each_open_face(grid, mac, e, [&](const OpenFace& face) {
-      out[face.index] =
-          1.0 / (fluids.gas_density + 0.5 * density_jump * (c[face.left] + c[face.right]));
-    });
+    out.resize(grid.face_count(e));
+    for_each_face(
+        grid, mac, e,
+        [&](const OpenFace& face) {
+          out[face.index] =
+              1.0 / (fluids.gas_density + 0.5 * density_jump * (c[face.left] + c[face.right]));
+        },
+        [&](std::size_t f) { out[f] = 0.0; });
   }
 }
 

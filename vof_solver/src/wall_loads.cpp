@@ -74,18 +74,27 @@ WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry&
     }
   }
 
+  // Viscous part: the force on the wall from face f is -F_f e_e at the face centre x_f, so per
+  // axis e only sum F_f and sum F_f x_f are needed (moment = -(sum F_f x_f) x e_e).
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
-    std::vector<Partial> face_slab(static_cast<std::size_t>(grid.face_extent(e).z()));
+    const Eigen::Vector3i n = grid.face_extent(e);
+    struct FaceSums {
+      double force = 0.0;
+      Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+    };
+    std::vector<FaceSums> face_slab(static_cast<std::size_t>(n.z()));
+    const std::vector<double>& force = viscous_force[ue];
     for_each_open_face(grid, mac, e, [&](const OpenFace& face) {
-      Partial& part = face_slab[static_cast<std::size_t>(face.k)];
-      const Eigen::Vector3d on_wall = -viscous_force[ue][face.index] * Eigen::Vector3d::Unit(e);
-      part.viscous_force += on_wall;
-      part.viscous_moment += face_centre(grid, e, face.i, face.j, face.k).cross(on_wall);
+      FaceSums& part = face_slab[static_cast<std::size_t>(face.k)];
+      const double f = force[face.index];
+      part.force += f;
+      part.first_moment += f * face_centre(grid, e, face.i, face.j, face.k);
     });
-    for (const Partial& part : face_slab) {
-      slab.back().viscous_force += part.viscous_force;
-      slab.back().viscous_moment += part.viscous_moment;
+    const Eigen::Vector3d unit = Eigen::Vector3d::Unit(e);
+    for (const FaceSums& part : face_slab) {
+      slab.back().viscous_force -= part.force * unit;
+      slab.back().viscous_moment -= part.first_moment.cross(unit);
     }
   }
 
