@@ -43,6 +43,15 @@ void compute_edge_viscosity(const mesher::CutCellGrid& grid,
                                       static_cast<std::size_t>(cells.x()) *
                                           static_cast<std::size_t>(cells.y())};
   const std::vector<double>& open_volume = grid.open_volume_fraction;
+  // 1 / mu of the open cells with mu > 0, else 0 (not counted): one division per cell instead of
+  // four per edge, the same values.
+  std::vector<double> fluidity(cell_viscosity.size());
+  const auto cell_count = static_cast<std::ptrdiff_t>(cell_viscosity.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t m = 0; m < cell_count; ++m) {
+    const auto n = static_cast<std::size_t>(m);
+    fluidity[n] = open_volume[n] > 0.0 && cell_viscosity[n] > 0.0 ? 1.0 / cell_viscosity[n] : 0.0;
+  }
   for (int a = 0; a < 3; ++a) {
     const int b = (a + 1) % 3;
     const int c = (a + 2) % 3;
@@ -71,8 +80,8 @@ void compute_edge_viscosity(const mesher::CutCellGrid& grid,
                 continue;
               }
               const std::size_t n = corner - (db == 0 ? sb : 0) - (dc == 0 ? sc : 0);
-              if (open_volume[n] > 0.0 && cell_viscosity[n] > 0.0) {
-                inverse_sum += 1.0 / cell_viscosity[n];
+              if (fluidity[n] > 0.0) {
+                inverse_sum += fluidity[n];
                 ++count;
               }
             }
