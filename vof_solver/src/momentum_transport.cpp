@@ -76,6 +76,8 @@ WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const Mac
     largest_face_count = std::max(largest_face_count, grid.face_count(e));
   }
   const std::unique_ptr<double[]> plus_flux(new double[largest_face_count]);
+  // The staggered mass flux through that upper face, kept for the same reason.
+  const std::unique_ptr<double[]> plus_mass_flux(new double[largest_face_count]);
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
     const Eigen::Vector3i n = grid.face_extent(e);
@@ -122,6 +124,7 @@ WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const Mac
             double plus_mass = 0.0;
             staggered_masses(i, j, k, f, minus_mass, plus_mass);
             plus_flux[f] = line.momentum_flux(fi, c[d], plus_mass);
+            plus_mass_flux[f] = plus_mass;
           }
         }
       }
@@ -138,14 +141,21 @@ WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const Mac
             }
             const int c[3] = {i, j, k};
             const int cd = c[d];
-            double minus_mass = 0.0;
-            double plus_mass = 0.0;
-            staggered_masses(i, j, k, f, minus_mass, plus_mass);
+            // The lower staggered face of f is the upper one of the e face below along d: if that
+            // face is open, its mass and momentum fluxes are already known (same operands).
+            const double plus_mass = plus_mass_flux[f];
             const double plus = plus_flux[f];
             const bool below_open = line.is_open(fi - stride[d], cd - 1);
-            const double minus = below_open
-                                     ? plus_flux[f - static_cast<std::size_t>(stride[d])]
-                                     : line.momentum_flux(fi - stride[d], cd - 1, minus_mass);
+            double minus_mass = 0.0;
+            double minus = 0.0;
+            if (below_open) {
+              minus_mass = plus_mass_flux[f - static_cast<std::size_t>(stride[d])];
+              minus = plus_flux[f - static_cast<std::size_t>(stride[d])];
+            } else {
+              double unused_plus_mass = 0.0;
+              staggered_masses(i, j, k, f, minus_mass, unused_plus_mass);
+              minus = line.momentum_flux(fi - stride[d], cd - 1, minus_mass);
+            }
             const double source = after[f] - before[f] - (minus_mass - plus_mass);
             const double momentum = before[f] * velocity[ue][f] - (plus - minus) + source * u0[f];
             out[f] = momentum / after[f];
