@@ -253,4 +253,70 @@ TEST(VofCutCell, LiquidCarriedAlongACylinderWallKeepsVolumeAndBounds) {
   EXPECT_LT(l1 / volume0, 0.05);
 }
 
+// The same flow with small-cell merging (vof::SweepMerging, cells below half open): dt from the
+// merged Courant number, re-evaluated every step, forward for 0.4 s and back. Conservation and
+// bounds must hold as without merging. The return error is larger (a group shares one c in each
+// sweep: 0.074 against 0.014), hence the looser 0.1. On this grid cut cells down to 0.006 of a cell
+// have no non-small neighbour and keep setting dt, so the step count is printed, not required to
+// drop (on the benchmark tank it drops by a quarter, docs/vof_solver.md).
+TEST(VofCutCell, MergingSmallCellsKeepsVolumeAndBoundsWithALargerStep) {
+  const int n = 24, nz = 8;
+  const Cylinder cylinder{0.4375};
+  const mesher::CutCellGrid grid = cylinder_grid(n, nz, cylinder);
+  const std::array<std::vector<double>, 3> u = wall_following_velocity(grid, cylinder, 1.0);
+  const std::array<std::vector<double>, 3> u_back = vof::test::scaled(u, -1.0);
+  std::vector<double> c(grid.cell_count(), 0.0);
+  const double h = grid.spacing;
+  for (int k = 0; k < nz; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const std::size_t index = grid.cell_index(i, j, k);
+        const double open = grid.open_volume_fraction[index] * h * h;
+        if (open > 0.0 && j * h < 0.25) {
+          const double liquid =
+              cylinder.area(i * h, (i + 1) * h, j * h, std::min((j + 1) * h, 0.25));
+          c[index] = std::clamp(liquid / open, 0.0, 1.0);
+        }
+      }
+    }
+  }
+  const std::vector<double> c0 = c;
+  const double volume0 = vof::liquid_volume(grid, c);
+  const int unmerged_steps =
+      2 * static_cast<int>(
+              std::ceil(0.4 / (0.5 * 0.01 / vof::max_sweep_courant_number(grid, u, 0.01))));
+  vof::SweepMerging merging = vof::make_sweep_merging(grid, 0.5);
+  double c_min = 1.0, c_max = 0.0, worst_drift = 0.0;
+  int steps = 0;
+  for (int leg = 0; leg < 2; ++leg) {
+    const std::array<std::vector<double>, 3>& velocity = leg == 0 ? u : u_back;
+    double time = 0.0;
+    while (time < 0.4 * (1.0 - 1e-12)) {
+      std::vector<double> indicator = vof::cell_centred_indicator(c);
+      vof::update_sweep_merging(grid, indicator, merging);
+      const double limit =
+          0.5 * 0.01 / vof::max_sweep_courant_number(grid, velocity, 0.01, &merging);
+      const double dt = std::min(limit, 0.4 - time);
+      vof::advect_volume_fraction(grid, velocity, dt, steps, c, nullptr, &merging);
+      time += dt;
+      ++steps;
+      const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
+      c_min = std::min(c_min, *lo);
+      c_max = std::max(c_max, *hi);
+      worst_drift =
+          std::max(worst_drift, std::abs(vof::liquid_volume(grid, c) - volume0) / volume0);
+    }
+  }
+  const double l1 = vof::test::l1_error(grid, c, c0);
+  std::cout << "merged cut-cell advection: " << steps << " steps (without merging "
+            << unmerged_steps << "); volume drift measured " << worst_drift
+            << ", tolerance 1e-12; c range measured [" << c_min << ", " << c_max
+            << "], tolerance [-1e-12, 1 + 1e-12]; return L1 error measured " << l1 / volume0
+            << " of the liquid volume, tolerance 0.1\n";
+  EXPECT_LE(worst_drift, 1e-12);
+  EXPECT_GE(c_min, -1e-12);
+  EXPECT_LE(c_max, 1.0 + 1e-12);
+  EXPECT_LT(l1 / volume0, 0.1);
+}
+
 } // namespace
