@@ -65,6 +65,15 @@ Eigen::Vector3d total_body_force(const mesher::CutCellGrid& grid, const MacGeome
                                  const FaceArray& face_mass, const FaceArray& acceleration) {
   Eigen::Vector3d body_force = Eigen::Vector3d::Zero();
   const Eigen::Vector3i& cells = grid.cells;
+  if (frame.angular_velocity.squaredNorm() == 0.0 &&
+      frame.angular_acceleration.squaredNorm() == 0.0) {
+    // Uniform acceleration: the total mass times it (no Coriolis part).
+    double mass = 0.0;
+    for (double m : cell_mass) {
+      mass += m > 0.0 ? m : 0.0;
+    }
+    return mass * (frame.gravity - frame.origin_acceleration);
+  }
   for (int k = 0; k < cells.z(); ++k) {
     for (int j = 0; j < cells.y(); ++j) {
       for (int i = 0; i < cells.x(); ++i) {

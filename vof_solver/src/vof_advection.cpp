@@ -320,7 +320,12 @@ double sweep_courant_number(const mesher::CutCellGrid& grid, int d,
       const double q_out = std::max(-q_low, 0.0) + std::max(q_high, 0.0);
       worst = std::max(worst, std::max(q_in, q_out) / group.open_volume);
     }
-    for (std::size_t f = 0; f < face_velocity_d.size(); ++f) {
+    const auto face_count = static_cast<std::ptrdiff_t>(face_velocity_d.size());
+#pragma omp parallel for schedule(static)                                                          \
+    reduction(max                                                                                  \
+              : worst) if (grid.cell_count() >= parallel_threshold)
+    for (std::ptrdiff_t m = 0; m < face_count; ++m) {
+      const auto f = static_cast<std::size_t>(m);
       const double q = flux(f);
       if (q != 0.0) {
         worst = std::max(worst, std::abs(q) / (aperture[f] * cell_volume));
