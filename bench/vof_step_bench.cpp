@@ -4,6 +4,7 @@
 // by phase (VOF, momentum, Poisson), Poisson iterations, the active dt limit and cells x steps per
 // second, for each spacing and thread count.
 // Usage: vof_step_bench [spacings in mm, default 3,1.5] [threads, default 1,2] [steps, default 100]
+//        [small_cell_merge_fraction, default the solver's]
 
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/tank.hpp"
@@ -14,8 +15,10 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <string>
@@ -52,6 +55,25 @@ std::vector<double> settled_fill(const sloshkit::mesher::CutCellGrid& grid, doub
   return c;
 }
 
+// FNV-1a hash of the bits of the state: equal hashes for 1 and 2 threads (and before/after a
+// refactoring) show bit-identical results.
+std::uint64_t state_hash(const sloshkit::vof::FluidState& state) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  auto add = [&hash](const std::vector<double>& values) {
+    for (double value : values) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &value, sizeof bits);
+      hash = (hash ^ bits) * 1099511628211ULL;
+    }
+  };
+  add(state.volume_fraction);
+  add(state.pressure);
+  for (const std::vector<double>& u : state.face_velocity) {
+    add(u);
+  }
+  return hash;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -59,6 +81,10 @@ int main(int argc, char** argv) {
   const std::vector<double> spacings = parse_list(argc > 1 ? argv[1] : "3,1.5");
   const std::vector<double> threads = parse_list(argc > 2 ? argv[2] : "1,2");
   const int steps = argc > 3 ? std::atoi(argv[3]) : 100;
+  vof::SolverOptions options;
+  if (argc > 4) {
+    options.small_cell_merge_fraction = std::atof(argv[4]);
+  }
 
   mesher::TankSpec spec;
   spec.inside_diameter = 0.09;
@@ -66,8 +92,9 @@ int main(int argc, char** argv) {
   spec.axis = mesher::TankAxis::x;
   const mesher::Tank tank(spec);
 
-  std::printf("spacing_mm,cells,open_cells,threads,steps,ms_per_step,vof_ms,momentum_ms,"
-              "poisson_ms,other_ms,poisson_iterations,cells_steps_per_s,mean_dt_ms,limit\n");
+  std::printf(
+      "spacing_mm,cells,open_cells,threads,steps,ms_per_step,vof_ms,momentum_ms,"
+      "poisson_ms,other_ms,poisson_iterations,cells_steps_per_s,mean_dt_ms,state_hash,limit\n");
   for (double spacing_mm : spacings) {
     mesher::CutCellGrid grid = mesher::build_cut_cell_grid(tank, 1e-3 * spacing_mm);
     mesher::close_small_cells(grid, 0.1);
@@ -78,7 +105,7 @@ int main(int argc, char** argv) {
     const std::vector<double> c = settled_fill(grid, 0.7);
     for (double thread_count : threads) {
       omp_set_num_threads(static_cast<int>(thread_count));
-      vof::FlowSolver solver(grid, vof::Fluids{});
+      vof::FlowSolver solver(grid, vof::Fluids{}, options);
       vof::FluidState state = solver.make_state(c);
       vof::FrameMotion frame;
       frame.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -107,13 +134,13 @@ int main(int argc, char** argv) {
       for (const auto& [name, count] : limits) {
         limit_text += name + " x" + std::to_string(count) + " ";
       }
-      std::printf("%.2f,%zu,%zu,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.3e,%.3f,%s\n", spacing_mm,
-                  grid.cell_count(), open_cells, static_cast<int>(thread_count), steps,
+      std::printf("%.2f,%zu,%zu,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.3e,%.3f,%016llx,%s\n",
+                  spacing_mm, grid.cell_count(), open_cells, static_cast<int>(thread_count), steps,
                   1e3 * wall / steps, 1e3 * sum.vof / steps, 1e3 * sum.momentum / steps,
                   1e3 * sum.poisson / steps, 1e3 * sum.properties / steps,
                   static_cast<double>(iterations) / steps,
                   static_cast<double>(grid.cell_count()) * steps / wall, 1e3 * dt_sum / steps,
-                  limit_text.c_str());
+                  static_cast<unsigned long long>(state_hash(state)), limit_text.c_str());
       std::fflush(stdout);
     }
   }

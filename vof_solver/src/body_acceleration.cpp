@@ -11,28 +11,31 @@ void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGe
                                     FaceArray& acceleration) {
   const Eigen::Vector3d two_w = 2.0 * frame.angular_velocity;
   const bool rotating = frame.angular_velocity.squaredNorm() > 0.0;
+  // Without rotation a(x) is the uniform g - a_O (the same bits as position_acceleration).
+  const bool uniform = !rotating && frame.angular_acceleration.squaredNorm() == 0.0;
+  const Eigen::Vector3d uniform_acceleration = frame.gravity - frame.origin_acceleration;
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
-    acceleration[ue].resize(grid.face_count(e)); // every entry written below (0 on walls)
-    const Eigen::Vector3i n = grid.face_extent(e);
-    const Eigen::Vector3i unit_e = Eigen::Vector3i::Unit(e);
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < n.z(); ++k) {
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const std::size_t fi = grid.face_index(e, i, j, k);
-          if (!mac.open[ue][fi]) {
-            acceleration[ue][fi] = 0.0;
-            continue;
-          }
-          double a = position_acceleration(frame, face_centre(grid, e, i, j, k))[e];
+    std::vector<double>& out = acceleration[ue];
+    out.resize(grid.face_count(e)); // every entry written below (0 on walls)
+    auto closed = [&](std::size_t f) { out[f] = 0.0; };
+    if (uniform) {
+      const double a = uniform_acceleration[e];
+      for_each_face(
+          grid, mac, e, [&](const OpenFace& face) { out[face.index] = a; }, closed);
+      continue;
+    }
+    for_each_face(
+        grid, mac, e,
+        [&](const OpenFace& face) {
+          double a = position_acceleration(frame, face_centre(grid, e, face.i, face.j, face.k))[e];
           if (rotating) {
-            // Velocity vector at the face: own component, the others averaged from the four
-            // d faces of the two adjacent cells.
+            // Velocity vector at the face: own component, the others averaged from the four d
+            // faces of the two adjacent cells.
             Eigen::Vector3d u = Eigen::Vector3d::Zero();
-            u[e] = velocity[ue][fi];
-            const Eigen::Vector3i right(i, j, k);
-            const Eigen::Vector3i left = right - unit_e;
+            u[e] = velocity[ue][face.index];
+            const Eigen::Vector3i right(face.i, face.j, face.k);
+            const Eigen::Vector3i left = right - Eigen::Vector3i::Unit(e);
             for (int d = 0; d < 3; ++d) {
               if (d == e) {
                 continue;
@@ -49,10 +52,9 @@ void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGe
             }
             a -= two_w.cross(u)[e];
           }
-          acceleration[ue][fi] = a;
-        }
-      }
-    }
+          out[face.index] = a;
+        },
+        closed);
   }
 }
 
