@@ -25,6 +25,8 @@ sloshkit_add_test(NAME poisson_density_ratio_test SOURCES poisson_density_ratio_
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME poisson_solver_error_test SOURCES poisson_solver_error_test.cpp
   LIBS sloshkit::vof_solver LABELS unit)
+sloshkit_add_test(NAME poisson_fragmented_gas_test SOURCES poisson_fragmented_gas_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME poisson_threads_test SOURCES poisson_threads_test.cpp
   LIBS sloshkit::vof_solver OpenMP::OpenMP_CXX LABELS unit)
 sloshkit_add_test(NAME ns_restart_threads_test SOURCES ns_restart_threads_test.cpp

@@ -1,5 +1,7 @@
 // Failure modes of the Poisson solver: a solve that misses the tolerance throws PoissonSolverError
-// carrying the report; bad input throws std::invalid_argument, misuse std::logic_error.
+// carrying the report (multigrid CG with the CHOLMOD fallback switched off), or, with the
+// fallback on, is redone by CHOLMOD and flagged; bad input throws std::invalid_argument, misuse
+// std::logic_error.
 
 #include "poisson_test_domains.hpp"
 #include "sloshkit/vof_solver/pressure_poisson.hpp"
@@ -30,6 +32,7 @@ TEST(PoissonSolverError, IterationCapThrowsWithTheReport) {
     PoissonOptions options;
     options.method = method;
     options.max_iterations = 2;
+    options.direct_fallback = false;
     PressurePoissonSolver solver(grid, options);
     solver.set_face_coefficients(two_layer_beta(grid));
     std::vector<double> pressure;
@@ -46,6 +49,35 @@ TEST(PoissonSolverError, IterationCapThrowsWithTheReport) {
       EXPECT_LE(report.iterations, 6); // 2 per pass, at most 3 passes with refinement
     }
   }
+}
+
+// The second line of defence: multigrid CG capped at 2 iterations gives up, CHOLMOD solves the same
+// system to the tolerance, the report says so; a second solve with the same coefficients reuses the
+// factorisation, and without a fallback the multigrid path alone converges.
+TEST(PoissonSolverError, CappedMultigridFallsBackToCholmodAndReportsIt) {
+  const CutCellGrid grid = sloshkit::mesher::make_box_grid({12, 12, 12}, 0.01);
+  PoissonOptions options;
+  options.max_iterations = 2;
+  PressurePoissonSolver solver(grid, options);
+  solver.set_face_coefficients(two_layer_beta(grid));
+  for (const unsigned seed : {1u, 2u}) {
+    std::vector<double> pressure;
+    const auto report = solver.solve(sloshkit::test::random_rhs(grid, seed), pressure);
+    std::printf("capped multigrid, seed %u: fallback %d, multigrid residual %.3e, final relative "
+                "residual %.3e (tolerance 1e-10)\n",
+                seed, report.direct_fallback ? 1 : 0, report.multigrid_residual,
+                report.final_residual / report.rhs_norm);
+    EXPECT_TRUE(report.direct_fallback);
+    EXPECT_TRUE(report.converged);
+    EXPECT_GT(report.multigrid_residual, 1e-10 * report.rhs_norm);
+    EXPECT_LE(report.final_residual, 1e-10 * report.rhs_norm);
+  }
+  PressurePoissonSolver uncapped(grid);
+  uncapped.set_face_coefficients(two_layer_beta(grid));
+  std::vector<double> pressure;
+  const auto report = uncapped.solve(sloshkit::test::random_rhs(grid, 1u), pressure);
+  EXPECT_FALSE(report.direct_fallback);
+  EXPECT_TRUE(report.converged);
 }
 
 TEST(PoissonSolverError, RejectsBadInput) {

@@ -461,6 +461,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
     s.pressure[c] = state.pressure[c] + s.increment[c];
   }
   report.poisson_iterations = poisson_report.iterations;
+  report.poisson_direct_fallback = poisson_report.direct_fallback;
   report.poisson_residual =
       rhs_squared > 0.0 ? poisson_report.final_residual / std::sqrt(rhs_squared) : 0.0;
   for (int e = 0; e < 3; ++e) {

@@ -12,8 +12,15 @@
 // <= 1. Smoothing: red-black Gauss-Seidel, colours red, black before and black, red after the
 // correction, so the V-cycle is a symmetric positive definite preconditioner (Tatebe 1993, "The
 // multigrid preconditioned conjugate gradient method"). Coarsest level: dense Cholesky with one
-// cell of every connected region grounded; the restricted residual sums to zero over each region,
-// so the grounded system is solved exactly.
+// cell of every connected region grounded, between two projections Q onto zero mean per region:
+// x = Q G^T A_g^-1 G Q b, symmetric positive semi-definite. The restricted residual sums to zero
+// over each region in exact arithmetic, but the float V-cycle leaves an incompatible part of
+// order eps_float |A| |x| (mostly from the gas, where the conductances are 830 times larger);
+// without the first projection the grounded solve turns it into a point source at the grounded
+// cell (often in the liquid, where the conductances are small), a spurious potential that the
+// coarse correction then spreads over the region. The second projection removes the arbitrary
+// per-region constant, so the correction has no component that CG would have to carry in the
+// null space.
 
 #include "multigrid.hpp"
 
@@ -211,8 +218,17 @@ template <class Scalar> void Multigrid<Scalar>::update(const MultigridLevel<doub
     ++regions;
   }
   coarsest_cells_.clear();
+  coarsest_active_.clear();
+  coarsest_region_.clear();
+  coarsest_region_size_.assign(static_cast<std::size_t>(regions), 0.0);
+  coarsest_region_sum_.assign(static_cast<std::size_t>(regions), 0.0);
   std::vector<int> position(last.padded_size, -1);
   for (std::size_t c = 0; c < last.padded_size; ++c) {
+    if (last.active[c] != 0) {
+      coarsest_active_.push_back(c);
+      coarsest_region_.push_back(region[c]);
+      coarsest_region_size_[static_cast<std::size_t>(region[c])] += 1.0;
+    }
     if (last.active[c] != 0 && grounded[c] == 0) {
       position[c] = static_cast<int>(coarsest_cells_.size());
       coarsest_cells_.push_back(c);
@@ -241,14 +257,40 @@ template <class Scalar> void Multigrid<Scalar>::update(const MultigridLevel<doub
 
 template <class Scalar>
 void Multigrid<Scalar>::solve_coarsest(const std::vector<Scalar>& b, std::vector<Scalar>& x) const {
+  // x = Q G^T A_g^-1 G Q b in double; Q subtracts the mean per region.
+  const auto region_means = [this](const auto& values) {
+    std::fill(coarsest_region_sum_.begin(), coarsest_region_sum_.end(), 0.0);
+    for (std::size_t m = 0; m < coarsest_active_.size(); ++m) {
+      coarsest_region_sum_[static_cast<std::size_t>(coarsest_region_[m])] +=
+          static_cast<double>(values[coarsest_active_[m]]);
+    }
+    for (std::size_t region = 0; region < coarsest_region_sum_.size(); ++region) {
+      coarsest_region_sum_[region] /= coarsest_region_size_[region];
+    }
+  };
+  region_means(b);
+  std::vector<double>& projected = coarsest_work_;
+  projected.assign(b.size(), 0.0);
+  for (std::size_t m = 0; m < coarsest_active_.size(); ++m) {
+    const std::size_t c = coarsest_active_[m];
+    projected[c] = static_cast<double>(b[c]) -
+                   coarsest_region_sum_[static_cast<std::size_t>(coarsest_region_[m])];
+  }
   const Eigen::Index n = static_cast<Eigen::Index>(coarsest_cells_.size());
   for (Eigen::Index row = 0; row < n; ++row) {
-    coarsest_vector_(row) = static_cast<double>(b[coarsest_cells_[static_cast<std::size_t>(row)]]);
+    coarsest_vector_(row) = projected[coarsest_cells_[static_cast<std::size_t>(row)]];
   }
   coarsest_factor_.solveInPlace(coarsest_vector_);
-  std::fill(x.begin(), x.end(), Scalar(0));
+  std::fill(projected.begin(), projected.end(), 0.0);
   for (Eigen::Index row = 0; row < n; ++row) {
-    x[coarsest_cells_[static_cast<std::size_t>(row)]] = static_cast<Scalar>(coarsest_vector_(row));
+    projected[coarsest_cells_[static_cast<std::size_t>(row)]] = coarsest_vector_(row);
+  }
+  region_means(projected);
+  std::fill(x.begin(), x.end(), Scalar(0));
+  for (std::size_t m = 0; m < coarsest_active_.size(); ++m) {
+    const std::size_t c = coarsest_active_[m];
+    x[c] = static_cast<Scalar>(projected[c] -
+                               coarsest_region_sum_[static_cast<std::size_t>(coarsest_region_[m])]);
   }
 }
 

@@ -34,8 +34,14 @@ template <class Scalar> class Multigrid {
   std::vector<std::vector<Scalar>> rhs_, solution_, work_; ///< per level
   int smoothing_sweeps_;
   double coarse_correction_scale_;
-  // Coarsest level: dense Cholesky of A with one cell per connected region grounded (removed).
-  std::vector<std::size_t> coarsest_cells_; ///< padded index of each kept unknown
+  // Coarsest level: dense Cholesky of A with one cell per connected region grounded (removed),
+  // applied between projections onto zero mean per region (multigrid.cpp).
+  std::vector<std::size_t> coarsest_cells_;  ///< padded index of each kept unknown
+  std::vector<std::size_t> coarsest_active_; ///< padded index of every unknown of the level
+  std::vector<int> coarsest_region_;         ///< region of each entry of coarsest_active_
+  std::vector<double> coarsest_region_size_; ///< unknowns per region
+  mutable std::vector<double> coarsest_region_sum_;
+  mutable std::vector<double> coarsest_work_; ///< padded, double
   Eigen::LLT<Eigen::MatrixXd> coarsest_factor_;
   mutable Eigen::VectorXd coarsest_vector_;
 };

@@ -46,6 +46,9 @@ struct PressurePoissonSolver::Impl {
   std::unique_ptr<detail::Multigrid<double>> multigrid_double;
   detail::Preconditioner precondition;
   std::unique_ptr<detail::SparsePoissonSolver> sparse;
+  /// CHOLMOD behind multigrid_cg (PoissonOptions::direct_fallback), built on first use.
+  std::unique_ptr<detail::SparsePoissonSolver> fallback;
+  bool fallback_factorised = false; ///< fallback holds the current coefficients
   detail::ConjugateGradientWorkspace cg_work;
   std::vector<double> b, x, r, correction, row_partials;
   bool has_coefficients = false;
@@ -54,7 +57,22 @@ struct PressurePoissonSolver::Impl {
   Impl(const mesher::CutCellGrid& grid, const PoissonOptions& opts);
   void find_regions();
   double residual_norm();
+  int direct_solve(detail::SparsePoissonSolver& solver, double target);
 };
+
+/// Solves with an assembled solver, then refines on the full residual: the grounded rows are left
+/// out of the assembled system, so its residual can sit slightly above the full one.
+int PressurePoissonSolver::Impl::direct_solve(detail::SparsePoissonSolver& solver, double target) {
+  int iterations = solver.solve(b, x);
+  for (int pass = 0; pass < 2 && residual_norm() > target; ++pass) {
+    std::fill(correction.begin(), correction.end(), 0.0);
+    iterations += solver.solve(r, correction);
+    for (std::size_t c = 0; c < x.size(); ++c) {
+      x[c] += correction[c];
+    }
+  }
+  return iterations;
+}
 
 PressurePoissonSolver::Impl::Impl(const mesher::CutCellGrid& grid, const PoissonOptions& opts)
     : cells(grid.cells), options(opts), finest(grid.cells) {
@@ -269,6 +287,7 @@ void PressurePoissonSolver::set_face_coefficients(
   } else {
     s.sparse->update(s.finest);
   }
+  s.fallback_factorised = false;
   s.has_coefficients = true;
   s.setup_seconds = seconds_since(start);
 }
@@ -326,21 +345,29 @@ PoissonReport PressurePoissonSolver::solve(const std::vector<double>& rhs,
     std::fill(s.x.begin(), s.x.end(), 0.0);
   } else {
     if (s.precondition) {
-      report.iterations = detail::preconditioned_conjugate_gradient(
-          s.finest, s.precondition, s.b, s.x, target, s.options.max_iterations, s.cg_work,
-          report.initial_residual);
+      const detail::ConjugateGradientResult cg = detail::preconditioned_conjugate_gradient(
+          s.finest, s.precondition, s.b, s.x, target, s.options.max_iterations, s.cg_work);
+      report.iterations = cg.iterations;
+      report.initial_residual = cg.initial_residual;
+      const double cg_residual = s.residual_norm();
+      if (s.options.direct_fallback && (cg.breakdown || !(cg_residual <= target))) {
+        report.direct_fallback = true;
+        report.multigrid_residual = cg_residual;
+        if (!s.fallback) {
+          PoissonOptions direct_options = s.options;
+          direct_options.method = PoissonMethod::cholmod_direct;
+          s.fallback = detail::make_sparse_poisson_solver(direct_options, s.finest, s.grounded);
+        }
+        if (!s.fallback_factorised) {
+          s.fallback->update(s.finest);
+          s.fallback_factorised = true;
+        }
+        std::fill(s.x.begin(), s.x.end(), 0.0);
+        s.direct_solve(*s.fallback, target);
+      }
     } else {
       report.initial_residual = s.residual_norm();
-      // The grounded rows are left out of the assembled system, so its residual can sit slightly
-      // above the full one: correct with iterative refinement on the full residual.
-      report.iterations = s.sparse->solve(s.b, s.x);
-      for (int pass = 0; pass < 2 && s.residual_norm() > target; ++pass) {
-        std::fill(s.correction.begin(), s.correction.end(), 0.0);
-        report.iterations += s.sparse->solve(s.r, s.correction);
-        for (std::size_t c = 0; c < s.x.size(); ++c) {
-          s.x[c] += s.correction[c];
-        }
-      }
+      report.iterations = s.direct_solve(*s.sparse, target);
     }
   }
 
@@ -372,6 +399,10 @@ PoissonReport PressurePoissonSolver::solve(const std::vector<double>& rhs,
             << " > " << s.options.relative_tolerance << " x ||rhs|| = " << target << " after "
             << report.iterations << " iterations (initial residual " << report.initial_residual
             << ", cap " << s.options.max_iterations << ")";
+    if (report.direct_fallback) {
+      message << "; multigrid CG gave up at residual " << report.multigrid_residual
+              << " and the CHOLMOD fallback missed the tolerance too";
+    }
     throw PoissonSolverError(message.str(), report);
   }
   return report;

@@ -9,19 +9,27 @@
 namespace sloshkit::vof::detail {
 
 struct ConjugateGradientWorkspace {
-  std::vector<double> r, z, p, q, row_partials;
+  std::vector<double> r, r_previous, z, p, q, row_partials;
 };
 
 /// z = B r, B symmetric positive definite.
 using Preconditioner = std::function<void(const std::vector<double>& r, std::vector<double>& z)>;
 
+struct ConjugateGradientResult {
+  int iterations = 0;
+  double initial_residual = 0.0; ///< ||b - A x0||_2
+  /// A breakdown ended the iteration: r.z <= 0 or p.Ap <= 0 (or non-finite), which an SPD
+  /// preconditioner and a consistent system rule out in exact arithmetic.
+  bool breakdown = false;
+};
+
 /// Iterates on A x = b from the given x until ||b - A x||_2 <= target (checked on the recomputed
-/// residual) or max_iterations. Returns the iterations done and ||b - A x0|| in initial_residual;
-/// a breakdown (non-positive curvature or preconditioned residual product) ends it early.
-int preconditioned_conjugate_gradient(const MultigridLevel<double>& level,
-                                      const Preconditioner& precondition,
-                                      const std::vector<double>& b, std::vector<double>& x,
-                                      double target, int max_iterations,
-                                      ConjugateGradientWorkspace& work, double& initial_residual);
+/// residual) or max_iterations.
+ConjugateGradientResult preconditioned_conjugate_gradient(const MultigridLevel<double>& level,
+                                                          const Preconditioner& precondition,
+                                                          const std::vector<double>& b,
+                                                          std::vector<double>& x, double target,
+                                                          int max_iterations,
+                                                          ConjugateGradientWorkspace& work);
 
 } // namespace sloshkit::vof::detail

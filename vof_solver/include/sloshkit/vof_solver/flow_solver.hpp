@@ -53,8 +53,9 @@ struct StepReport {
   TimeStepLimit active_limit = TimeStepLimit::caller_maximum;
   std::array<double, 5> limit_dt{}; ///< bound of each TimeStepLimit, s (inf if none)
   int poisson_iterations = 0;
-  double poisson_residual = 0.0;          ///< ||rhs - L p|| / ||rhs|| of the full projection system
-  double liquid_volume = 0.0;             ///< m^3 after the step
+  double poisson_residual = 0.0;        ///< ||rhs - L p|| / ||rhs|| of the full projection system
+  bool poisson_direct_fallback = false; ///< multigrid CG failed, CHOLMOD solved (pressure_poisson)
+  double liquid_volume = 0.0;           ///< m^3 after the step
   double liquid_volume_step_change = 0.0; ///< (V_after - V_before) / V_before
   double max_velocity = 0.0;              ///< max |u_face| after the step, m/s
   double kinetic_energy = 0.0;            ///< J, sum of M_f u_f^2 / 2 over faces

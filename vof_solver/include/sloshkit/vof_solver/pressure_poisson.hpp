@@ -54,6 +54,11 @@ struct PoissonOptions {
   double coarse_correction_scale = 1.9;
   /// Run the V-cycle in float (half the memory traffic); CG itself always runs in double.
   bool single_precision_multigrid = true;
+  /// Second line of defence for multigrid_cg: if CG misses the tolerance within max_iterations or
+  /// breaks down, solve the same system with CHOLMOD (symbolic analysis on first use, numeric
+  /// factorisation per fallback) and report it in PoissonReport::direct_fallback. Off: such a
+  /// solve throws PoissonSolverError.
+  bool direct_fallback = true;
 };
 
 struct PoissonReport {
@@ -64,8 +69,12 @@ struct PoissonReport {
   double rhs_incompatibility =
       0.0;                    ///< largest |sum of rhs| over a region before projection, m^3/s^2
   double setup_seconds = 0.0; ///< wall time of the last set_face_coefficients
-  double solve_seconds = 0.0; ///< wall time of this solve
+  double solve_seconds = 0.0; ///< wall time of this solve (including any fallback)
   bool converged = false;
+  /// multigrid_cg failed (cap or breakdown) and the result is CHOLMOD's (PoissonOptions::
+  /// direct_fallback); `iterations` are then the CG iterations spent before giving up.
+  bool direct_fallback = false;
+  double multigrid_residual = 0.0; ///< ||rhs - L p||_2 where multigrid CG gave up (fallback only)
 };
 
 /// A solve that missed the tolerance within the iteration cap (or produced a non-finite value).
