@@ -261,10 +261,8 @@ std::unique_ptr<coupling::CfdPlant> cfd_plant_of_case(const Case& the_case) {
   fluids.contact_angle = f.contact_angle_deg * 3.14159265358979323846 / 180.0;
   vof::SolverOptions solver_options;
   solver_options.advective_cfl = the_case.run.cfl;
-  // The direct pressure solve: with the default multigrid CG, cases/spicesat-x-coarse failed at
-  // t = 0.26 s (CG residual 1.2e-7 -> 3.3e-3 in 200 iterations, diverging); CHOLMOD ran it through.
-  // Not measured on the 3 mm cases, where the factorisation costs more.
-  solver_options.poisson.method = vof::PoissonMethod::cholmod_direct;
+  // The pressure solve is the solver default: multigrid CG, with a flagged CHOLMOD fallback
+  // (docs/pressure_poisson.md, "Robustness in the coupled run").
   try {
     return std::make_unique<coupling::CfdPlant>(
         vof::FlowSolver(std::move(grid), fluids, solver_options), std::move(fraction));
