@@ -97,14 +97,31 @@ void coarsen_conductances(const MultigridLevel<Scalar>& fine, MultigridLevel<Sca
   coarse.update_diagonal();
 }
 
-/// b_c[I] = sum of r over the children of I.
+/// b_c[I] = sum over the active children c of I of (b - A x)_c, i.e. R (b - A x): the residual and
+/// its restriction in one pass over the fine level, without storing the fine residual.
 template <class Scalar>
-void restrict_sum(const MultigridLevel<Scalar>& fine, const std::vector<Scalar>& r,
-                  const MultigridLevel<Scalar>& coarse, std::vector<Scalar>& b) {
+void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Scalar>& b,
+                       const std::vector<Scalar>& x, const MultigridLevel<Scalar>& coarse,
+                       std::vector<Scalar>& bc) {
   const Eigen::Vector3i n = fine.cells;
   const int nxc = coarse.cells.x();
   const int nyc = coarse.cells.y();
   const int rows = coarse.row_count();
+  const std::ptrdiff_t sy = fine.stride_y;
+  const std::ptrdiff_t sz = fine.stride_z;
+  const Scalar* wx = fine.lower_conductance[0].data();
+  const Scalar* wy = fine.lower_conductance[1].data();
+  const Scalar* wz = fine.lower_conductance[2].data();
+  const Scalar* xp = x.data();
+  const Scalar* bp = b.data();
+  const unsigned char* active = fine.active.data();
+  const auto r = [&](std::size_t f) {
+    const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(f);
+    const Scalar xc = xp[c];
+    return bp[c] - (wx[c] * (xc - xp[c - 1]) + wx[c + 1] * (xc - xp[c + 1]) +
+                    wy[c] * (xc - xp[c - sy]) + wy[c + sy] * (xc - xp[c + sy]) +
+                    wz[c] * (xc - xp[c - sz]) + wz[c + sz] * (xc - xp[c + sz]));
+  };
 #pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
   for (int row = 0; row < rows; ++row) {
     const int j = row % nyc;
@@ -117,13 +134,15 @@ void restrict_sum(const MultigridLevel<Scalar>& fine, const std::vector<Scalar>&
       for (int kk = 0; kk < ck; ++kk) {
         for (int jj = 0; jj < cj; ++jj) {
           const std::size_t f = fine.index(2 * i, 2 * j + jj, 2 * k + kk);
-          sum += r[f];
-          if (ci == 2) {
-            sum += r[f + 1];
+          if (active[f] != 0) {
+            sum += r(f);
+          }
+          if (ci == 2 && active[f + 1] != 0) {
+            sum += r(f + 1);
           }
         }
       }
-      b[coarse.index(i, j, k)] = sum;
+      bc[coarse.index(i, j, k)] = sum;
     }
   }
 }
@@ -175,7 +194,6 @@ Multigrid<Scalar>::Multigrid(const MultigridLevel<double>& finest, int coarsest_
   for (const MultigridLevel<Scalar>& level : levels_) {
     rhs_.emplace_back(level.padded_size, Scalar(0));
     solution_.emplace_back(level.padded_size, Scalar(0));
-    work_.emplace_back(level.padded_size, Scalar(0));
   }
 }
 
@@ -307,8 +325,7 @@ template <class Scalar> void Multigrid<Scalar>::cycle(std::size_t l) {
     gauss_seidel_colour(level, b, x, 0);
     gauss_seidel_colour(level, b, x, 1);
   }
-  residual(level, b, x, work_[l]);
-  restrict_sum(level, work_[l], levels_[l + 1], rhs_[l + 1]);
+  restrict_residual(level, b, x, levels_[l + 1], rhs_[l + 1]);
   cycle(l + 1);
   prolong_add(levels_[l + 1], solution_[l + 1], static_cast<Scalar>(coarse_correction_scale_),
               level, x);

@@ -30,8 +30,8 @@ template <class Scalar> class Multigrid {
   void cycle(std::size_t level);
   void solve_coarsest(const std::vector<Scalar>& b, std::vector<Scalar>& x) const;
 
-  std::vector<MultigridLevel<Scalar>> levels_; ///< levels_[0] is the finest (converted copy)
-  std::vector<std::vector<Scalar>> rhs_, solution_, work_; ///< per level
+  std::vector<MultigridLevel<Scalar>> levels_;      ///< levels_[0] is the finest (converted copy)
+  std::vector<std::vector<Scalar>> rhs_, solution_; ///< per level
   int smoothing_sweeps_;
   double coarse_correction_scale_;
   // Coarsest level: dense Cholesky of A with one cell per connected region grounded (removed),
