@@ -273,6 +273,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
     throw SolverError(message.str(), state.step_index, state.time, dt);
   }
   report.poisson_iterations = projection.poisson.iterations;
+  report.poisson_direct_fallback = projection.poisson.direct_fallback;
   report.poisson_residual = projection.relative_residual;
   report.seconds.poisson = seconds_since(poisson_start);
 
