@@ -48,3 +48,7 @@ sloshkit_add_test(NAME st_static_drop_test SOURCES st_static_drop_test.cpp LIBS 
 sloshkit_add_test(NAME st_static_drop_long_test SOURCES st_static_drop_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
 target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
+# rotating frame and loads (branch coupling): the Coriolis step is tested on its own (internal header).
+sloshkit_add_test(NAME ns_inertial_oscillation_test SOURCES ns_inertial_oscillation_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+target_include_directories(ns_inertial_oscillation_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)

@@ -1,56 +1,156 @@
-// Gravity and the rotating-frame accelerations on the MAC faces; see body_acceleration.hpp.
+// Gravity and the rotating-frame accelerations on the MAC faces; the Coriolis operator and its
+// Cayley step are stated in body_acceleration.hpp.
 
 #include "body_acceleration.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace sloshkit::vof::detail {
+namespace {
+
+// Index distance from a cell's lower to its upper face normal to d, and from a cell to its
+// neighbour along d (the layouts of CutCellGrid::face_index and cell_index).
+struct Strides {
+  std::size_t face[3];
+  std::size_t cell[3];
+  explicit Strides(const mesher::CutCellGrid& grid) {
+    const auto nx = static_cast<std::size_t>(grid.cells.x());
+    const auto ny = static_cast<std::size_t>(grid.cells.y());
+    face[0] = 1;
+    face[1] = nx;
+    face[2] = nx * ny;
+    cell[0] = 1;
+    cell[1] = nx;
+    cell[2] = nx * ny;
+  }
+};
+
+// Serial: a pass costs about as much as one sweep of a Jacobi smoother, a few passes per step,
+// and many short parallel regions cost more than they save when the cores are shared.
+// result_f = (C v)_f = -(2 w x (m_L U_L + m_R U_R))_e / (m_L + m_R) on open faces, U_c the cell
+// means of v (closed faces carry 0).
+void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                    const Eigen::Vector3d& two_w, const std::vector<double>& cell_mass,
+                    const Strides& strides, const FaceArray& v,
+                    std::vector<Eigen::Vector3d>& cell_momentum, FaceArray& result) {
+  const Eigen::Vector3i& cells = grid.cells;
+  cell_momentum.resize(grid.cell_count());
+  for (int k = 0; k < cells.z(); ++k) {
+    for (int j = 0; j < cells.y(); ++j) {
+      for (int i = 0; i < cells.x(); ++i) {
+        const std::size_t c = grid.cell_index(i, j, k);
+        Eigen::Vector3d u = Eigen::Vector3d::Zero();
+        for (int d = 0; d < 3; ++d) {
+          const auto ud = static_cast<std::size_t>(d);
+          const std::size_t lower = grid.face_index(d, i, j, k);
+          u[d] = 0.5 * (v[ud][lower] + v[ud][lower + strides.face[ud]]);
+        }
+        cell_momentum[c] = cell_mass[c] * u; // m_c U_c (0 in closed cells)
+      }
+    }
+  }
+  for (int e = 0; e < 3; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    result[ue].resize(grid.face_count(e));
+    const Eigen::Vector3i n = grid.face_extent(e);
+    for (int k = 0; k < n.z(); ++k) {
+      for (int j = 0; j < n.y(); ++j) {
+        for (int i = 0; i < n.x(); ++i) {
+          const std::size_t f = grid.face_index(e, i, j, k);
+          if (!mac.open[ue][f]) {
+            result[ue][f] = 0.0;
+            continue;
+          }
+          const std::size_t right = grid.cell_index(i, j, k);
+          const std::size_t left = right - strides.cell[ue];
+          const Eigen::Vector3d momentum = cell_momentum[left] + cell_momentum[right];
+          result[ue][f] = -two_w.cross(momentum)[e] / (cell_mass[left] + cell_mass[right]);
+        }
+      }
+    }
+  }
+}
+
+double max_abs(const FaceArray& v) {
+  double largest = 0.0;
+  for (const std::vector<double>& component : v) {
+    for (double value : component) {
+      largest = std::max(largest, std::abs(value));
+    }
+  }
+  return largest;
+}
+
+} // namespace
 
 void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                                     const FrameMotion& frame, const FaceArray& velocity,
+                                    const std::vector<double>& cell_mass, double dt,
                                     FaceArray& acceleration) {
-  const Eigen::Vector3d two_w = 2.0 * frame.angular_velocity;
-  const bool rotating = frame.angular_velocity.squaredNorm() > 0.0;
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
     acceleration[ue].resize(grid.face_count(e)); // every entry written below (0 on walls)
     const Eigen::Vector3i n = grid.face_extent(e);
-    const Eigen::Vector3i unit_e = Eigen::Vector3i::Unit(e);
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < n.z(); ++k) {
       for (int j = 0; j < n.y(); ++j) {
         for (int i = 0; i < n.x(); ++i) {
           const std::size_t fi = grid.face_index(e, i, j, k);
-          if (!mac.open[ue][fi]) {
-            acceleration[ue][fi] = 0.0;
-            continue;
-          }
-          double a = position_acceleration(frame, face_centre(grid, e, i, j, k))[e];
-          if (rotating) {
-            // Velocity vector at the face: own component, the others averaged from the four
-            // d faces of the two adjacent cells.
-            Eigen::Vector3d u = Eigen::Vector3d::Zero();
-            u[e] = velocity[ue][fi];
-            const Eigen::Vector3i right(i, j, k);
-            const Eigen::Vector3i left = right - unit_e;
-            for (int d = 0; d < 3; ++d) {
-              if (d == e) {
-                continue;
-              }
-              const auto ud = static_cast<std::size_t>(d);
-              const Eigen::Vector3i step = Eigen::Vector3i::Unit(d);
-              double sum = 0.0;
-              for (const Eigen::Vector3i& c : {left, right}) {
-                const Eigen::Vector3i up = c + step;
-                sum += velocity[ud][grid.face_index(d, c.x(), c.y(), c.z())] +
-                       velocity[ud][grid.face_index(d, up.x(), up.y(), up.z())];
-              }
-              u[d] = 0.25 * sum;
-            }
-            a -= two_w.cross(u)[e];
-          }
-          acceleration[ue][fi] = a;
+          acceleration[ue][fi] =
+              mac.open[ue][fi] ? position_acceleration(frame, face_centre(grid, e, i, j, k))[e]
+                               : 0.0;
         }
+      }
+    }
+  }
+  const double spin = frame.angular_velocity.norm();
+  const double scale = max_abs(velocity);
+  if (!(spin > 0.0) || !(scale > 0.0)) {
+    return;
+  }
+  if (!(spin * dt < 0.5)) {
+    throw std::invalid_argument("Coriolis step: |w| dt = " + std::to_string(spin * dt) +
+                                " rad; the frame may turn by at most 0.5 rad per flow step");
+  }
+  // Midpoint m of the Cayley step: m = u + tau C m, iterated from m = u; the error contracts by
+  // tan(|w| dt) per pass, stop at round-off of the velocity scale.
+  const double tau = std::tan(spin * dt) / (2.0 * spin);
+  const Eigen::Vector3d two_w = 2.0 * frame.angular_velocity;
+  const Strides strides(grid);
+  std::vector<Eigen::Vector3d> cell_momentum;
+  FaceArray midpoint = velocity;
+  FaceArray coriolis;
+  constexpr int max_passes = 100;
+  for (int pass = 0;; ++pass) {
+    apply_coriolis(grid, mac, two_w, cell_mass, strides, midpoint, cell_momentum, coriolis);
+    double change = 0.0;
+    for (int e = 0; e < 3; ++e) {
+      const auto ue = static_cast<std::size_t>(e);
+      for (std::size_t f = 0; f < coriolis[ue].size(); ++f) {
+        const double next = mac.open[ue][f] ? velocity[ue][f] + tau * coriolis[ue][f] : 0.0;
+        change = std::max(change, std::abs(next - midpoint[ue][f]));
+        midpoint[ue][f] = next;
+      }
+    }
+    if (change <= 4e-16 * scale) {
+      break;
+    }
+    if (pass == max_passes) {
+      throw std::runtime_error("Coriolis step: the Cayley iteration did not converge in " +
+                               std::to_string(max_passes) + " passes (last change " +
+                               std::to_string(change) +
+                               " m/s, |w| dt = " + std::to_string(spin * dt) + ")");
+    }
+  }
+  // u^+ - u^n = 2 (m - u^n).
+  for (int e = 0; e < 3; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    for (std::size_t f = 0; f < acceleration[ue].size(); ++f) {
+      if (mac.open[ue][f]) {
+        acceleration[ue][f] += 2.0 * (midpoint[ue][f] - velocity[ue][f]) / dt;
       }
     }
   }
