@@ -1,9 +1,17 @@
 // The CFD slosh plant (cfd_plant.hpp): sub-cycled FlowSolver steps under linearly interpolated
-// frame motion, time-averaged wall loads turned into slosh loads with loads_from_total (DESIGN.md,
+// frame motion, time-averaged loads turned into slosh loads with loads_from_total (DESIGN.md,
 // "Frames and equations"), and the fluid's mass properties and momentum from the cells and faces:
 //   m = sum m_c,  r_c = sum m_c r_c / m,  J = sum m_c (|r|^2 I - r r^T)  (cell centres, about O),
 //   P = w x (m r_c) + sum_f M_f u_f e_d,  L_O = J w + sum_f M_f r_f x (u_f e_d),
 // with the solver's masses m_c = (rho_g + (rho_l - rho_g) c) a_v h^3 and M_f = (m_L + m_R) / 2.
+// The loads returned by default are those of the fluid's momentum balance over each sub-step
+// [t_a, t_b] (docs/coupling.md, "Loads of the CFD plant"): with P, L_O as above (inertial momentum
+// relative to O, in B) and Newton-Euler about the accelerating point O,
+//   F   = m g - m a_O - (P_b - P_a)/dt - (w_a x P_a + w_b x P_b)/2,
+//   M_O = m r_c x (g - a_O) - (L_b - L_a)/dt - (w_a x L_a + w_b x L_b)/2   (r_c at the midpoint),
+// so that what the tank receives is exactly what the discrete fluid loses, and the total angular
+// momentum of structure, wheels and fluid is conserved up to the time integration. The wall
+// integral of pressure and stress (vof::WallLoads) is the independent estimate (last_wall_loads).
 #include "sloshkit/coupling/cfd_plant.hpp"
 #include "sloshkit/coupling/checkpoint_io.hpp"
 #include "sloshkit/vof_solver/checkpoint.hpp"
@@ -85,87 +93,18 @@ std::string from_hex(const std::string& hex) {
   return bytes;
 }
 
-} // namespace
+struct FluidMomenta {
+  Eigen::Vector3d linear = Eigen::Vector3d::Zero();  // P, kg m/s
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero(); // L_O, N m s
+  double kinetic_energy = 0.0;                       // relative to B, J
+};
 
-CfdPlant::CfdPlant(vof::FlowSolver solver, std::vector<double> initial_volume_fraction)
-    : solver_(std::move(solver)) {
-  if (initial_volume_fraction.size() != solver_.grid().cell_count()) {
-    throw std::invalid_argument("CFD plant: the initial volume fraction has " +
-                                std::to_string(initial_volume_fraction.size()) +
-                                " values, the grid has " +
-                                std::to_string(solver_.grid().cell_count()) + " cells");
-  }
-  accepted_ = solver_.make_state(std::move(initial_volume_fraction));
-  trial_ = accepted_;
-  frozen_ = mass_properties(
-      solver_.grid(), cell_masses(solver_.grid(), solver_.fluids(), accepted_.volume_fraction));
-  initial_volume_ = solver_.liquid_volume(accepted_);
-  if (!(initial_volume_ > 0.0)) {
-    throw std::invalid_argument("CFD plant: the initial state holds no liquid");
-  }
-}
-
-SloshLoads CfdPlant::start(const vof::FrameMotion& motion) {
-  motion_ = motion;
-  trial_motion_ = motion;
-  // The pressure responds at once to w' and a_O (added mass), so the initial loads are those of a
-  // flow step short enough to leave the fluid where it is (1e-9 s moves it by ~1e-9 |u| m); the
-  // step is not committed.
-  vof::FluidState probe = accepted_;
-  const vof::StepReport report = solver_.step(probe, motion, 1e-9);
-  return loads_from_total(frozen_, motion, report.wall_loads.force,
-                          report.wall_loads.moment_about_origin);
-}
-
-SloshLoads CfdPlant::trial_step(const vof::FrameMotion& start, const vof::FrameMotion& end,
-                                double dt) {
-  if (!(dt > 0.0)) {
-    throw std::invalid_argument("CFD plant: the coupling step must be > 0 s, got " +
-                                std::to_string(dt));
-  }
-  trial_ = accepted_;
-  SloshLoads mean;
-  double t = 0.0;
-  trial_substeps_ = 0;
-  // The last sub-step ends exactly at dt: the solver takes dt_max = dt - t when no limit is
-  // tighter; a remainder below 1e-12 dt is round-off of the sum of sub-steps.
-  while (dt - t > 1e-12 * dt) {
-    const vof::FrameMotion motion = interpolate(start, end, t / dt);
-    const vof::StepReport report = solver_.step(trial_, motion, dt - t);
-    const SloshLoads loads = loads_from_total(frozen_, motion, report.wall_loads.force,
-                                              report.wall_loads.moment_about_origin);
-    const double w = report.dt / dt;
-    mean.force += w * loads.force;
-    mean.moment_about_origin += w * loads.moment_about_origin;
-    mean.slosh_force += w * loads.slosh_force;
-    mean.slosh_torque += w * loads.slosh_torque;
-    t += report.dt;
-    ++trial_substeps_;
-  }
-  trial_motion_ = end;
-  return mean;
-}
-
-void CfdPlant::accept() {
-  std::swap(accepted_, trial_);
-  trial_ = accepted_;
-  motion_ = trial_motion_;
-  total_substeps_ += trial_substeps_;
-}
-
-LiquidDiagnostics CfdPlant::diagnostics() const {
-  const mesher::CutCellGrid& grid = solver_.grid();
-  const std::vector<double> mass = cell_masses(grid, solver_.fluids(), accepted_.volume_fraction);
-  const FrozenLiquid now = mass_properties(grid, mass);
-  const Eigen::Vector3d& w = motion_.angular_velocity;
+// Momentum as the solver carries it: component d of the absolute velocity (w x r + u) on each
+// open face with the face mass, plus the wall-carried part of each cell (the open volume its
+// faces' control volumes leave out), rigid with the tank, with the moment arm of wall_loads.cpp.
+FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const std::vector<double>& mass,
+                           const vof::FluidState& state, const Eigen::Vector3d& w) {
   const double h = grid.spacing;
-  LiquidDiagnostics d;
-  d.centre_of_mass = now.centre;
-  d.volume_error = (solver_.liquid_volume(accepted_) - initial_volume_) / initial_volume_;
-  d.has_momentum = true;
-  // Momentum as the solver carries it: component d of the absolute velocity (w x r + u) on each
-  // open face with the face mass, plus the wall-carried part of each cell (the open volume its
-  // faces' control volumes leave out), rigid with the tank, with the moment arm of wall_loads.cpp.
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular = Eigen::Vector3d::Zero();
   double kinetic = 0.0;
@@ -173,7 +112,7 @@ LiquidDiagnostics CfdPlant::diagnostics() const {
     const auto ue = static_cast<std::size_t>(e);
     const Eigen::Vector3i n = grid.face_extent(e);
     const Eigen::Vector3i step = Eigen::Vector3i::Unit(e);
-    const std::vector<double>& u = accepted_.face_velocity[ue];
+    const std::vector<double>& u = state.face_velocity[ue];
     for (int k = 0; k < n.z(); ++k) {
       for (int j = 0; j < n.y(); ++j) {
         for (int i = 0; i < n.x(); ++i) {
@@ -237,9 +176,151 @@ LiquidDiagnostics CfdPlant::diagnostics() const {
       }
     }
   }
-  d.kinetic_energy = kinetic;
-  d.linear_momentum = momentum;
-  d.angular_momentum = angular;
+  FluidMomenta result;
+  result.linear = momentum;
+  result.angular = angular;
+  result.kinetic_energy = kinetic;
+  return result;
+}
+
+} // namespace
+
+CfdPlant::CfdPlant(vof::FlowSolver solver, std::vector<double> initial_volume_fraction,
+                   CfdLoadEstimate estimate)
+    : solver_(std::move(solver)), estimate_(estimate) {
+  if (initial_volume_fraction.size() != solver_.grid().cell_count()) {
+    throw std::invalid_argument("CFD plant: the initial volume fraction has " +
+                                std::to_string(initial_volume_fraction.size()) +
+                                " values, the grid has " +
+                                std::to_string(solver_.grid().cell_count()) + " cells");
+  }
+  accepted_ = solver_.make_state(std::move(initial_volume_fraction));
+  trial_ = accepted_;
+  frozen_ = mass_properties(
+      solver_.grid(), cell_masses(solver_.grid(), solver_.fluids(), accepted_.volume_fraction));
+  initial_volume_ = solver_.liquid_volume(accepted_);
+  if (!(initial_volume_ > 0.0)) {
+    throw std::invalid_argument("CFD plant: the initial state holds no liquid");
+  }
+}
+
+SloshLoads CfdPlant::start(const vof::FrameMotion& motion) {
+  motion_ = motion;
+  trial_motion_ = motion;
+  // The pressure responds at once to w' and a_O (added mass), so the initial loads are those of a
+  // flow step short enough to leave the fluid where it is (1e-9 s moves it by ~1e-9 |u| m); the
+  // step is not committed. Wall-integrated: over so short a step the momentum difference of the
+  // balance estimate is round-off amplified by 1/dt, and the loop iterates start() to a fixed
+  // point. The first step's extrapolation through this sample makes the impulse of that step
+  // (the mean of its end values) the step's own mean whatever this sample's error.
+  vof::FluidState probe = accepted_;
+  const vof::StepReport report = solver_.step(probe, motion, 1e-9);
+  previous_ = loads_from_total(frozen_, motion, report.wall_loads.force,
+                               report.wall_loads.moment_about_origin);
+  previous_lead_ = 0.0;
+  return previous_;
+}
+
+SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& start,
+                             const vof::FrameMotion& end, double dt, SloshLoads& wall_mean) {
+  const mesher::CutCellGrid& grid = solver_.grid();
+  const vof::Fluids& fluids = solver_.fluids();
+  SloshLoads mean;
+  wall_mean = SloshLoads{};
+  double t = 0.0;
+  long substeps = 0;
+  std::vector<double> mass = cell_masses(grid, fluids, state.volume_fraction);
+  Eigen::Vector3d centre = mass_properties(grid, mass).centre;
+  FluidMomenta momenta = fluid_momenta(grid, mass, state, start.angular_velocity);
+  // The last sub-step ends exactly at dt: the solver takes dt_max = dt - t when no limit is
+  // tighter; a remainder below 1e-12 dt is round-off of the sum of sub-steps.
+  while (dt - t > 1e-12 * dt) {
+    const vof::FrameMotion motion = interpolate(start, end, t / dt);
+    const vof::StepReport report = solver_.step(state, motion, dt - t);
+    const double w = report.dt / dt;
+    const SloshLoads wall = loads_from_total(frozen_, motion, report.wall_loads.force,
+                                             report.wall_loads.moment_about_origin);
+    Eigen::Vector3d force = wall.force;
+    Eigen::Vector3d moment = wall.moment_about_origin;
+    if (estimate_ == CfdLoadEstimate::momentum_balance) {
+      // Balance over the sub-step with the motion the solver used (held from its start), the
+      // rigid-rotation parts of P and L with w at either end, w x (.) by the trapezoid rule.
+      const vof::FrameMotion next = interpolate(start, end, (t + report.dt) / dt);
+      mass = cell_masses(grid, fluids, state.volume_fraction);
+      const FrozenLiquid after = mass_properties(grid, mass);
+      const FluidMomenta next_momenta = fluid_momenta(grid, mass, state, next.angular_velocity);
+      const Eigen::Vector3d& w_a = motion.angular_velocity;
+      const Eigen::Vector3d& w_b = next.angular_velocity;
+      const Eigen::Vector3d body = motion.gravity - motion.origin_acceleration;
+      force = after.mass * body - (next_momenta.linear - momenta.linear) / report.dt -
+              0.5 * (w_a.cross(momenta.linear) + w_b.cross(next_momenta.linear));
+      moment = after.mass * (0.5 * (centre + after.centre)).cross(body) -
+               (next_momenta.angular - momenta.angular) / report.dt -
+               0.5 * (w_a.cross(momenta.angular) + w_b.cross(next_momenta.angular));
+      momenta = next_momenta;
+      centre = after.centre;
+    }
+    const SloshLoads loads = loads_from_total(frozen_, motion, force, moment);
+    mean.force += w * loads.force;
+    mean.moment_about_origin += w * loads.moment_about_origin;
+    mean.slosh_force += w * loads.slosh_force;
+    mean.slosh_torque += w * loads.slosh_torque;
+    wall_mean.force += w * wall.force;
+    wall_mean.moment_about_origin += w * wall.moment_about_origin;
+    wall_mean.slosh_force += w * wall.slosh_force;
+    wall_mean.slosh_torque += w * wall.slosh_torque;
+    t += report.dt;
+    ++substeps;
+  }
+  last_advance_substeps_ = substeps;
+  return mean;
+}
+
+SloshLoads CfdPlant::trial_step(const vof::FrameMotion& start, const vof::FrameMotion& end,
+                                double dt) {
+  if (!(dt > 0.0)) {
+    throw std::invalid_argument("CFD plant: the coupling step must be > 0 s, got " +
+                                std::to_string(dt));
+  }
+  trial_ = accepted_;
+  trial_mean_ = advance(trial_, start, end, dt, last_wall_loads_);
+  trial_dt_ = dt;
+  trial_substeps_ = last_advance_substeps_;
+  trial_motion_ = end;
+  // The mean over the step belongs to its midpoint; the loop wants the loads at t + dt (it
+  // interpolates linearly between the ends of the step). Linear extrapolation of F, M_O through
+  // the previous sample (the last step's mean, at its midpoint, or the start loads, at t0), and
+  // the frozen-liquid part with the motion at t + dt itself, remove the half-step lag that
+  // otherwise shows as a momentum drift of the coupled loop growing with t and proportional to dt.
+  const double reach = 0.5 * dt / (0.5 * dt + previous_lead_);
+  const Eigen::Vector3d force = trial_mean_.force + reach * (trial_mean_.force - previous_.force);
+  const Eigen::Vector3d moment =
+      trial_mean_.moment_about_origin +
+      reach * (trial_mean_.moment_about_origin - previous_.moment_about_origin);
+  return loads_from_total(frozen_, end, force, moment);
+}
+
+void CfdPlant::accept() {
+  std::swap(accepted_, trial_);
+  trial_ = accepted_;
+  motion_ = trial_motion_;
+  total_substeps_ += trial_substeps_;
+  previous_ = trial_mean_;
+  previous_lead_ = 0.5 * trial_dt_;
+}
+
+LiquidDiagnostics CfdPlant::diagnostics() const {
+  const mesher::CutCellGrid& grid = solver_.grid();
+  const std::vector<double> mass = cell_masses(grid, solver_.fluids(), accepted_.volume_fraction);
+  const FrozenLiquid now = mass_properties(grid, mass);
+  LiquidDiagnostics d;
+  d.centre_of_mass = now.centre;
+  d.volume_error = (solver_.liquid_volume(accepted_) - initial_volume_) / initial_volume_;
+  d.has_momentum = true;
+  const FluidMomenta momenta = fluid_momenta(grid, mass, accepted_, motion_.angular_velocity);
+  d.kinetic_energy = momenta.kinetic_energy;
+  d.linear_momentum = momenta.linear;
+  d.angular_momentum = momenta.angular;
   return d;
 }
 
@@ -249,6 +330,9 @@ void CfdPlant::write_state(std::ostream& out) const {
   checkpoint::put(out, std::string("cfd"));
   checkpoint::put(out, motion_);
   checkpoint::put(out, static_cast<long>(total_substeps_));
+  checkpoint::put<3>(out, previous_.force);
+  checkpoint::put<3>(out, previous_.moment_about_origin);
+  checkpoint::put(out, previous_lead_);
   checkpoint::put(out, to_hex(fluid.str()));
 }
 
@@ -256,6 +340,9 @@ void CfdPlant::read_state(std::istream& in) {
   checkpoint::expect(in, "cfd");
   motion_ = checkpoint::get_motion(in);
   total_substeps_ = checkpoint::get_long(in);
+  previous_.force = checkpoint::get_vector<3>(in);
+  previous_.moment_about_origin = checkpoint::get_vector<3>(in);
+  previous_lead_ = checkpoint::get_double(in);
   std::string hex;
   if (!(in >> hex)) {
     throw std::runtime_error("CFD plant checkpoint: the fluid state is missing");

@@ -3,7 +3,9 @@
 //    the wall force is F = -m_l a_O and the slosh torque Gamma_s = M_O + m_l r_c0 x a_O vanishes;
 //  * a free-floating spacecraft with a partly filled tank, wheels spun up and no external torque:
 //    the total angular momentum of structure, wheels and fluid (the fluid's own, from its faces)
-//    is conserved by the partitioned coupled step.
+//    is conserved by the partitioned coupled step to 1e-6 (issue 5), with the plant's default
+//    momentum-balance loads; the wall-integrated loads are printed beside (their O(h) mismatch with
+//    the discrete momentum shows there).
 #include "sloshkit/coupling/cfd_plant.hpp"
 #include "sloshkit/coupling/controller.hpp"
 #include "sloshkit/coupling/coupled_simulation.hpp"
@@ -44,16 +46,18 @@ TEST(CfdPlant, FullTankUnderTranslationalAcceleration) {
   vof::FrameMotion from = a;
   for (int n = 0; n < 5; ++n) {
     const vof::FrameMotion to = n % 2 == 0 ? b : a;
-    const SloshLoads loads = plant.trial_step(from, to, dt);
+    plant.trial_step(from, to, dt);
     plant.accept();
-    // The loads are the time average over the step of F(t) = -m a_O(t): with a single sub-step
-    // the motion is the step's start.
+    // The mean loads over the step of F(t) = -m a_O(t): with a single sub-step the motion is the
+    // step's start. Both estimates (momentum balance and wall integral) must give it.
     ASSERT_EQ(plant.last_substeps(), 1) << "the test expects one flow step per coupling step";
     const Eigen::Vector3d mean_acceleration = from.origin_acceleration;
     const Eigen::Vector3d expected = -frozen.mass * mean_acceleration;
-    force_error = std::max(force_error, (loads.force - expected).norm() / expected.norm());
     const double scale = frozen.mass * mean_acceleration.norm() * (cells.cast<double>() * h).norm();
-    torque_error = std::max(torque_error, loads.slosh_torque.norm() / scale);
+    for (const SloshLoads& loads : {plant.last_mean_loads(), plant.last_wall_loads()}) {
+      force_error = std::max(force_error, (loads.force - expected).norm() / expected.norm());
+      torque_error = std::max(torque_error, loads.slosh_torque.norm() / scale);
+    }
     from = to;
   }
   std::printf("CFD plant, full tank under a_O: measured max |F + m a_O| / |m a_O| %.3e (tolerance "
@@ -88,7 +92,8 @@ TEST(CfdPlant, CheckpointRoundTrip) {
   EXPECT_EQ(a.moment_about_origin, b.moment_about_origin);
 }
 
-double free_floating_drift(int cells, double dt, int sub_iterations, double end_time) {
+double free_floating_drift(int cells, double dt, int sub_iterations, double end_time,
+                           CfdLoadEstimate estimate = CfdLoadEstimate::momentum_balance) {
   // A 6 x 6 x 6 box tank of 2 cm cells, off O, half full of water along z; the spacecraft spins
   // with the wheels spun up and no torque, so the liquid is set in motion by the rotation alone.
   const double h = 0.12 / cells;
@@ -102,7 +107,7 @@ double free_floating_drift(int cells, double dt, int sub_iterations, double end_
       }
     }
   }
-  auto plant = std::make_unique<CfdPlant>(vof::FlowSolver(grid, water_air()), c);
+  auto plant = std::make_unique<CfdPlant>(vof::FlowSolver(grid, water_air()), c, estimate);
   const FrozenLiquid frozen = plant->frozen_liquid();
   SimulationConfig config;
   config.dry_body.mass = 7.0;
@@ -123,21 +128,21 @@ double free_floating_drift(int cells, double dt, int sub_iterations, double end_
 }
 
 TEST(CfdPlant, FreeFloatingAngularMomentum) {
-  // Issue 5 asks 1e-6. Measured: the drift does not depend on dt (time integration and the
-  // coupling are consistent) but on the cell size, about first order: the discrete angular
-  // momentum balance of the MAC grid is not exact (most likely the rotating-frame terms, which
-  // interpolate velocities between face directions; not yet traced). The test holds the 1 cm figure
-  // and the decrease with h.
+  // Measured (docs/coupling.md, "Loads of the CFD plant"): with the momentum-balance loads the
+  // drift no longer depends on the cell size and is first order in dt (the partitioned step);
+  // with the wall integral it is first order in h (the wall integral is not the exact rate of the
+  // discrete angular momentum), 9.8e-6 at 2 cm and 4.2e-6 at 1 cm.
   const double coarse = free_floating_drift(6, 0.01, 8, 0.3);
   const double fine = free_floating_drift(12, 0.01, 8, 0.3);
-  const double fine_half_dt = free_floating_drift(12, 0.005, 8, 0.3);
+  const double coarse_half_dt = free_floating_drift(6, 0.005, 8, 0.3);
+  const double wall = free_floating_drift(6, 0.01, 8, 0.3, CfdLoadEstimate::wall_integral);
   std::printf("CFD plant, free-floating spacecraft, 0.3 s: measured max |L - L0| / |L0| %.3e (2 cm "
-              "cells), %.3e (1 cm), %.3e (1 cm, dt / 2); tolerance 1e-5 at 1 cm (issue 5 asks "
-              "1e-6: not reached), ratio 2 cm / 1 cm %.2f (required > 1.5)\n",
-              coarse, fine, fine_half_dt, coarse / fine);
-  EXPECT_LT(fine, 1e-5);
-  EXPECT_LT(fine_half_dt, 1e-5);
-  EXPECT_GT(coarse / fine, 1.5);
+              "cells), %.3e (1 cm), %.3e (2 cm, dt / 2); tolerance 1e-6 (issue 5); with the "
+              "wall-integrated loads instead %.3e (2 cm, not asserted)\n",
+              coarse, fine, coarse_half_dt, wall);
+  EXPECT_LT(coarse, 1e-6);
+  EXPECT_LT(fine, 1e-6);
+  EXPECT_LT(coarse_half_dt, 1e-6);
 }
 
 } // namespace

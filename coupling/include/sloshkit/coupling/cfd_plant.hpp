@@ -5,8 +5,12 @@
 // A coupling step [t, t + dt] sub-cycles FlowSolver::step with its own stability limits; each
 // sub-step sees the frame motion interpolated linearly over the coupling step at the sub-step's
 // start (the solver evaluates the motion there). The returned loads are the time averages over the
-// sub-steps of the wall loads F, M_O and of the slosh part from loads_from_total (per sub-step,
-// with that sub-step's motion):
+// sub-steps of F, M_O and of the slosh part from loads_from_total (per sub-step, with that
+// sub-step's motion). F, M_O are by default those of the fluid's discrete momentum balance (the
+// rate of the momentum and angular momentum that diagnostics() reports, cfd_plant.cpp), so that
+// the coupled loop conserves the total angular momentum; the wall integral of pressure and stress
+// is the alternative (CfdLoadEstimate::wall_integral) and is always available from
+// last_wall_loads(). The slosh part is
 //   F_s = F + m (a_O + w' x r_c0 + w x (w x r_c0)),  Gamma_s = M_O + J_0 w' + w x (J_0 w) + m r_c0
 //   x a_O.
 // The frozen part (m, r_c0, J_0 about O) is that of the whole fluid in the tank at t = 0 (cell
@@ -22,15 +26,22 @@
 
 namespace sloshkit::coupling {
 
+/// Which estimate of the fluid's loads the plant returns (both are computed every sub-step).
+enum class CfdLoadEstimate {
+  momentum_balance, ///< minus the rate of the fluid's discrete (angular) momentum, inertial
+  wall_integral     ///< sum over the walls of (-p n + tau n) A and its moment (vof::WallLoads)
+};
+
 class CfdPlant final : public SloshPlant {
  public:
   /// `initial_volume_fraction`: c per cell of solver.grid(); the fluid starts at rest.
-  CfdPlant(vof::FlowSolver solver, std::vector<double> initial_volume_fraction);
+  CfdPlant(vof::FlowSolver solver, std::vector<double> initial_volume_fraction,
+           CfdLoadEstimate estimate = CfdLoadEstimate::momentum_balance);
 
   std::string name() const override { return "cfd"; }
   FrozenLiquid frozen_liquid() const override { return frozen_; }
   /// The loads of the initial state under `motion`: those of an uncommitted 1e-9 s flow step (the
-  /// pressure's instantaneous response to w' and a_O).
+  /// pressure's instantaneous response to w' and a_O), wall-integrated.
   SloshLoads start(const vof::FrameMotion& motion) override;
   SloshLoads trial_step(const vof::FrameMotion& start, const vof::FrameMotion& end,
                         double dt) override;
@@ -48,14 +59,31 @@ class CfdPlant final : public SloshPlant {
   /// Flow-solver sub-steps of the last trial step and of all accepted steps.
   long last_substeps() const { return trial_substeps_; }
   long total_substeps() const { return total_substeps_; }
+  /// Time means over the last trial step of the wall-integrated loads and of the chosen estimate
+  /// (with their slosh parts), for comparing the two; trial_step returns the latter extrapolated to
+  /// the end of the step.
+  const SloshLoads& last_wall_loads() const { return last_wall_loads_; }
+  const SloshLoads& last_mean_loads() const { return trial_mean_; }
 
  private:
+  // Sub-cycles the solver on `state` over [0, dt]; returns the mean loads of the chosen estimate
+  // and the wall-integrated ones in `wall_mean`.
+  SloshLoads advance(vof::FluidState& state, const vof::FrameMotion& start,
+                     const vof::FrameMotion& end, double dt, SloshLoads& wall_mean);
+
   vof::FlowSolver solver_;
   vof::FluidState accepted_;
   vof::FluidState trial_;
   vof::FrameMotion motion_{};
   vof::FrameMotion trial_motion_{};
   FrozenLiquid frozen_;
+  CfdLoadEstimate estimate_ = CfdLoadEstimate::momentum_balance;
+  SloshLoads last_wall_loads_{};
+  SloshLoads trial_mean_{};    // mean loads of the last trial step
+  double trial_dt_ = 0.0;      // its length, s
+  SloshLoads previous_{};      // mean of the last accepted step (or the start loads)
+  double previous_lead_ = 0.0; // time from that sample to the accepted state, s
+  long last_advance_substeps_ = 0;
   double initial_volume_ = 0.0;
   long trial_substeps_ = 0;
   long total_substeps_ = 0;
