@@ -52,3 +52,5 @@ target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
 sloshkit_add_test(NAME ns_inertial_oscillation_test SOURCES ns_inertial_oscillation_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 target_include_directories(ns_inertial_oscillation_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
+sloshkit_add_test(NAME ns_solid_body_rotation_test SOURCES ns_solid_body_rotation_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
