@@ -8,7 +8,8 @@
 // [t_a, t_b] (docs/coupling.md, "Loads of the CFD plant"): with P, L_O as above (inertial momentum
 // relative to O, in B) and Newton-Euler about the accelerating point O,
 //   F   = m g - m a_O - (P_b - P_a)/dt - (w_a x P_a + w_b x P_b)/2,
-//   M_O = m r_c x (g - a_O) - (L_b - L_a)/dt - (w_a x L_a + w_b x L_b)/2   (r_c at the midpoint),
+//   M_O = m r_c x (g - a_O) - (L_b - L_a)/dt - (w_a x L_a + w_b x L_b)/2,
+// with r_c at t_b (the solver applies the body forces with the step-end masses),
 // so that what the tank receives is exactly what the discrete fluid loses, and the total angular
 // momentum of structure, wheels and fluid is conserved up to the time integration. The wall
 // integral of pressure and stress (vof::WallLoads) is the independent estimate (last_wall_loads).
@@ -230,7 +231,6 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
   double t = 0.0;
   long substeps = 0;
   std::vector<double> mass = cell_masses(grid, fluids, state.volume_fraction);
-  Eigen::Vector3d centre = mass_properties(grid, mass).centre;
   FluidMomenta momenta = fluid_momenta(grid, mass, state, start.angular_velocity);
   // The last sub-step ends exactly at dt: the solver takes dt_max = dt - t when no limit is
   // tighter; a remainder below 1e-12 dt is round-off of the sum of sub-steps.
@@ -254,11 +254,10 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
       const Eigen::Vector3d body = motion.gravity - motion.origin_acceleration;
       force = after.mass * body - (next_momenta.linear - momenta.linear) / report.dt -
               0.5 * (w_a.cross(momenta.linear) + w_b.cross(next_momenta.linear));
-      moment = after.mass * (0.5 * (centre + after.centre)).cross(body) -
+      moment = after.mass * after.centre.cross(body) -
                (next_momenta.angular - momenta.angular) / report.dt -
                0.5 * (w_a.cross(momenta.angular) + w_b.cross(next_momenta.angular));
       momenta = next_momenta;
-      centre = after.centre;
     }
     const SloshLoads loads = loads_from_total(frozen_, motion, force, moment);
     mean.force += w * loads.force;

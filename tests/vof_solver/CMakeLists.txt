@@ -54,3 +54,5 @@ sloshkit_add_test(NAME ns_inertial_oscillation_test SOURCES ns_inertial_oscillat
 target_include_directories(ns_inertial_oscillation_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
 sloshkit_add_test(NAME ns_solid_body_rotation_test SOURCES ns_solid_body_rotation_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME ns_loads_balance_test SOURCES ns_loads_balance_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
