@@ -9,7 +9,8 @@
 // far from the walls (where the walls' influence, which travels about one cell per step with
 // weight ~ (|w| dt)^distance, is below round-off) at every step against the exact rotation, and
 // the kinetic energy of the whole box (Cayley: conserved to round-off). An explicit Euler
-// Coriolis step would make the direction error (2 |w| dt)^3 / 3 per step, 1.6e-2 over the period.
+// Coriolis step would lag (2 |w| dt)^3 / 3 per step, 5e-2 rad over the period, and grow the
+// velocity by 64 %; the plain Cayley step (tau = dt / 2) would lag 1.3e-2 rad.
 
 #include "body_acceleration.hpp"
 #include "mac_geometry.hpp"
