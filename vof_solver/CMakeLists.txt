@@ -25,6 +25,8 @@ add_library(sloshkit_vof_solver STATIC
   src/flow_solver.cpp
   src/checkpoint.cpp
   src/vtk_output.cpp
+  # wall pressure pads (branch cfd-plant)
+  src/pad_pressures.cpp
   # curvature (branch vof-advection)
   src/height_function.cpp
 )

@@ -539,26 +539,49 @@ std::vector<Parameter> declare_case_schema() {
       "", closed(1.0, 24.0), defaults(std::int64_t{12}),
       "pad converter resolution (SPICEsat LSS: 12)"));
   s.push_back(integer(
-      "sensors.pad_strips", [](auto& c) -> auto& { return c.sensors.pad_strips; }, "",
-      closed(0.0, 360.0), defaults(std::int64_t{8}),
-      "pad strips along the straight part of the tank, equally spaced in azimuth (SPICEsat: 8)"));
-  s.push_back(integer(
-      "sensors.pads_per_strip", [](auto& c) -> auto& { return c.sensors.pads_per_strip; }, "",
-      closed(1.0, 10000.0), defaults(std::int64_t{16}),
-      "pads per strip, equally spaced along the straight part (SPICEsat: 16)"));
-  s.push_back(real(
-      "sensors.pad_size", [](auto& c) -> auto& { return c.sensors.pad_size; }, "m", positive(),
-      defaults(0.005), "edge of a square pad (SPICEsat: 0.005)"));
-  s.push_back(real(
-      "sensors.pad_first_strip_angle_deg",
-      [](auto& c) -> auto& { return c.sensors.pad_first_strip_angle_deg; }, "deg",
-      closed(-360.0, 360.0), defaults(0.0),
-      "azimuth of the first strip about the tank axis, from the next body axis in x-y-z order "
-      "(axis x: from +y towards +z)"));
-  s.push_back(integer(
       "sensors.noise_seed", [](auto& c) -> auto& { return c.sensors.noise_seed; }, "",
       closed(0.0, 2147483647.0), defaults(std::int64_t{1}),
       "seed of the sensor noise generator (same seed, same noise)"));
+
+  // [pads]
+  s.push_back(boolean(
+      "pads.enabled", [](auto& c) -> auto& { return c.pads.enabled; }, defaults(true),
+      "sample the pad pressures (CFD plant; out/pads.csv, out/sensors/pads.csv)"));
+  s.push_back(integer(
+      "pads.pads_per_strip", [](auto& c) -> auto& { return c.pads.pads_per_strip; }, "",
+      closed(1.0, 10000.0), defaults(std::int64_t{16}), "pads per strip (SPICEsat: 16)"));
+  s.push_back(real(
+      "pads.size", [](auto& c) -> auto& { return c.pads.size; }, "m", positive(), defaults(0.005),
+      "edge of a square pad on the tank surface (SPICEsat: 0.005)"));
+  s.push_back(integer(
+      "pads.wall_strips", [](auto& c) -> auto& { return c.pads.wall_strips; }, "",
+      closed(0.0, 360.0), defaults(std::int64_t{6}),
+      "strips along the straight part, equally spaced in azimuth, dividing the cylinder into "
+      "sectors (SPICEsat: 6)"));
+  s.push_back(real(
+      "pads.wall_first_angle_deg", [](auto& c) -> auto& { return c.pads.wall_first_angle_deg; },
+      "deg", closed(-360.0, 360.0), defaults(0.0),
+      "azimuth of wall strip 0 about the tank axis, from the next body axis in x-y-z order (axis "
+      "x: from +y towards +z)"));
+  s.push_back(real(
+      "pads.wall_axial_start", [](auto& c) -> auto& { return c.pads.wall_axial_start; }, "m", any(),
+      defaults(-0.06),
+      "axial position of the centre of pad 0 of each wall strip, from the tank centre along "
+      "+axis"));
+  s.push_back(real(
+      "pads.wall_pitch", [](auto& c) -> auto& { return c.pads.wall_pitch; }, "m", positive(),
+      defaults(0.008), "axial distance between the pad centres of a wall strip"));
+  s.push_back(boolean(
+      "pads.cap_strips", [](auto& c) -> auto& { return c.pads.cap_strips; }, defaults(true),
+      "one strip across each head through its apex (SPICEsat: 2 end-cap strips)"));
+  s.push_back(real(
+      "pads.cap_angle_deg", [](auto& c) -> auto& { return c.pads.cap_angle_deg; }, "deg",
+      closed(-360.0, 360.0), defaults(0.0),
+      "azimuth of the cap strips' direction, measured like wall_first_angle_deg"));
+  s.push_back(real(
+      "pads.cap_pitch", [](auto& c) -> auto& { return c.pads.cap_pitch; }, "m", positive(),
+      defaults(0.005),
+      "arc length on the head between the pad centres of a cap strip (centred on the apex)"));
 
   // [run]
   s.push_back(real(
@@ -611,6 +634,7 @@ const std::vector<Section>& case_sections() {
       {"controller", "attitude control"},
       {"plant", "what produces the slosh loads"},
       {"sensors", "measurement suites: MSS gyro and accelerometer, LSS pressure pads"},
+      {"pads", "placement of the LSS pressure pads on the tank wall"},
       {"run", "time stepping"},
       {"output", "what is written where"},
   };

@@ -3,7 +3,14 @@
 //   resolved.toml          the case with defaults, program version and thread count
 //   history.csv            one row per output.history_interval (columns: docs/coupling.md)
 //   sensors/gyro.csv, sensors/accelerometer.csv   timestamped sensor samples
-//   summary.json           peak |F_s|, |Gamma_s|, |Gamma_rw| per axis, momentum drift, wall time
+//   pads.csv, sensors/pads.csv   CFD plant with [pads]: each pad's mean wall pressure relative to
+//                          its tare at the history instants, and the 12-bit pad sensor readings
+//   summary.json           peak |F_s|, |Gamma_s|, |Gamma_rw| per axis, peak pad pressure (Pa and
+//                          psi), momentum drift, wall time
+//   vtk/fields_<n>.vti, vtk/interface_<n>.vtp, vtk/fields.pvd, vtk/interface.pvd
+//                          CFD plant with output.vtk_interval > 0: the fluid fields and the PLIC
+//                          interface every vtk_interval of simulated time (written during the run,
+//                          each file atomically; the .pvd indexes are rewritten after each output)
 // All files appear only once the run has finished (OutputFiles); a progress line with the ETA goes
 // to stderr while it runs. With run.checkpoint_interval > 0 the coupled state is written to
 // <output>/checkpoint.txt (atomically) at that interval of simulated time; `--restart` continues
@@ -27,6 +34,9 @@
 #include "sloshkit/coupling/coupled_simulation.hpp"
 #include "sloshkit/coupling/emm_plant.hpp"
 #include "sloshkit/coupling/spring_mass_plant.hpp"
+#include "sloshkit/vof_solver/pad_pressures.hpp"
+#include "sloshkit/vof_solver/plic.hpp"
+#include "sloshkit/vof_solver/vtk_output.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
@@ -245,7 +255,31 @@ coupling::DryBody add_rigid_liquid(coupling::DryBody dry, const FrozenLiquid& li
   return dry;
 }
 
-/// The CFD plant of the case: the tank's cut-cell grid, the initial liquid fraction, the fluids.
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kPascalPerPsi = 6894.757293168;
+
+/// The pads of [pads] on the case's tank (InputError when a strip leaves its wall part).
+std::vector<vof::PadPatch> pads_of_case(const Case& the_case, const mesher::Tank& tank) {
+  const PadsSpec& p = the_case.pads;
+  vof::PadLayout layout;
+  layout.pads_per_strip = p.pads_per_strip;
+  layout.size = p.size;
+  layout.wall_strips = p.wall_strips;
+  layout.wall_first_angle = p.wall_first_angle_deg * kPi / 180.0;
+  layout.wall_axial_start = p.wall_axial_start;
+  layout.wall_pitch = p.wall_pitch;
+  layout.cap_strips = p.cap_strips;
+  layout.cap_angle = p.cap_angle_deg * kPi / 180.0;
+  layout.cap_pitch = p.cap_pitch;
+  try {
+    return vof::make_pad_layout(tank, layout);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(the_case.file.string() + ": [pads]: " + e.what());
+  }
+}
+
+/// The CFD plant of the case: the tank's cut-cell grid, the initial liquid fraction, the fluids,
+/// and the pads of [pads] when enabled.
 std::unique_ptr<coupling::CfdPlant> cfd_plant_of_case(const Case& the_case) {
   const mesher::Tank tank = make_tank(the_case);
   mesher::CutCellGrid grid = build_case_grid(the_case, tank);
@@ -266,8 +300,16 @@ std::unique_ptr<coupling::CfdPlant> cfd_plant_of_case(const Case& the_case) {
   // Not measured on the 3 mm cases, where the factorisation costs more.
   solver_options.poisson.method = vof::PoissonMethod::cholmod_direct;
   try {
-    return std::make_unique<coupling::CfdPlant>(
+    std::optional<vof::PadSampler> pads;
+    if (the_case.pads.enabled) {
+      pads.emplace(grid, tank, pads_of_case(the_case, tank));
+    }
+    auto plant = std::make_unique<coupling::CfdPlant>(
         vof::FlowSolver(std::move(grid), fluids, solver_options), std::move(fraction));
+    if (pads) {
+      plant->set_pads(std::move(*pads));
+    }
+    return plant;
   } catch (const std::invalid_argument& e) {
     throw InputError(the_case.file.string() + ": " + e.what());
   }
@@ -364,10 +406,6 @@ nlohmann::ordered_json vector_json(const Eigen::Vector3d& v) {
 void run_case(const RunOptions& options) {
   const Case the_case = load_case(options.case_directory);
   const ProgramInfo program = prepare_program(the_case);
-  if (the_case.controller.governor) {
-    std::cerr << "slosh run: note: controller.governor_max_pad_pressure needs pad pressures (CFD "
-                 "plant); only the torque bound is applied\n";
-  }
 
   std::unique_ptr<coupling::SloshPlant> plant;
   if (the_case.plant.kind == PlantKind::cfd) {
@@ -440,9 +478,26 @@ void run_case(const RunOptions& options) {
     }
   }
 
+  // Pads: names from the layout, in the plant's order; the LSS sensor reads them.
+  std::vector<std::string> pad_names;
+  std::vector<coupling::PadSensor> pad_sensors;
+  if (!plant->pad_pressures().empty()) {
+    for (const vof::PadPatch& pad : pads_of_case(the_case, make_tank(the_case))) {
+      pad_names.push_back(pad.name);
+    }
+    coupling::PadSensorParams pad_sensor;
+    pad_sensor.rate = sensors.pad_rate;
+    pad_sensor.full_scale = sensors.pad_full_scale;
+    pad_sensor.resolution_bits = sensors.pad_resolution_bits;
+    pad_sensor.activation_threshold = sensors.pad_threshold;
+    pad_sensor.noise = sensors.pad_noise;
+    pad_sensor.seed = static_cast<std::uint64_t>(sensors.noise_seed) + 2;
+    pad_sensors.emplace_back(pad_sensor);
+  }
+
   coupling::CoupledSimulation simulation(
       config, std::move(plant), controller_of_case(the_case, inertia_sat, controller_period),
-      {coupling::Gyro(gyro)}, {coupling::Accelerometer(accelerometer)});
+      {coupling::Gyro(gyro)}, {coupling::Accelerometer(accelerometer)}, std::move(pad_sensors));
 
   const fs::path directory = output_directory(the_case, options.output);
   const fs::path checkpoint_file = directory / "checkpoint.txt";
@@ -463,12 +518,45 @@ void run_case(const RunOptions& options) {
   double next_checkpoint =
       interval > 0.0 ? (std::floor(simulation.time() / interval + 1e-9) + 1.0) * interval : 0.0;
 
+  // VTK fields of the CFD plant during the run (output.vtk_interval > 0), output 0 at the start.
+  const auto* cfd = dynamic_cast<const coupling::CfdPlant*>(&simulation.plant());
+  const double vtk_interval = cfd != nullptr ? the_case.output.vtk_interval : 0.0;
+  const fs::path vtk_directory = directory / "vtk";
+  std::vector<vof::PvdEntry> field_index;
+  std::vector<vof::PvdEntry> interface_index;
+  double next_vtk = 0.0;
+  const auto write_vtk = [&](const coupling::CoupledSimulation& sim) {
+    const std::string n = std::to_string(field_index.size());
+    const mesher::CutCellGrid& grid = cfd->solver().grid();
+    fs::create_directories(vtk_directory);
+    write_file_atomically(vtk_directory / ("fields_" + n + ".vti"), [&](std::ostream& out) {
+      vof::write_fields_vti(out, grid, cfd->state());
+    });
+    write_file_atomically(vtk_directory / ("interface_" + n + ".vtp"), [&](std::ostream& out) {
+      vof::write_interface_vtp(out, grid, cfd->state().volume_fraction);
+    });
+    field_index.push_back({sim.time(), "fields_" + n + ".vti"});
+    interface_index.push_back({sim.time(), "interface_" + n + ".vtp"});
+    write_file_atomically(vtk_directory / "fields.pvd",
+                          [&](std::ostream& out) { vof::write_pvd(out, field_index); });
+    write_file_atomically(vtk_directory / "interface.pvd",
+                          [&](std::ostream& out) { vof::write_pvd(out, interface_index); });
+  };
+  if (vtk_interval > 0.0) {
+    next_vtk = (std::floor(simulation.time() / vtk_interval + 1e-9) + 1.0) * vtk_interval;
+    write_vtk(simulation);
+  }
+
   const auto start = std::chrono::steady_clock::now();
   double last_print = -1.0;
   simulation.run([&](const coupling::CoupledSimulation& sim) {
     if (interval > 0.0 && sim.time() >= next_checkpoint - 1e-9 * dt && !sim.finished()) {
       write_file_atomically(checkpoint_file, [&](std::ostream& out) { sim.write_checkpoint(out); });
       next_checkpoint += interval;
+    }
+    if (vtk_interval > 0.0 && sim.time() >= next_vtk - 1e-9 * dt) {
+      write_vtk(sim);
+      next_vtk += vtk_interval;
     }
     if (options.quiet) {
       return;
@@ -503,6 +591,14 @@ void run_case(const RunOptions& options) {
     coupling::write_sensor_csv(out, simulation.accelerometers()[0].samples(), "specific_force",
                                "m/s^2");
   });
+  if (!pad_names.empty()) {
+    files.stage("pads.csv", [&](std::ostream& out) {
+      coupling::write_pad_csv(out, simulation.pad_history(), pad_names);
+    });
+    sensor_files.stage("pads.csv", [&](std::ostream& out) {
+      coupling::write_pad_csv(out, simulation.pad_sensors()[0].samples(), pad_names);
+    });
+  }
   nlohmann::ordered_json json;
   json["program"] = {{"version", program.version},
                      {"git_version", program.git_version},
@@ -525,7 +621,22 @@ void run_case(const RunOptions& options) {
                             {{liquid.inertia(0, 0), liquid.inertia(0, 1), liquid.inertia(0, 2)},
                              {liquid.inertia(1, 0), liquid.inertia(1, 1), liquid.inertia(1, 2)},
                              {liquid.inertia(2, 0), liquid.inertia(2, 1), liquid.inertia(2, 2)}}}};
-  json["pad_pressure"] = "not computed (pads are not yet modelled)";
+  if (pad_names.empty()) {
+    json["pad_pressure"] = "not computed (pads need the CFD plant and pads.enabled = true)";
+  } else {
+    json["pad_pressure"] = {
+        {"pads", pad_names.size()},
+        {"peak_Pa", summary.peak_pad_pressure},
+        {"peak_psi", summary.peak_pad_pressure / kPascalPerPsi},
+        {"peak_pad", summary.peak_pad >= 0 ? pad_names[static_cast<std::size_t>(summary.peak_pad)]
+                                           : std::string("none")},
+        {"peak_time_s", summary.peak_pad_time},
+        {"definition", "max over pads and time of |mean wall pressure - tare|; tare: the reading "
+                       "after the first step"}};
+  }
+  if (vtk_interval > 0.0) {
+    json["vtk_outputs"] = field_index.size();
+  }
   files.stage("summary.json", [&](std::ostream& out) { out << json.dump(2) << "\n"; });
   sensor_files.commit();
   files.commit();
@@ -539,6 +650,14 @@ void run_case(const RunOptions& options) {
               summary.peak_slosh_torque.y(), summary.peak_slosh_torque.z());
   std::printf("  peak |Gamma_rw| x %.4e  y %.4e  z %.4e N m\n", summary.peak_wheel_torque.x(),
               summary.peak_wheel_torque.y(), summary.peak_wheel_torque.z());
+  if (!pad_names.empty()) {
+    std::printf("  peak pad pressure %.4e Pa = %.4e psi (%s at t = %.2f s)\n",
+                summary.peak_pad_pressure, summary.peak_pad_pressure / kPascalPerPsi,
+                summary.peak_pad >= 0
+                    ? pad_names[static_cast<std::size_t>(summary.peak_pad)].c_str()
+                    : "none",
+                summary.peak_pad_time);
+  }
   std::printf("  angular momentum drift %.3e (relative)\n", summary.peak_angular_momentum_drift);
   std::printf("  outputs in %s\n", directory.string().c_str());
 }

@@ -243,6 +243,11 @@ LiquidDiagnostics CfdPlant::diagnostics() const {
   return d;
 }
 
+std::vector<double> CfdPlant::pad_pressures() const {
+  return pads_ ? pads_->mean_pressures(accepted_, solver_.fluids(), motion_)
+               : std::vector<double>{};
+}
+
 void CfdPlant::write_state(std::ostream& out) const {
   std::ostringstream fluid;
   vof::write_checkpoint(fluid, solver_.grid(), accepted_);

@@ -30,11 +30,13 @@ CoupledSimulation::CoupledSimulation(const SimulationConfig& config,
                                      std::unique_ptr<SloshPlant> plant,
                                      std::unique_ptr<Controller> controller,
                                      std::vector<Gyro> gyros,
-                                     std::vector<Accelerometer> accelerometers)
+                                     std::vector<Accelerometer> accelerometers,
+                                     std::vector<PadSensor> pad_sensors)
     : config_(config), plant_(std::move(plant)), controller_(std::move(controller)),
       gyros_(std::move(gyros)), accelerometers_(std::move(accelerometers)),
-      frozen_(checked_frozen_liquid(plant_)), body_(combine(config.dry_body, frozen_)),
-      wheels_(config.wheels), state_(config.initial_state), time_(config.start_time) {
+      pad_sensors_(std::move(pad_sensors)), frozen_(checked_frozen_liquid(plant_)),
+      body_(combine(config.dry_body, frozen_)), wheels_(config.wheels),
+      state_(config.initial_state), time_(config.start_time) {
   if (!(config.time_step > 0.0) || !std::isfinite(config.time_step)) {
     throw std::invalid_argument("coupled simulation: time_step must be > 0 s, got " +
                                 std::to_string(config.time_step));
@@ -83,6 +85,26 @@ CoupledSimulation::CoupledSimulation(const SimulationConfig& config,
     loads_ = plant_->start(motion_);
   }
   initial_momentum_ = total_angular_momentum();
+  pad_pressures_.assign(plant_->pad_pressures().size(), 0.0);
+}
+
+void CoupledSimulation::update_pads() {
+  const std::vector<double> raw = plant_->pad_pressures();
+  if (raw.empty()) {
+    return;
+  }
+  if (pad_tare_.empty()) {
+    pad_tare_ = raw;
+  }
+  pad_pressures_.resize(raw.size());
+  for (std::size_t p = 0; p < raw.size(); ++p) {
+    pad_pressures_[p] = raw[p] - pad_tare_[p];
+    if (std::abs(pad_pressures_[p]) > summary_.peak_pad_pressure) {
+      summary_.peak_pad_pressure = std::abs(pad_pressures_[p]);
+      summary_.peak_pad = static_cast<int>(p);
+      summary_.peak_pad_time = time_;
+    }
+  }
 }
 
 vof::FrameMotion CoupledSimulation::motion_from(const RigidBodyState& s,
@@ -112,6 +134,11 @@ void CoupledSimulation::sample_sensors() {
   for (Accelerometer& a : accelerometers_) {
     if (a.due(time_)) {
       a.sample(time_, motion_);
+    }
+  }
+  for (PadSensor& p : pad_sensors_) {
+    if (p.due(time_)) {
+      p.sample(time_, pad_pressures_);
     }
   }
 }
@@ -157,6 +184,7 @@ void CoupledSimulation::record(const Eigen::Vector3d& wheel_torque) {
   row.kinetic_energy_slosh = liquid.kinetic_energy;
   row.angular_momentum = total_angular_momentum();
   history_.push_back(row);
+  pad_history_.push_back({time_, pad_pressures_});
 }
 
 void CoupledSimulation::update_summary() {
@@ -221,6 +249,7 @@ void CoupledSimulation::step() {
     loads_ = next_loads;
     time_ = next_time;
     ++step_count_;
+    update_pads();
     update_summary();
     return;
   }
@@ -277,6 +306,7 @@ void CoupledSimulation::step() {
   loads_ = next_loads;
   time_ = next_time;
   ++step_count_;
+  update_pads();
   update_summary();
 }
 
@@ -299,7 +329,7 @@ void CoupledSimulation::run(const std::function<void(const CoupledSimulation&)>&
 
 namespace {
 
-constexpr const char* kCheckpointHeader = "sloshkit-coupling-checkpoint-1";
+constexpr const char* kCheckpointHeader = "sloshkit-coupling-checkpoint-2";
 
 void put_loads(std::ostream& out, const SloshLoads& l) {
   checkpoint::put<3>(out, l.force);
@@ -324,6 +354,21 @@ void put_state(std::ostream& out, const RigidBodyState& s) {
   checkpoint::put<3>(out, s.origin_position);
   checkpoint::put<3>(out, s.wheel_momentum);
   checkpoint::put<3>(out, s.transferred_slosh_momentum);
+}
+
+void put_values(std::ostream& out, const std::vector<double>& values) {
+  checkpoint::put(out, static_cast<long>(values.size()));
+  for (const double v : values) {
+    checkpoint::put(out, v);
+  }
+}
+
+std::vector<double> get_values(std::istream& in) {
+  std::vector<double> values(static_cast<std::size_t>(std::max(0L, checkpoint::get_long(in))));
+  for (double& v : values) {
+    v = checkpoint::get_double(in);
+  }
+  return values;
 }
 
 RigidBodyState get_state(std::istream& in) {
@@ -374,6 +419,16 @@ void CoupledSimulation::write_checkpoint(std::ostream& out) const {
   for (const Accelerometer& a : accelerometers_) {
     a.write_state(out);
   }
+  checkpoint::put(out, std::string("pads"));
+  checkpoint::put(out, static_cast<long>(pad_sensors_.size()));
+  for (const PadSensor& p : pad_sensors_) {
+    p.write_state(out);
+  }
+  put_values(out, pad_tare_);
+  put_values(out, pad_pressures_);
+  checkpoint::put(out, summary_.peak_pad_pressure);
+  checkpoint::put(out, static_cast<long>(summary_.peak_pad));
+  checkpoint::put(out, summary_.peak_pad_time);
   checkpoint::put(out, std::string("history"));
   checkpoint::put(out, static_cast<long>(history_.size()));
   for (const HistoryRow& r : history_) {
@@ -391,6 +446,9 @@ void CoupledSimulation::write_checkpoint(std::ostream& out) const {
     checkpoint::put(out, r.kinetic_energy_rigid);
     checkpoint::put(out, r.kinetic_energy_slosh);
     checkpoint::put<3>(out, r.angular_momentum);
+  }
+  for (const PadSample& p : pad_history_) {
+    put_values(out, p.values);
   }
   checkpoint::put(out, std::string("end"));
   out << '\n';
@@ -441,6 +499,18 @@ void CoupledSimulation::read_checkpoint(std::istream& in) {
   for (Accelerometer& a : accelerometers_) {
     a.read_state(in);
   }
+  checkpoint::expect(in, "pads");
+  if (checkpoint::get_long(in) != static_cast<long>(pad_sensors_.size())) {
+    throw std::runtime_error("checkpoint: number of pad sensors differs");
+  }
+  for (PadSensor& p : pad_sensors_) {
+    p.read_state(in);
+  }
+  pad_tare_ = get_values(in);
+  pad_pressures_ = get_values(in);
+  summary_.peak_pad_pressure = checkpoint::get_double(in);
+  summary_.peak_pad = static_cast<int>(checkpoint::get_long(in));
+  summary_.peak_pad_time = checkpoint::get_double(in);
   checkpoint::expect(in, "history");
   const long rows = checkpoint::get_long(in);
   history_.assign(static_cast<std::size_t>(std::max(0L, rows)), HistoryRow{});
@@ -459,6 +529,11 @@ void CoupledSimulation::read_checkpoint(std::istream& in) {
     r.kinetic_energy_rigid = checkpoint::get_double(in);
     r.kinetic_energy_slosh = checkpoint::get_double(in);
     r.angular_momentum = checkpoint::get_vector<3>(in);
+  }
+  pad_history_.assign(history_.size(), PadSample{});
+  for (std::size_t n = 0; n < history_.size(); ++n) {
+    pad_history_[n].time = history_[n].time;
+    pad_history_[n].values = get_values(in);
   }
   checkpoint::expect(in, "end");
 }

@@ -1,4 +1,5 @@
-// Gyro (Farrenkopf model, Crassidis & Junkins 2012 section 7.2.1) and accelerometer sampling with
+// Gyro (Farrenkopf model, Crassidis & Junkins 2012 section 7.2.1), accelerometer and pressure pad
+// sampling (12-bit unipolar converter with an activation threshold, sensors.hpp) with
 // portable seeded noise (mt19937_64 + Box-Muller, Box & Muller 1958).
 #include "sloshkit/coupling/sensors.hpp"
 #include "sloshkit/coupling/checkpoint_io.hpp"
@@ -110,6 +111,54 @@ const SensorSample& Accelerometer::sample(double time, const vof::FrameMotion& m
   return samples_.back();
 }
 
+PadSensor::PadSensor(const PadSensorParams& params)
+    : params_(params), clock_(params.rate, "pad sensor '" + params.name + "'"),
+      noise_(params.seed) {
+  if (!(params.full_scale > 0.0) || params.resolution_bits < 1 || params.resolution_bits > 30 ||
+      !(params.activation_threshold >= 0.0) || !(params.noise >= 0.0)) {
+    throw std::invalid_argument("pad sensor '" + params.name +
+                                "': full_scale > 0, resolution_bits in 1..30, "
+                                "activation_threshold >= 0 and noise >= 0 are required");
+  }
+  lsb_ = params.full_scale / (std::ldexp(1.0, params.resolution_bits) - 1.0);
+}
+
+const PadSample& PadSensor::sample(double time, const std::vector<double>& tared_pressure) {
+  const double top_code = std::ldexp(1.0, params_.resolution_bits) - 1.0;
+  PadSample s;
+  s.time = time;
+  s.values.reserve(tared_pressure.size());
+  for (const double p : tared_pressure) {
+    const double v = p + (params_.noise > 0.0 ? params_.noise * noise_.next() : 0.0);
+    const double code =
+        v < params_.activation_threshold ? 0.0 : std::clamp(std::round(v / lsb_), 0.0, top_code);
+    s.values.push_back(code * lsb_);
+  }
+  clock_.advance(time);
+  samples_.push_back(std::move(s));
+  return samples_.back();
+}
+
+void write_pad_csv(std::ostream& out, const std::vector<PadSample>& samples,
+                   const std::vector<std::string>& pad_names) {
+  out << "time [s]";
+  for (const std::string& name : pad_names) {
+    out << ',' << name << " [Pa]";
+  }
+  out << '\n' << std::setprecision(17);
+  for (const PadSample& s : samples) {
+    if (s.values.size() != pad_names.size()) {
+      throw std::invalid_argument("write_pad_csv: a sample has " + std::to_string(s.values.size()) +
+                                  " values for " + std::to_string(pad_names.size()) + " pads");
+    }
+    out << s.time;
+    for (const double v : s.values) {
+      out << ',' << v;
+    }
+    out << '\n';
+  }
+}
+
 void write_sensor_csv(std::ostream& out, const std::vector<SensorSample>& samples,
                       const std::string& quantity, const std::string& unit) {
   out << "time [s]," << quantity << "_x [" << unit << "]," << quantity << "_y [" << unit << "],"
@@ -194,6 +243,50 @@ void Accelerometer::write_state(std::ostream& out) const {
   clock_.write_state(out);
   noise_.write_state(out);
   put_samples(out, samples_);
+}
+
+namespace {
+
+void put_pad_samples(std::ostream& out, const std::vector<PadSample>& samples) {
+  checkpoint::put(out, std::string("pad_samples"));
+  checkpoint::put(out, static_cast<long>(samples.size()));
+  for (const PadSample& s : samples) {
+    checkpoint::put(out, s.time);
+    checkpoint::put(out, static_cast<long>(s.values.size()));
+    for (const double v : s.values) {
+      checkpoint::put(out, v);
+    }
+  }
+}
+
+std::vector<PadSample> get_pad_samples(std::istream& in) {
+  checkpoint::expect(in, "pad_samples");
+  const long n = checkpoint::get_long(in);
+  std::vector<PadSample> samples(static_cast<std::size_t>(std::max(0L, n)));
+  for (PadSample& s : samples) {
+    s.time = checkpoint::get_double(in);
+    s.values.resize(static_cast<std::size_t>(std::max(0L, checkpoint::get_long(in))));
+    for (double& v : s.values) {
+      v = checkpoint::get_double(in);
+    }
+  }
+  return samples;
+}
+
+} // namespace
+
+void PadSensor::write_state(std::ostream& out) const {
+  checkpoint::put(out, std::string("pad_sensor"));
+  clock_.write_state(out);
+  noise_.write_state(out);
+  put_pad_samples(out, samples_);
+}
+
+void PadSensor::read_state(std::istream& in) {
+  checkpoint::expect(in, "pad_sensor");
+  clock_.read_state(in);
+  noise_.read_state(in);
+  samples_ = get_pad_samples(in);
 }
 
 void Accelerometer::read_state(std::istream& in) {

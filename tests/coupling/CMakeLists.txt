@@ -31,3 +31,7 @@ sloshkit_add_test(NAME coupling_slosh_run_cfd_test SOURCES slosh_run_cfd_test.cp
 add_dependencies(coupling_slosh_run_cfd_test slosh)
 target_compile_definitions(coupling_slosh_run_cfd_test PRIVATE SLOSH_BINARY="$<TARGET_FILE:slosh>"
   SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Wall pressure pads (vof_solver/pad_pressures.hpp) on the SPICEsat tank under a switched-on a_O.
+sloshkit_add_test(NAME coupling_pad_pressure_test SOURCES pad_pressure_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)

@@ -139,11 +139,21 @@ struct SensorsSpec {
   double pad_threshold = 0.0;                                       ///< activation pressure, Pa
   double pad_full_scale = 0.0; ///< pressure at the top code, Pa
   int pad_resolution_bits = 0;
-  int pad_strips = 0;
-  int pads_per_strip = 0;
-  double pad_size = 0.0;                  ///< edge of a square pad, m
-  double pad_first_strip_angle_deg = 0.0; ///< azimuth of the first strip, degrees
   int noise_seed = 0;
+};
+
+/// [pads]: placement of the LSS pressure pads on the tank wall (vof_solver/pad_pressures.hpp).
+struct PadsSpec {
+  bool enabled = true; ///< sample the pads (CFD plant only)
+  int pads_per_strip = 0;
+  double size = 0.0;   ///< edge of a square pad, m
+  int wall_strips = 0; ///< strips along the straight part, equally spaced in azimuth
+  double wall_first_angle_deg = 0.0;
+  double wall_axial_start = 0.0; ///< m, centre of pad 0 from the tank centre along +axis
+  double wall_pitch = 0.0;       ///< m between pad centres
+  bool cap_strips = true;        ///< one strip across each head, through its apex
+  double cap_angle_deg = 0.0;
+  double cap_pitch = 0.0; ///< m of arc length between pad centres
 };
 
 /// [run]: time stepping.
@@ -182,6 +192,7 @@ struct Case {
   ControllerSpec controller;
   PlantSpec plant;
   SensorsSpec sensors;
+  PadsSpec pads;
   RunSpec run;
   OutputSpec output;
 };

@@ -16,8 +16,11 @@
 
 #include "sloshkit/coupling/slosh_plant.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
+#include "sloshkit/vof_solver/pad_pressures.hpp"
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace sloshkit::coupling {
@@ -43,6 +46,10 @@ class CfdPlant final : public SloshPlant {
   void write_state(std::ostream& out) const override;
   void read_state(std::istream& in) override;
 
+  /// Pressure pads read from the accepted state by pad_pressures() (none by default).
+  void set_pads(vof::PadSampler pads) { pads_ = std::move(pads); }
+  std::vector<double> pad_pressures() const override;
+
   const vof::FluidState& state() const { return accepted_; }
   const vof::FlowSolver& solver() const { return solver_; }
   /// Flow-solver sub-steps of the last trial step and of all accepted steps.
@@ -59,6 +66,7 @@ class CfdPlant final : public SloshPlant {
   double initial_volume_ = 0.0;
   long trial_substeps_ = 0;
   long total_substeps_ = 0;
+  std::optional<vof::PadSampler> pads_;
 };
 
 } // namespace sloshkit::coupling

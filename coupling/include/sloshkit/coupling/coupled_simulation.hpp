@@ -8,6 +8,9 @@
 //      and the latest estimate at t + dt;
 //   5. the frame motion at t + dt (w, w', a_O) follows from the new state;
 //   6. the plant advances over [t, t + dt] with that motion and returns the loads at t + dt.
+// Pad pressures (plants that resolve wall pressure): after each accepted step the plant's pad
+// means less each pad's tare, the reading after the first step (the state at the start time has
+// no pressure yet: the flow solver computes it in its first step); zero before that.
 // Steps 4-6 repeat `sub_iterations` more times (or until Gamma_s and F_s change by less than the
 // tolerance); then the plant and the wheels accept the step. With no sub-iteration the
 // partitioned scheme is first order in the slosh load; one sub-iteration makes it trapezoidal.
@@ -73,7 +76,10 @@ struct SimulationSummary {
   Eigen::Vector3d peak_wheel_torque = Eigen::Vector3d::Zero(); ///< max_t |Gamma_rw,i|, N m
   /// max_t |L(t) - L(0)| / max(|L(0)|, max_t (|I_sat w| + |h_w|)): total angular momentum drift
   double peak_angular_momentum_drift = 0.0;
-  double wall_time = 0.0; ///< s spent in run()
+  double peak_pad_pressure = 0.0; ///< max over pads and time of |p - p_tare|, Pa (0: no pads)
+  int peak_pad = -1;              ///< index of the pad that saw it (-1: no pads)
+  double peak_pad_time = 0.0;     ///< s
+  double wall_time = 0.0;         ///< s spent in run()
   long steps = 0;
   long plant_steps = 0; ///< trial steps including sub-iterations
   double final_time = 0.0;
@@ -85,7 +91,8 @@ class CoupledSimulation {
   /// controller in coupled mode, or a control_gyro index out of range.
   CoupledSimulation(const SimulationConfig& config, std::unique_ptr<SloshPlant> plant,
                     std::unique_ptr<Controller> controller, std::vector<Gyro> gyros = {},
-                    std::vector<Accelerometer> accelerometers = {});
+                    std::vector<Accelerometer> accelerometers = {},
+                    std::vector<PadSensor> pad_sensors = {});
 
   bool finished() const;
   /// One coupled step (the last one is shortened to land on end_time).
@@ -103,6 +110,12 @@ class CoupledSimulation {
   const std::vector<HistoryRow>& history() const { return history_; }
   const std::vector<Gyro>& gyros() const { return gyros_; }
   const std::vector<Accelerometer>& accelerometers() const { return accelerometers_; }
+  const std::vector<PadSensor>& pad_sensors() const { return pad_sensors_; }
+  /// Tared pad pressures at the history instants (same times as history()), Pa; empty rows
+  /// when the plant has no pads.
+  const std::vector<PadSample>& pad_history() const { return pad_history_; }
+  /// Tared pad pressures now, Pa.
+  const std::vector<double>& pad_pressures() const { return pad_pressures_; }
   SimulationSummary summary() const { return summary_; }
 
   /// Checkpoint of the whole coupled state (rigid body, wheels, plant, controller, sensors,
@@ -122,12 +135,14 @@ class CoupledSimulation {
   void sample_sensors();
   void record(const Eigen::Vector3d& wheel_torque);
   void update_summary();
+  void update_pads();
 
   SimulationConfig config_;
   std::unique_ptr<SloshPlant> plant_;
   std::unique_ptr<Controller> controller_;
   std::vector<Gyro> gyros_;
   std::vector<Accelerometer> accelerometers_;
+  std::vector<PadSensor> pad_sensors_;
   FrozenLiquid frozen_;
   RigidBody body_;
   ReactionWheels wheels_;
@@ -142,6 +157,9 @@ class CoupledSimulation {
   double time_ = 0.0;
   long step_count_ = 0;
   std::vector<HistoryRow> history_;
+  std::vector<double> pad_tare_;      ///< Pa; empty until the first accepted step
+  std::vector<double> pad_pressures_; ///< tared, Pa
+  std::vector<PadSample> pad_history_;
   SimulationSummary summary_;
 };
 

@@ -68,6 +68,22 @@ struct AccelerometerParams {
   std::uint64_t seed = 2;
 };
 
+struct PadSensorParams {
+  std::string name = "pads";
+  double rate = 10.0;                           ///< Hz
+  double full_scale = 6894.757293168;           ///< Pa at the top code (1 psi)
+  int resolution_bits = 12;                     ///< converter bits, 1..30
+  double activation_threshold = 68.94757293168; ///< Pa (0.01 psi)
+  double noise = 0.0;                           ///< 1-sigma per sample, Pa
+  std::uint64_t seed = 3;
+};
+
+/// One sample of every pad, Pa.
+struct PadSample {
+  double time = 0.0;          ///< s
+  std::vector<double> values; ///< per pad
+};
+
 /// Sampling schedule shared by the sensors: sample k is due at t_0 + k/rate; the loop takes it at
 /// the first step time at or after that instant and records that time as the timestamp.
 class SampleClock {
@@ -122,6 +138,32 @@ class Accelerometer {
   NormalSource noise_;
   std::vector<SensorSample> samples_;
 };
+
+class PadSensor {
+ public:
+  /// Throws std::invalid_argument for rate <= 0, full_scale <= 0, bits outside 1..30 or a negative
+  /// threshold or noise.
+  explicit PadSensor(const PadSensorParams& params);
+  bool due(double time) const { return clock_.due(time); }
+  /// Reads the tared pad pressures (Pa) at `time` and records the sample.
+  const PadSample& sample(double time, const std::vector<double>& tared_pressure);
+  const std::vector<PadSample>& samples() const { return samples_; }
+  const PadSensorParams& params() const { return params_; }
+  double lsb() const { return lsb_; } ///< Pa per code
+  void write_state(std::ostream& out) const;
+  void read_state(std::istream& in);
+
+ private:
+  PadSensorParams params_;
+  SampleClock clock_;
+  NormalSource noise_;
+  double lsb_ = 0.0;
+  std::vector<PadSample> samples_;
+};
+
+/// CSV with header `time [s],<name_0> [Pa],<name_1> [Pa],...`, one row per sample.
+void write_pad_csv(std::ostream& out, const std::vector<PadSample>& samples,
+                   const std::vector<std::string>& pad_names);
 
 /// CSV with header `time [s],<quantity>_x [unit],<quantity>_y [unit],<quantity>_z [unit]`.
 void write_sensor_csv(std::ostream& out, const std::vector<SensorSample>& samples,

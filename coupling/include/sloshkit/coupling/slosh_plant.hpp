@@ -31,6 +31,7 @@
 #include <istream>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace sloshkit::coupling {
 
@@ -80,6 +81,10 @@ class SloshPlant {
                                 double dt) = 0;
   virtual void accept() = 0;
   virtual LiquidDiagnostics diagnostics() const = 0;
+  /// Mean wall pressure of each pressure pad in the accepted state, Pa (absolute, in the plant's
+  /// pressure gauge; the loop subtracts the tare); empty for a plant that resolves no wall
+  /// pressure (EMM, spring-mass).
+  virtual std::vector<double> pad_pressures() const { return {}; }
   /// Checkpoint of the accepted state (checkpoint_io.hpp tokens); read_state restores it into a
   /// plant built with the same parameters.
   virtual void write_state(std::ostream& out) const = 0;
