@@ -482,7 +482,10 @@ std::vector<Parameter> declare_case_schema() {
   s.push_back(real(
       "controller.governor_max_pad_pressure",
       [](auto& c) -> auto& { return c.controller.governor_max_pad_pressure; }, "Pa", positive(),
-      defaults(2000.0), "pad pressure bound of the reference governor"));
+      defaults(2000.0),
+      "pad pressure bound of the reference governor, on the frozen-liquid proxy "
+      "-rho (w' x r_c) . (x_pad - r_c) at the pad centres of [pads] (slosh pressure not "
+      "included)"));
 
   // [plant]
   s.push_back(choice<PlantKind>(

@@ -381,6 +381,18 @@ controller_of_case(const Case& the_case, const Eigen::Matrix3d& inertia, double 
       // A filter much faster than any attitude loop stands for the ideal wheel in the prediction.
       p.wheel_filter = {0.0, 1e4, 200.0, 1e4};
     }
+    if (the_case.pads.enabled) {
+      // The pad-pressure bound acts on the frozen-liquid proxy at the pad centres
+      // (coupling/controller.hpp), with any plant.
+      const mesher::Tank tank = make_tank(the_case);
+      std::vector<Eigen::Vector3d> centres;
+      for (const vof::PadPatch& pad : pads_of_case(the_case, tank)) {
+        centres.push_back(vof::surface_position(tank, pad.centre));
+      }
+      p.pad_pressure_bound = c.governor_max_pad_pressure;
+      p.pad_pressure_gains = coupling::frozen_liquid_pad_gains(centres, tank.spec().centre,
+                                                               the_case.fluid.liquid_density);
+    }
     return std::make_unique<coupling::ReferenceGovernor>(gains, target, p);
   }
   return std::make_unique<coupling::AttitudePidController>(gains, target);

@@ -128,9 +128,9 @@ ReferenceGovernor::ReferenceGovernor(const PidGains& gains, const Eigen::Quatern
                                      const ReferenceGovernorParams& params)
     : gains_(gains), target_(target.normalized()), params_(params), pid_(gains, target) {
   if (!(params.torque_limit > 0.0) || !(params.horizon > 0.0) || !(params.sample_period > 0.0) ||
-      !(params.inertia_diagonal.minCoeff() > 0.0)) {
+      !(params.inertia_diagonal.minCoeff() > 0.0) || !(params.pad_pressure_bound >= 0.0)) {
     throw std::invalid_argument("reference governor: torque_limit, horizon, sample_period and "
-                                "the inertia diagonal must all be > 0");
+                                "the inertia diagonal must all be > 0, pad_pressure_bound >= 0");
   }
   const SecondOrderTransferFunction& f = params.wheel_filter;
   for (std::size_t axis = 0; axis < 3; ++axis) {
@@ -169,6 +169,22 @@ double ReferenceGovernor::admissible_kappa(const Eigen::Vector3d& theta,
   const double limit = params_.torque_limit;
   double lower = 0.0;
   double upper = 1.0;
+  // Keeps |a + kappa b| <= bound.
+  const auto constrain = [&](double a, double b, double bound) {
+    if (b > 0.0) {
+      upper = std::min(upper, (bound - a) / b);
+      lower = std::max(lower, (-bound - a) / b);
+    } else if (b < 0.0) {
+      upper = std::min(upper, (-bound - a) / b);
+      lower = std::max(lower, (bound - a) / b);
+    }
+  };
+  // Predicted angular acceleration w' = Gamma_rw / I (delivered torque = filter output x_w1),
+  // affine in kappa like the command, for the pad-pressure bound.
+  const bool pads = params_.pad_pressure_bound > 0.0 && !params_.pad_pressure_gains.empty();
+  std::vector<Eigen::Vector3d> rate_a(pads ? static_cast<std::size_t>(steps) : 0U,
+                                      Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> rate_b(rate_a.size(), Eigen::Vector3d::Zero());
   for (std::size_t axis = 0; axis < 3; ++axis) {
     const int i = static_cast<int>(axis);
     const double kp = gains_.proportional(i);
@@ -185,17 +201,21 @@ double ReferenceGovernor::admissible_kappa(const Eigen::Vector3d& theta,
       const double e_b = xb(0) - dv;
       const double a = -kp * e_a - kd * xa(1) - ki * in_a;
       const double b = -kp * e_b - kd * xb(1) - ki * in_b;
-      if (b > 0.0) {
-        upper = std::min(upper, (limit - a) / b);
-        lower = std::max(lower, (-limit - a) / b);
-      } else if (b < 0.0) {
-        upper = std::min(upper, (-limit - a) / b);
-        lower = std::max(lower, (limit - a) / b);
+      constrain(a, b, limit);
+      if (pads) {
+        const double inertia = params_.inertia_diagonal(i);
+        rate_a[static_cast<std::size_t>(k)](i) = xa(2) / inertia;
+        rate_b[static_cast<std::size_t>(k)](i) = xb(2) / inertia;
       }
       xa = transition_[axis] * xa + input_[axis] * a;
       xb = transition_[axis] * xb + input_[axis] * b;
       in_a += t * e_a;
       in_b += t * e_b;
+    }
+  }
+  for (std::size_t k = 0; k < rate_a.size(); ++k) {
+    for (const Eigen::Vector3d& g : params_.pad_pressure_gains) {
+      constrain(g.dot(rate_a[k]), g.dot(rate_b[k]), params_.pad_pressure_bound);
     }
   }
   // Infeasible (the present state already forces a violation): hold the reference.
@@ -217,6 +237,17 @@ Eigen::Vector3d ReferenceGovernor::command(const ControllerInput& input) {
   last_command_ = pid_.command(input);
   last_time_ = input.time;
   return last_command_;
+}
+
+std::vector<Eigen::Vector3d> frozen_liquid_pad_gains(const std::vector<Eigen::Vector3d>& pad_points,
+                                                     const Eigen::Vector3d& tank_centre,
+                                                     double liquid_density) {
+  std::vector<Eigen::Vector3d> gains;
+  gains.reserve(pad_points.size());
+  for (const Eigen::Vector3d& x : pad_points) {
+    gains.push_back(-liquid_density * tank_centre.cross(x - tank_centre));
+  }
+  return gains;
 }
 
 void OpenLoopController::write_state(std::ostream& out) const {

@@ -22,3 +22,8 @@ foreach(ops_test batch_test report_test)
   target_compile_definitions(cli_${ops_test} PRIVATE SLOSH_EXECUTABLE="$<TARGET_FILE:slosh>")
   add_dependencies(cli_${ops_test} slosh)
 endforeach()
+
+# The SPICEsat reference cases load and validate (no run); their pads fit the tank.
+sloshkit_add_test(NAME cli_spicesat_cases_test SOURCES spicesat_cases_test.cpp
+  LIBS sloshkit::case_file sloshkit::vof_solver LABELS unit)
+target_compile_definitions(cli_spicesat_cases_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

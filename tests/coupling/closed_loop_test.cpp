@@ -160,6 +160,56 @@ TEST(ClosedLoop, ReferenceGovernorKeepsTorqueUnderLimit) {
   EXPECT_LT(governed_error, 1e-4);
 }
 
+TEST(ClosedLoop, ReferenceGovernorKeepsPadPressureProxyUnderBound) {
+  // The pad-pressure bound on the frozen-liquid proxy p = G . w' (controller.hpp), with the EMM
+  // plant without slosh (so the true w' is the rigid-body one the governor predicts, up to the
+  // gyroscopic term): 26 pads on a 45 mm sphere about a tank centre 0.15 m from O. First the
+  // torque-bounded slew gives the proxy's peak P0; then a bound of P0 / 2 must hold along the run.
+  const Eigen::Quaterniond target(Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, 1, 0).normalized()));
+  const Eigen::Vector3d tank_centre(0.0, 0.15, 0.0);
+  std::vector<Eigen::Vector3d> pads;
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      for (int k = -1; k <= 1; ++k) {
+        if (i != 0 || j != 0 || k != 0) {
+          pads.push_back(tank_centre + 0.045 * Eigen::Vector3d(i, j, k).normalized());
+        }
+      }
+    }
+  }
+  const std::vector<Eigen::Vector3d> gains = frozen_liquid_pad_gains(pads, tank_centre, 998.0);
+  const auto run = [&](double bound) {
+    SimulationConfig config = base_config(150.0);
+    ReferenceGovernorParams p;
+    p.sample_period = config.time_step;
+    p.inertia_diagonal = config.dry_body.inertia.diagonal();
+    p.pad_pressure_bound = bound;
+    p.pad_pressure_gains = gains;
+    CoupledSimulation sim(config, std::make_unique<EmmPlant>(EmmModel{}),
+                          std::make_unique<ReferenceGovernor>(
+                              place_poles(config.dry_body.inertia, 0.5, 0.8), target, p));
+    sim.run();
+    double peak = 0.0;
+    for (const HistoryRow& row : sim.history()) {
+      for (const Eigen::Vector3d& g : gains) {
+        peak = std::max(peak, std::abs(g.dot(row.angular_acceleration)));
+      }
+    }
+    const double error = rotation_vector(target.conjugate() * sim.state().attitude).norm();
+    return std::make_pair(peak, error);
+  };
+  const auto [torque_only_peak, torque_only_error] = run(0.0);
+  const double bound = 0.5 * torque_only_peak;
+  const auto [bounded_peak, bounded_error] = run(bound);
+  std::printf("governor pad bound (frozen-liquid proxy): torque bound only: peak %.4e Pa; with a "
+              "bound of %.4e Pa: measured peak %.4e Pa (tolerance 1e-3 relative over the bound), "
+              "final error %.2e rad (tolerance 1e-3)\n",
+              torque_only_peak, bound, bounded_peak, bounded_error);
+  EXPECT_LT(torque_only_error, 1e-3);
+  EXPECT_LE(bounded_peak, bound * (1.0 + 1e-3));
+  EXPECT_LT(bounded_error, 1e-3);
+}
+
 TEST(ClosedLoop, SloshCompensationCancelsSloshTorque) {
   // With the estimator equal to the plant and the true rate measured, Gamma_s_hat equals Gamma_s
   // up to the one-step lag of the estimator, so the body is driven by the PD law alone.

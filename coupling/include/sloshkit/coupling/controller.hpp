@@ -12,7 +12,12 @@
 //    within |Gamma| <= limit on every axis over a horizon (Gilbert & Kolmanovsky, "Nonlinear
 //    tracking control in the presence of state and control constraints: a generalized reference
 //    governor", Automatica 38 (2002); here the scalar form v+ = v + kappa (r - v), kappa in [0,
-//    1]).
+//    1]). Optionally also a pad-pressure bound on the proxy p_pad = G_pad . w' with the
+//    predicted w'_i = Gamma_rw,i / I_ii: the pressure of the liquid frozen in the tank under the
+//    uniform part of the Euler acceleration, -w' x r_c (r_c the tank centre from O),
+//      p(x) - p(r_c) = -rho (w' x r_c) . (x - r_c) = G . w',  G = -rho r_c x (x - r_c)
+//    (frozen_liquid_pad_gains). It leaves out the slosh pressure and the rotational part of the
+//    Euler acceleration about the tank centre, so it bounds the rigid-body share of the pad load.
 
 #include "sloshkit/coupling/emm_plant.hpp"
 #include "sloshkit/coupling/second_order_lti.hpp"
@@ -26,6 +31,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace sloshkit::coupling {
 
@@ -133,7 +139,15 @@ struct ReferenceGovernorParams {
   double sample_period = 0.01; ///< controller sample period (command held over it), s
   Eigen::Vector3d inertia_diagonal = Eigen::Vector3d::Ones();         ///< I_sat(i, i), kg m^2
   SecondOrderTransferFunction wheel_filter = spicesat_wheel_filter(); ///< in the prediction
+  double pad_pressure_bound = 0.0; ///< Pa on |G_pad . w'| of every pad; 0: no pad bound
+  std::vector<Eigen::Vector3d> pad_pressure_gains; ///< G_pad per pad, Pa per rad/s^2
 };
+
+/// G_pad = -rho r_c x (x_pad - r_c) per pad (see the file comment): the frozen-liquid pad pressure
+/// relative to the tank centre per unit angular acceleration, Pa per rad/s^2.
+std::vector<Eigen::Vector3d> frozen_liquid_pad_gains(const std::vector<Eigen::Vector3d>& pad_points,
+                                                     const Eigen::Vector3d& tank_centre,
+                                                     double liquid_density);
 
 class ReferenceGovernor final : public Controller {
  public:
