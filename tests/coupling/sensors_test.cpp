@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 using namespace sloshkit::coupling;
 
@@ -77,6 +79,31 @@ TEST(Sensors, DeterministicQuantisedAndTimed) {
   write_sensor_csv(csv, a.samples(), "omega", "rad/s");
   EXPECT_EQ(csv.str().substr(0, csv.str().find('\n')),
             "time [s],omega_x [rad/s],omega_y [rad/s],omega_z [rad/s]");
+}
+
+TEST(Sensors, PadConverterThresholdAndRate) {
+  // 12 bit over [0, 1 psi], activation 0.01 psi, 10 Hz: readings are whole codes of
+  // LSB = 6894.757 / 4095 Pa, 0 below the threshold or for suction, the top code above full scale.
+  PadSensorParams p;
+  PadSensor pads(p);
+  const double lsb = 6894.757293168 / 4095.0;
+  EXPECT_DOUBLE_EQ(pads.lsb(), lsb);
+  const std::vector<double> tared = {-50.0, 60.0, 70.0, 1000.0 + 0.4 * lsb, 1e4};
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.01 * k; // a 100 Hz loop over 1 s
+    if (pads.due(t)) {
+      pads.sample(t, tared);
+    }
+  }
+  ASSERT_EQ(pads.samples().size(), 11U); // 0, 0.1, ..., 1.0 s
+  EXPECT_NEAR(pads.samples()[3].time, 0.3, 1e-12);
+  const std::vector<double>& v = pads.samples().front().values;
+  EXPECT_EQ(v[0], 0.0);
+  EXPECT_EQ(v[1], 0.0);
+  EXPECT_DOUBLE_EQ(v[2], std::round(70.0 / lsb) * lsb);
+  EXPECT_DOUBLE_EQ(v[3], std::round((1000.0 + 0.4 * lsb) / lsb) * lsb);
+  EXPECT_DOUBLE_EQ(v[4], 4095.0 * lsb);
+  EXPECT_THROW(PadSensor(PadSensorParams{"bad", 10.0, 1.0, 0, 0.0, 0.0, 3}), std::invalid_argument);
 }
 
 TEST(Sensors, AccelerometerSpecificForce) {

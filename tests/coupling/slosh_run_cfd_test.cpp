@@ -60,6 +60,11 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
   fs::create_directories(case_dir);
   fs::copy_file(fs::path(SLOSHKIT_SOURCE_DIR) / "cases" / "spicesat-x-coarse" / "case.toml",
                 case_dir / "case.toml");
+  {
+    // VTK during the run: outputs at 0, 1, 2, 3 s.
+    std::ofstream extra(case_dir / "case.toml", std::ios::app);
+    extra << "vtk_interval = 1.0\n"; // appended to [output], the file's last table
+  }
   const std::string command = std::string("'") + SLOSH_BINARY + "' run '" + case_dir.string() +
                               "' --quiet > '" + (scratch.path / "log.txt").string() + "' 2>&1";
   const int raw = std::system(command.c_str());
@@ -107,4 +112,60 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
   EXPECT_EQ(non_finite, 0);
   EXPECT_LT(worst_volume, 1e-12);
   EXPECT_GT(peak_slosh, 0.0);
+
+  // Pads: out/pads.csv has time + 128 pad columns per history row; its largest |value| is the
+  // summary's peak; the 12-bit sensor readings are whole codes, 0 below the activation threshold.
+  std::ifstream pads(out / "pads.csv");
+  ASSERT_TRUE(pads) << "no pads.csv";
+  std::getline(pads, line);
+  const std::vector<std::string> pad_header = split(line);
+  ASSERT_EQ(pad_header.size(), 129U);
+  EXPECT_EQ(pad_header[1], "pad_0_0 [Pa]");
+  EXPECT_EQ(pad_header[128], "pad_7_15 [Pa]");
+  int pad_rows = 0;
+  double pad_peak = 0.0;
+  while (std::getline(pads, line)) {
+    const std::vector<std::string> f = split(line);
+    ASSERT_EQ(f.size(), pad_header.size());
+    for (std::size_t i = 1; i < f.size(); ++i) {
+      pad_peak = std::max(pad_peak, std::abs(std::stod(f[i])));
+    }
+    ++pad_rows;
+  }
+  EXPECT_EQ(pad_rows, 301);
+  const double summary_peak = summary["pad_pressure"]["peak_Pa"].get<double>();
+  std::printf("pads: peak |p - tare| %.4e Pa in pads.csv, %.4e Pa (%.4e psi) in summary.json; "
+              "measured relative difference %.3e, tolerance 1e-12\n",
+              pad_peak, summary_peak, summary["pad_pressure"]["peak_psi"].get<double>(),
+              std::abs(pad_peak - summary_peak) / summary_peak);
+  EXPECT_GT(summary_peak, 0.0);
+  EXPECT_LE(std::abs(pad_peak - summary_peak), 1e-12 * summary_peak);
+  std::ifstream readings(out / "sensors" / "pads.csv");
+  ASSERT_TRUE(readings) << "no sensors/pads.csv";
+  std::getline(readings, line);
+  const double lsb = 6894.757293168 / 4095.0; // 1 psi full scale, 12 bit (the case defaults)
+  const double threshold = 68.94757293168;
+  double worst_code = 0.0;
+  int below_threshold = 0;
+  int sensor_rows = 0;
+  while (std::getline(readings, line)) {
+    const std::vector<std::string> f = split(line);
+    for (std::size_t i = 1; i < f.size(); ++i) {
+      const double v = std::stod(f[i]);
+      worst_code = std::max(worst_code, std::abs(v / lsb - std::round(v / lsb)));
+      below_threshold += (v > 0.0 && v < threshold) ? 1 : 0;
+    }
+    ++sensor_rows;
+  }
+  EXPECT_EQ(sensor_rows, 31); // 10 Hz over 3 s plus the final sample
+  EXPECT_LT(worst_code, 1e-9);
+  EXPECT_EQ(below_threshold, 0);
+
+  for (int n = 0; n < 4; ++n) {
+    EXPECT_TRUE(fs::is_regular_file(out / "vtk" / ("fields_" + std::to_string(n) + ".vti"))) << n;
+    EXPECT_TRUE(fs::is_regular_file(out / "vtk" / ("interface_" + std::to_string(n) + ".vtp")))
+        << n;
+  }
+  EXPECT_FALSE(fs::exists(out / "vtk" / "fields_4.vti"));
+  EXPECT_NE(read(out / "vtk" / "fields.pvd").find("fields_3.vti"), std::string::npos);
 }
