@@ -274,7 +274,9 @@ std::vector<vof::PadPatch> pads_of_case(const Case& the_case, const mesher::Tank
   try {
     return vof::make_pad_layout(tank, layout);
   } catch (const std::invalid_argument& e) {
-    throw InputError(the_case.file.string() + ": [pads]: " + e.what());
+    throw InputError(the_case.file.string() + ": [pads]: " + e.what() +
+                     " (the defaults are the SPICEsat layout: adjust [pads] to the tank, or set "
+                     "pads.enabled = false)");
   }
 }
 
