@@ -638,6 +638,8 @@ void run_case(const RunOptions& options) {
   if (pad_names.empty()) {
     json["pad_pressure"] = "not computed (pads need the CFD plant and pads.enabled = true)";
   } else {
+    json["peak_pad_pressure_Pa"] = summary.peak_pad_pressure;
+    json["peak_pad_pressure_psi"] = summary.peak_pad_pressure / kPascalPerPsi;
     json["pad_pressure"] = {
         {"pads", pad_names.size()},
         {"peak_Pa", summary.peak_pad_pressure},
