@@ -31,6 +31,8 @@ add_library(sloshkit_vof_solver STATIC
   src/step_diagnostics.cpp
   src/checkpoint.cpp
   src/vtk_output.cpp
+  # wall pressure pads (branch cfd-plant)
+  src/pad_pressures.cpp
   # curvature (branch vof-advection)
   src/height_function.cpp
 )
