@@ -18,8 +18,6 @@ sloshkit_add_test(NAME cli_pendulum_model_file_test SOURCES pendulum_model_file_
 foreach(ops_test batch_test report_test)
   sloshkit_add_test(NAME cli_${ops_test} SOURCES ${ops_test}.cpp ops_test_support.cpp
     LIBS sloshkit::sizing LABELS unit TIMEOUT 120 RUNS_SLOSH)
-  target_compile_definitions(cli_${ops_test} PRIVATE SLOSH_EXECUTABLE="$<TARGET_FILE:slosh>")
-  add_dependencies(cli_${ops_test} slosh)
 endforeach()
 
 # The SPICEsat reference cases load and validate (no run); their pads fit the tank.

@@ -24,10 +24,7 @@ sloshkit_add_test(NAME coupling_cfd_plant_test SOURCES cfd_plant_test.cpp
 
 # `slosh run` with the CFD plant on cases/spicesat-x-coarse (needs the slosh binary).
 sloshkit_add_test(NAME coupling_slosh_run_cfd_test SOURCES slosh_run_cfd_test.cpp
-  LIBS nlohmann_json::nlohmann_json LABELS validation)
-add_dependencies(coupling_slosh_run_cfd_test slosh)
-target_compile_definitions(coupling_slosh_run_cfd_test PRIVATE SLOSH_BINARY="$<TARGET_FILE:slosh>"
-  SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LIBS nlohmann_json::nlohmann_json LABELS validation RUNS_SLOSH)
 
 # Wall pressure pads (vof_solver/pad_pressures.hpp) on the SPICEsat tank under a switched-on a_O.
 sloshkit_add_test(NAME coupling_pad_pressure_test SOURCES pad_pressure_test.cpp

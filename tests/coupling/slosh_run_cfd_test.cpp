@@ -2,83 +2,52 @@
 // 6 mm cells, the start of the +x torque pulse): exit status, history.csv with finite values in
 // every column, the liquid volume error below 1e-12 in every row, and a slosh torque about x that
 // the pulse has produced.
+#include "support/run_slosh.hpp"
+#include "support/scratch_dir.hpp"
+#include "support/text_file.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct Scratch {
-  fs::path path;
-  Scratch() {
-    path = fs::temp_directory_path() /
-           ("sloshkit-run-cfd-test-" + std::to_string(static_cast<long>(::getpid())));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) {
-    fields.push_back(field);
-  }
-  return fields;
-}
+using sloshkit::test_support::read_file;
+using sloshkit::test_support::run_slosh;
+using sloshkit::test_support::ScratchDirectory;
+using sloshkit::test_support::source_path;
+using sloshkit::test_support::split_csv_row;
 
 } // namespace
 
 TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
-  const Scratch scratch;
-  const fs::path case_dir = scratch.path / "case";
+  const ScratchDirectory scratch;
+  const fs::path case_dir = scratch.path() / "case";
   fs::create_directories(case_dir);
-  fs::copy_file(fs::path(SLOSHKIT_SOURCE_DIR) / "cases" / "spicesat-x-coarse" / "case.toml",
-                case_dir / "case.toml");
+  fs::copy_file(source_path("cases/spicesat-x-coarse/case.toml"), case_dir / "case.toml");
   {
     // VTK during the run: outputs at 0, 1, 2, 3 s.
     std::ofstream extra(case_dir / "case.toml", std::ios::app);
     extra << "vtk_interval = 1.0\n"; // appended to [output], the file's last table
   }
-  const std::string command = std::string("'") + SLOSH_BINARY + "' run '" + case_dir.string() +
-                              "' --quiet > '" + (scratch.path / "log.txt").string() + "' 2>&1";
-  const int raw = std::system(command.c_str());
-  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  ASSERT_EQ(status, 0) << read(scratch.path / "log.txt");
+  const auto result = run_slosh({"run", case_dir.string(), "--quiet"});
+  ASSERT_EQ(result.exit_code, 0) << result.output();
   const fs::path out = case_dir / "out";
   ASSERT_TRUE(fs::is_regular_file(out / "history.csv"));
-  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(read_file(out / "summary.json"));
   EXPECT_EQ(summary["plant"], "cfd");
 
   std::ifstream history(out / "history.csv");
   std::string line;
   std::getline(history, line);
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_row(line);
   std::size_t volume = header.size();
   std::size_t slosh = header.size();
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -96,7 +65,7 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
   double worst_volume = 0.0;
   double peak_slosh = 0.0;
   while (std::getline(history, line)) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = split_csv_row(line);
     ASSERT_EQ(f.size(), header.size()) << line;
     for (const std::string& value : f) {
       non_finite += std::isfinite(std::stod(value)) ? 0 : 1;
@@ -118,14 +87,14 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
   std::ifstream pads(out / "pads.csv");
   ASSERT_TRUE(pads) << "no pads.csv";
   std::getline(pads, line);
-  const std::vector<std::string> pad_header = split(line);
+  const std::vector<std::string> pad_header = split_csv_row(line);
   ASSERT_EQ(pad_header.size(), 129U);
   EXPECT_EQ(pad_header[1], "pad_0_0 [Pa]");
   EXPECT_EQ(pad_header[128], "pad_7_15 [Pa]");
   int pad_rows = 0;
   double pad_peak = 0.0;
   while (std::getline(pads, line)) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = split_csv_row(line);
     ASSERT_EQ(f.size(), pad_header.size());
     for (std::size_t i = 1; i < f.size(); ++i) {
       pad_peak = std::max(pad_peak, std::abs(std::stod(f[i])));
@@ -149,7 +118,7 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
   int below_threshold = 0;
   int sensor_rows = 0;
   while (std::getline(readings, line)) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = split_csv_row(line);
     for (std::size_t i = 1; i < f.size(); ++i) {
       const double v = std::stod(f[i]);
       worst_code = std::max(worst_code, std::abs(v / lsb - std::round(v / lsb)));
@@ -167,5 +136,5 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
         << n;
   }
   EXPECT_FALSE(fs::exists(out / "vtk" / "fields_4.vti"));
-  EXPECT_NE(read(out / "vtk" / "fields.pvd").find("fields_3.vti"), std::string::npos);
+  EXPECT_NE(read_file(out / "vtk" / "fields.pvd").find("fields_3.vti"), std::string::npos);
 }
