@@ -48,3 +48,5 @@ sloshkit_add_test(NAME st_static_drop_test SOURCES st_static_drop_test.cpp LIBS 
 sloshkit_add_test(NAME st_static_drop_long_test SOURCES st_static_drop_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
 target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_capillary_wave_test SOURCES st_capillary_wave_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)

@@ -21,13 +21,32 @@ namespace sloshkit::vof {
 namespace {
 
 struct DropResult {
-  double velocity_end = 0.0;    // max|u| sqrt(rho_l D/sigma) at t_end
-  double velocity_peak = 0.0;   // max over the run
-  double pressure_jump = 0.0;   // mean p inside - mean p outside, Pa
-  double curvature_error = 0.0; // max |kappa - 2/R| / (2/R) over interfacial cells at t = 0
+  double velocity_end = 0.0;       // max|u| sqrt(rho_l D/sigma) at t_end
+  double velocity_peak = 0.0;      // max over the run
+  double pressure_jump = 0.0;      // mean p inside - mean p outside, Pa
+  double curvature_error = 0.0;    // max |kappa - 2/R| / (2/R) over interfacial cells at t = 0
+  double centroid_drift = 0.0;     // max over the run of |drop centroid - start| / h
+  int capillary_steps = 0;         // steps whose dt was set by the capillary limit
+  double capillary_dt_error = 0.0; // max |dt / sqrt((rho_l+rho_g) h^3/(2 pi sigma)) - 1| there
   double time = 0.0;
   int steps = 0;
 };
+
+// Liquid-volume-weighted centroid of c, m.
+Eigen::Vector3d drop_centroid(const mesher::CutCellGrid& grid, const std::vector<double>& c) {
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  double volume = 0.0;
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) {
+        const double value = c[grid.cell_index(i, j, k)];
+        moment += value * grid.cell_centre(i, j, k);
+        volume += value;
+      }
+    }
+  }
+  return moment / volume;
+}
 
 // A drop of `diameter` at the centre of a cube of side diameter / 0.8, run to end_time (s).
 DropResult run_drop(const Fluids& fluids, double diameter, double diameter_in_cells,
@@ -54,10 +73,22 @@ DropResult run_drop(const Fluids& fluids, double diameter, double diameter_in_ce
   FluidState state = solver.make_state(c);
   const double velocity_scale = std::sqrt(fluids.liquid_density * diameter / sigma);
   const FrameMotion zero_g;
+  const Eigen::Vector3d start = drop_centroid(grid, state.volume_fraction);
+  const double capillary_dt = std::sqrt((fluids.liquid_density + fluids.gas_density) * h * h * h /
+                                        (2.0 * 3.14159265358979323846 * sigma));
   while (state.time < end_time * (1.0 - 1e-12)) {
     const StepReport report = solver.step(state, zero_g, end_time - state.time);
     result.velocity_peak = std::max(result.velocity_peak, report.max_velocity * velocity_scale);
     result.velocity_end = report.max_velocity * velocity_scale;
+    if (report.active_limit == TimeStepLimit::capillary) {
+      ++result.capillary_steps;
+      result.capillary_dt_error =
+          std::max(result.capillary_dt_error, std::abs(report.dt / capillary_dt - 1.0));
+    }
+    if (result.steps % 10 == 0) {
+      result.centroid_drift = std::max(
+          result.centroid_drift, (drop_centroid(grid, state.volume_fraction) - start).norm() / h);
+    }
     ++result.steps;
   }
   result.time = state.time;
@@ -97,9 +128,15 @@ DropResult run_static_drop(double diameter_in_cells, double end_time_in_viscous_
                   end_time_in_viscous_times * diameter * diameter / fluids.liquid_viscosity);
 }
 
+struct DropTolerances {
+  double pressure;      // |jump / (2 sigma/R) - 1|
+  double velocity_end;  // max|u| sqrt(D/sigma) at the end
+  double velocity_peak; // ... over the run
+  double drift;         // drop centroid displacement / h
+};
+
 void check_static_drop(double diameter_in_cells, double end_time_in_viscous_times,
-                       double pressure_tolerance, double velocity_tolerance,
-                       double peak_velocity_tolerance) {
+                       const DropTolerances& tolerance) {
   const DropResult r = run_static_drop(diameter_in_cells, end_time_in_viscous_times);
   const double exact_jump = 2.0 * 1.0 / 0.4; // 2 sigma / R
   const double jump_error = std::abs(r.pressure_jump / exact_jump - 1.0);
@@ -108,14 +145,24 @@ void check_static_drop(double diameter_in_cells, double end_time_in_viscous_time
   std::printf("  initial max relative curvature error %.3e\n", r.curvature_error);
   std::printf("  pressure jump %.6f vs 2 sigma/R = %.6f: relative error measured %.3e, "
               "tolerance %.3e\n",
-              r.pressure_jump, exact_jump, jump_error, pressure_tolerance);
+              r.pressure_jump, exact_jump, jump_error, tolerance.pressure);
   std::printf("  max|u| sqrt(D/sigma) at the end measured %.3e, tolerance %.3e\n", r.velocity_end,
-              velocity_tolerance);
+              tolerance.velocity_end);
   std::printf("  max|u| sqrt(D/sigma) peak over the run measured %.3e, tolerance %.3e\n",
-              r.velocity_peak, peak_velocity_tolerance);
-  EXPECT_LT(jump_error, pressure_tolerance);
-  EXPECT_LT(r.velocity_end, velocity_tolerance);
-  EXPECT_LT(r.velocity_peak, peak_velocity_tolerance);
+              r.velocity_peak, tolerance.velocity_peak);
+  std::printf("  drop centroid drift / h measured %.3e, tolerance %.3e\n", r.centroid_drift,
+              tolerance.drift);
+  std::printf("  capillary limit active in %d of %d steps, max |dt/dt_capillary - 1| measured "
+              "%.3e, tolerance 1e-12\n",
+              r.capillary_steps, r.steps, r.capillary_dt_error);
+  EXPECT_LT(jump_error, tolerance.pressure);
+  EXPECT_LT(r.velocity_end, tolerance.velocity_end);
+  EXPECT_LT(r.velocity_peak, tolerance.velocity_peak);
+  EXPECT_LT(r.centroid_drift, tolerance.drift);
+  // rho = 1, sigma = 1, La = 12000: the capillary bound is the smallest (the viscous one is ~7x
+  // larger), so it must set every step but the last.
+  EXPECT_GE(r.capillary_steps, r.steps - 1);
+  EXPECT_LT(r.capillary_dt_error, 1e-12);
 }
 
 #ifndef SLOSHKIT_ST_LONG
@@ -139,22 +186,27 @@ TEST(StaticDrop, WaterDropInAirHasTheLaplacePressureJump) {
   std::printf("  pressure jump %.4f Pa vs 2 sigma/R = %.4f Pa: relative error measured %.3e, "
               "tolerance 1e-2\n",
               r.pressure_jump, exact_jump, jump_error);
-  std::printf("  peak max|u| sqrt(rho_l D/sigma) measured %.3e, tolerance 2e-2 (%.3e at the end)\n",
+  std::printf("  peak max|u| sqrt(rho_l D/sigma) measured %.3e, tolerance 3e-2 (%.3e at the end)\n",
               velocity, r.velocity_end);
   EXPECT_LT(jump_error, 1e-2);
-  EXPECT_LT(velocity, 2e-2);
+  EXPECT_LT(velocity, 3e-2);
 }
 
-// Measured (Release): jump error 2.7e-3 (the initial height-function curvature error is up to
-// 1.6e-2, hence 3 %), velocity 1.6e-3 at the end and 5.4e-3 at the peak (t ~ 1.9). Only to
-// t = 0.03 D^2/mu: at this resolution (R/h = 6.4) the run grows unstable from t ~ 3 (0.04 D^2/mu;
-// kappa outliers appear where heights fail, then the drop breaks up), see docs/vof_solver.md.
+// D/h = 12.8 (R/h = 6.4) to t = 0.1 D^2/mu (890 steps). Before the pinned mixed-height fit this
+// run was unstable: the drop drifted off the grid-symmetric position exponentially (centroid
+// displacement e-folding every ~0.6 time units) and broke up by t ~ 5 (docs/vof_solver.md).
 TEST(StaticDrop, BalancedForceKeepsTheDropAtRestAtDOverH12_8) {
-  check_static_drop(12.8, 0.03, 3e-2, 3e-3, 1e-2);
+  check_static_drop(12.8, 0.1, {4e-2, 1e-5, 5e-2, 1e-2});
+}
+
+// The resolution D/h = 25.6, shortened to t = 0.01 D^2/mu (252 steps; the full run is the
+// long test).
+TEST(StaticDrop, PressureJumpAtDOverH25_6Shortened) {
+  check_static_drop(25.6, 0.01, {1e-2, 5e-3, 1e-2, 1e-2});
 }
 #else
 TEST(StaticDrop, ParasiticCurrentsDecayByTheViscousTimeAtDOverH25_6) {
-  check_static_drop(25.6, 1.0, 1e-2, 1e-9, 1e-2);
+  check_static_drop(25.6, 1.0, {1e-2, 1e-9, 1e-2, 1e-2});
 }
 #endif
 

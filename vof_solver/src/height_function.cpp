@@ -151,81 +151,150 @@ Eigen::Vector3d cell_normal(const Field& field, const Eigen::Vector3i& p) {
   return mixed_youngs_centred_normal(gather_stencil(field.grid, field.c, p.x(), p.y(), p.z()));
 }
 
-struct CellCurvature {
-  double kappa; ///< 1/cell
-  CurvatureMethod method;
-};
+/// A column base outside the grid box, reflected across the box face it crossed: the box walls
+/// act as symmetry planes for the heights (a 90 degree contact angle on grid-aligned walls; the
+/// symmetry half or octant of a wave or a drop then has the curvature of the whole).
+Eigen::Vector3i mirrored_into_box(const mesher::CutCellGrid& grid, Eigen::Vector3i p) {
+  for (int d = 0; d < 3; ++d) {
+    if (p[d] < 0) {
+      p[d] = -1 - p[d];
+    } else if (p[d] >= grid.cells[d]) {
+      p[d] = 2 * grid.cells[d] - 1 - p[d];
+    }
+  }
+  return p;
+}
 
-CellCurvature cell_curvature(const Field& field, const Eigen::Vector3i& cell, bool fallback) {
-  const Eigen::Vector3d normal = cell_normal(field, cell);
+/// Heights along d of the nine columns through the 3x3 block around `cell` normal to d, entry
+/// (o1 + 1) + 3 (o2 + 1) for the offsets o1 along (d + 1) % 3 and o2 along (d + 2) % 3.
+using BlockHeights = std::array<std::optional<double>, 9>;
+
+BlockHeights block_heights(const Field& field, const Eigen::Vector3i& cell, int d,
+                           int liquid_side) {
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  BlockHeights height;
+  for (int o2 = -1; o2 <= 1; ++o2) {
+    for (int o1 = -1; o1 <= 1; ++o1) {
+      Eigen::Vector3i base = cell;
+      base[t1] += o1;
+      base[t2] += o2;
+      base = mirrored_into_box(field.grid, base);
+      if (field.open(base)) {
+        height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))] =
+            column_height(field, base, d, liquid_side);
+      }
+    }
+  }
+  return height;
+}
+
+/// Height-function curvature (1/cell) from nine heights along one direction, if all exist.
+/// The second derivatives are the centred differences of the middle row filtered with weight 1/5
+/// on the two outer rows (Basilisk curvature.h): the plain five-point differences let an
+/// oscillating mode of the heights grow when the curvature drives surface tension.
+std::optional<double> height_function_curvature(const BlockHeights& height, int liquid_side) {
+  if (!std::all_of(height.begin(), height.end(),
+                   [](const std::optional<double>& value) { return value.has_value(); })) {
+    return std::nullopt;
+  }
+  auto H = [&](int o1, int o2) {
+    return *height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))];
+  };
+  constexpr double filter = 0.2;
+  const double hx = 0.5 * (H(1, 0) - H(-1, 0));
+  const double hy = 0.5 * (H(0, 1) - H(0, -1));
+  const double hxx =
+      (filter * (H(1, 1) - 2.0 * H(0, 1) + H(-1, 1)) + (H(1, 0) - 2.0 * H(0, 0) + H(-1, 0)) +
+       filter * (H(1, -1) - 2.0 * H(0, -1) + H(-1, -1))) /
+      (1.0 + 2.0 * filter);
+  const double hyy =
+      (filter * (H(1, 1) - 2.0 * H(1, 0) + H(1, -1)) + (H(0, 1) - 2.0 * H(0, 0) + H(0, -1)) +
+       filter * (H(-1, 1) - 2.0 * H(-1, 0) + H(-1, -1))) /
+      (1.0 + 2.0 * filter);
+  const double hxy = 0.25 * (H(1, 1) - H(1, -1) - H(-1, 1) + H(-1, -1));
+  return -liquid_side * (hxx * (1.0 + hy * hy) + hyy * (1.0 + hx * hx) - 2.0 * hxy * hx * hy) /
+         std::pow(1.0 + hx * hx + hy * hy, 1.5);
+}
+
+/// The directions 0, 1, 2 in decreasing order of |normal_d|.
+std::array<int, 3> directions_by_normal(const Eigen::Vector3d& normal) {
   std::array<int, 3> order{0, 1, 2};
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return std::abs(normal[a]) > std::abs(normal[b]); });
+  return order;
+}
 
-  std::vector<Point> mixed;
-  for (const int d : order) {
+int liquid_side_along(const Eigen::Vector3d& normal, int d) {
+  return normal[d] >= 0.0 ? 1 : -1; // liquid on the low side when n_d > 0
+}
+
+/// Centroid of the cell's PLIC polygon (cell units from the cell centre) and the polygon area.
+Point plic_centroid(const Field& field, const Eigen::Vector3i& cell,
+                    const Eigen::Vector3d& normal) {
+  const double value = field.c[field.grid.cell_index(cell.x(), cell.y(), cell.z())];
+  const std::vector<Eigen::Vector3d> polygon = plane_polygon({normal, plane_alpha(normal, value)});
+  double area = 0.0;
+  for (std::size_t t = 1; t + 1 < polygon.size(); ++t) {
+    area += 0.5 * (polygon[t] - polygon[0]).cross(polygon[t + 1] - polygon[0]).norm();
+  }
+  return {polygon_centroid(polygon) - Eigen::Vector3d::Constant(0.5), area};
+}
+
+/// Number of points farther than half a cell from all the points before them.
+int independent_points(const std::vector<Point>& points) {
+  int count = 0;
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    bool depends = false;
+    for (std::size_t i = 0; i < j && !depends; ++i) {
+      depends = (points[i].position - points[j].position).squaredNorm() < 0.25;
+    }
+    count += depends ? 0 : 1;
+  }
+  return count;
+}
+
+/// Mixed heights (Popinet 2009, sec. 4): the interface points given by the heights of the 3x3
+/// columns in all three directions, fitted by a paraboloid that is pinned to the cell's own PLIC
+/// centroid (weight 100 x polygon area); needs nine independent points (Basilisk curvature.h).
+std::optional<double> mixed_heights_curvature(const Field& field, const Eigen::Vector3i& cell,
+                                              const Eigen::Vector3d& normal) {
+  std::vector<Point> points;
+  const double largest = normal.cwiseAbs().maxCoeff();
+  for (int d = 0; d < 3; ++d) {
+    // Columns nearly tangent to the interface average over a steep, curved piece.
+    if (std::abs(normal[d]) < 0.5 * largest) {
+      continue;
+    }
     const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
-    const int liquid_side = normal[d] >= 0.0 ? 1 : -1; // liquid on the low side when n_d > 0
-    std::array<std::optional<double>, 9> height;
-    bool all = true;
+    const BlockHeights height = block_heights(field, cell, d, liquid_side_along(normal, d));
     for (int o2 = -1; o2 <= 1; ++o2) {
       for (int o1 = -1; o1 <= 1; ++o1) {
-        Eigen::Vector3i base = cell;
-        base[t1] += o1;
-        base[t2] += o2;
-        std::optional<double> value;
-        if (field.open(base)) {
-          value = column_height(field, base, d, liquid_side);
-        }
-        height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))] = value;
-        if (!value) {
-          all = false;
-          continue;
-        }
-        Eigen::Vector3d position = Eigen::Vector3d::Zero();
-        position[t1] = o1;
-        position[t2] = o2;
-        position[d] = *value;
-        // Keep interface points inside the 3x3x3 block, from directions not too oblique to the
-        // interface (a column nearly tangent to it averages over a steep, curved piece).
-        const bool usable =
-            std::abs(*value) <= 1.5 && std::abs(normal[d]) >= 0.5 * std::abs(normal[order[0]]);
-        const bool distinct =
-            usable && std::none_of(mixed.begin(), mixed.end(), [&](const Point& q) {
-              return (q.position - position).squaredNorm() < 0.25;
-            });
-        if (distinct) {
-          mixed.push_back({position, 1.0});
+        const std::optional<double>& value =
+            height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))];
+        // Only crossings inside the 3x3x3 block: a far crossing belongs to another piece.
+        if (value && std::abs(*value) <= 1.5) {
+          Eigen::Vector3d position = Eigen::Vector3d::Zero();
+          position[t1] = o1;
+          position[t2] = o2;
+          position[d] = *value;
+          points.push_back({position, 1.0});
         }
       }
     }
-    if (all && std::abs(*height[4]) <= (fallback ? 1.5 : 0.5)) {
-      auto H = [&](int o1, int o2) {
-        return *height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))];
-      };
-      const double hx = 0.5 * (H(1, 0) - H(-1, 0));
-      const double hy = 0.5 * (H(0, 1) - H(0, -1));
-      const double hxx = H(1, 0) - 2.0 * H(0, 0) + H(-1, 0);
-      const double hyy = H(0, 1) - 2.0 * H(0, 0) + H(0, -1);
-      const double hxy = 0.25 * (H(1, 1) - H(1, -1) - H(-1, 1) + H(-1, -1));
-      const double kappa = -liquid_side *
-                           (hxx * (1.0 + hy * hy) + hyy * (1.0 + hx * hx) - 2.0 * hxy * hx * hy) /
-                           std::pow(1.0 + hx * hx + hy * hy, 1.5);
-      return {kappa, CurvatureMethod::height_function};
-    }
   }
+  if (independent_points(points) < 9) {
+    return std::nullopt;
+  }
+  const Point centre = plic_centroid(field, cell, normal);
+  points.push_back({centre.position, 100.0 * std::max(centre.weight, 1e-6)});
+  return paraboloid_curvature(points, centre.position, normal);
+}
 
-  if (!fallback) {
-    return {0.0, CurvatureMethod::none}; // pass 1 takes only heights crossing the cell itself
-  }
-  // Interface point of this cell: its PLIC polygon centroid.
-  const double c_cell = field.c[field.grid.cell_index(cell.x(), cell.y(), cell.z())];
-  const InterfacePlane plane{normal, plane_alpha(normal, c_cell)};
-  const Eigen::Vector3d origin =
-      polygon_centroid(plane_polygon(plane)) - Eigen::Vector3d::Constant(0.5);
-  if (const std::optional<double> kappa = paraboloid_curvature(mixed, origin, normal)) {
-    return {*kappa, CurvatureMethod::mixed_heights};
-  }
+/// Last resort: paraboloid through the area-weighted PLIC centroids of the interfacial cells of
+/// the 3x3x3 block (5x5x5 if that is too few for six coefficients).
+std::optional<double> centroid_fit_curvature(const Field& field, const Eigen::Vector3i& cell,
+                                             const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d origin = plic_centroid(field, cell, normal).position;
   for (const int half_width : {1, 2}) {
     std::vector<Point> centroids;
     for (int e = -half_width; e <= half_width; ++e) {
@@ -239,24 +308,38 @@ CellCurvature cell_curvature(const Field& field, const Eigen::Vector3i& cell, bo
           if (value <= interface_tolerance || value >= 1.0 - interface_tolerance) {
             continue;
           }
-          const Eigen::Vector3d m = cell_normal(field, p);
-          const std::vector<Eigen::Vector3d> polygon = plane_polygon({m, plane_alpha(m, value)});
-          if (polygon.size() < 3) {
-            continue;
+          const Point centroid = plic_centroid(field, p, cell_normal(field, p));
+          if (centroid.weight > 0.0) {
+            centroids.push_back(
+                {centroid.position + Eigen::Vector3d(a, b, e), std::max(centroid.weight, 1e-6)});
           }
-          double area = 0.0;
-          for (std::size_t t = 1; t + 1 < polygon.size(); ++t) {
-            area += 0.5 * (polygon[t] - polygon[0]).cross(polygon[t + 1] - polygon[0]).norm();
-          }
-          centroids.push_back({polygon_centroid(polygon) - Eigen::Vector3d::Constant(0.5) +
-                                   Eigen::Vector3d(a, b, e),
-                               std::max(area, 1e-6)});
         }
       }
     }
     if (const std::optional<double> kappa = paraboloid_curvature(centroids, origin, normal)) {
-      return {*kappa, CurvatureMethod::centroid_fit};
+      return kappa;
     }
+  }
+  return std::nullopt;
+}
+
+struct CellCurvature {
+  double kappa; ///< 1/cell
+  CurvatureMethod method;
+};
+
+/// Pass 1: heights along the directions in the order of the normal, else mixed heights.
+CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& cell) {
+  const Eigen::Vector3d normal = cell_normal(field, cell);
+  for (const int d : directions_by_normal(normal)) {
+    const int liquid_side = liquid_side_along(normal, d);
+    if (const std::optional<double> kappa =
+            height_function_curvature(block_heights(field, cell, d, liquid_side), liquid_side)) {
+      return {*kappa, CurvatureMethod::height_function};
+    }
+  }
+  if (const std::optional<double> kappa = mixed_heights_curvature(field, cell, normal)) {
+    return {*kappa, CurvatureMethod::mixed_heights};
   }
   return {0.0, CurvatureMethod::none};
 }
@@ -276,47 +359,63 @@ CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<doub
     return grid.open_volume_fraction[n] > 0.0 && c[n] > interface_tolerance &&
            c[n] < 1.0 - interface_tolerance;
   };
-  // Pass 1: height functions. Pass 2: the other cells, from pass-1 results and fits.
-  std::vector<CurvatureMethod> first_pass; // read-only copy in pass 2 (no read/write race)
-  for (const bool fallback : {false, true}) {
-    if (fallback) {
-      first_pass = out.method;
-    }
+  // |kappa| <= 1/h: a curvature radius below a cell is not resolved (Basilisk curvature.h).
+  const double kappa_limit = 1.0 / grid.spacing;
+  auto store = [&](std::size_t n, double kappa_per_cell, CurvatureMethod method) {
+    out.curvature[n] = std::clamp(kappa_per_cell / grid.spacing, -kappa_limit, kappa_limit);
+    out.method[n] = method;
+  };
+  // Pass 1: height functions, else mixed heights.
 #pragma omp parallel for collapse(2) schedule(dynamic, 8)
-    for (int k = 0; k < nz; ++k) {
-      for (int j = 0; j < ny; ++j) {
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t n = grid.cell_index(i, j, k);
-          if (!interfacial(n) || (fallback && first_pass[n] == CurvatureMethod::height_function)) {
-            continue;
-          }
-          if (fallback) {
-            double sum = 0.0;
-            int count = 0;
-            for (int e = -1; e <= 1; ++e) {
-              for (int b = -1; b <= 1; ++b) {
-                for (int a = -1; a <= 1; ++a) {
-                  const Eigen::Vector3i p(i + a, j + b, k + e);
-                  if (!field.open(p)) {
-                    continue;
-                  }
-                  const std::size_t m = grid.cell_index(p.x(), p.y(), p.z());
-                  if (first_pass[m] == CurvatureMethod::height_function) {
-                    sum += out.curvature[m];
-                    ++count;
-                  }
-                }
+  for (int k = 0; k < nz; ++k) {
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t n = grid.cell_index(i, j, k);
+        if (interfacial(n)) {
+          const CellCurvature result = first_pass_curvature(field, Eigen::Vector3i(i, j, k));
+          store(n, result.kappa, result.method);
+        }
+      }
+    }
+  }
+  // Pass 2: the mean of the pass-1 curvatures of the 3x3x3 block, else a centroid fit. Pass 2
+  // reads a copy of the pass-1 methods and the curvatures of cells it does not write (no race).
+  const std::vector<CurvatureMethod> first_pass = out.method;
+#pragma omp parallel for collapse(2) schedule(dynamic, 8)
+  for (int k = 0; k < nz; ++k) {
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t n = grid.cell_index(i, j, k);
+        if (!interfacial(n) || first_pass[n] != CurvatureMethod::none) {
+          continue;
+        }
+        double sum = 0.0;
+        int count = 0;
+        for (int e = -1; e <= 1; ++e) {
+          for (int b = -1; b <= 1; ++b) {
+            for (int a = -1; a <= 1; ++a) {
+              const Eigen::Vector3i p(i + a, j + b, k + e);
+              if (!field.open(p)) {
+                continue;
+              }
+              const std::size_t m = grid.cell_index(p.x(), p.y(), p.z());
+              if (first_pass[m] == CurvatureMethod::height_function ||
+                  first_pass[m] == CurvatureMethod::mixed_heights) {
+                sum += out.curvature[m];
+                ++count;
               }
             }
-            if (count > 0) {
-              out.curvature[n] = sum / count;
-              out.method[n] = CurvatureMethod::neighbour_average;
-              continue;
-            }
           }
-          const CellCurvature result = cell_curvature(field, Eigen::Vector3i(i, j, k), fallback);
-          out.curvature[n] = result.kappa / grid.spacing;
-          out.method[n] = result.method;
+        }
+        if (count > 0) {
+          out.curvature[n] = sum / count;
+          out.method[n] = CurvatureMethod::neighbour_average;
+          continue;
+        }
+        const Eigen::Vector3i cell(i, j, k);
+        if (const std::optional<double> kappa =
+                centroid_fit_curvature(field, cell, cell_normal(field, cell))) {
+          store(n, *kappa, CurvatureMethod::centroid_fit);
         }
       }
     }
