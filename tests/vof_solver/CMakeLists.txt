@@ -50,3 +50,8 @@ sloshkit_add_test(NAME st_static_drop_long_test SOURCES st_static_drop_test.cpp
 target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
 sloshkit_add_test(NAME st_capillary_wave_test SOURCES st_capillary_wave_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_oscillating_drop_test SOURCES st_oscillating_drop_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_oscillating_drop_long_test SOURCES st_oscillating_drop_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_oscillating_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
