@@ -1,31 +1,38 @@
-// Interface curvature by generalised height functions, Popinet 2009 (JCP 228:5838, sec. 3-4).
+// Interface curvature by generalised height functions, Popinet 2009 (JCP 228:5838, sec. 3-4),
+// in the order of Basilisk's curvature.h.
 //
 // 1. Heights. Along a direction d, the column through a cell is summed from the first pure-liquid
 //    cell below to the first pure-gas cell above (at most `reach` cells away, "below" meaning
 //    towards the liquid side); the interface sits at H = (a_liquid - 1/2) + sum c (cell units,
 //    from the centre of the column's middle cell). When the nine columns of the 3x3 block around
-//    the cell all have heights, with the middle one inside the cell's reach,
+//    the cell all have heights (the middle one may cross a neighbour of the cell),
 //      kappa = -s [H_xx (1 + H_y^2) + H_yy (1 + H_x^2) - 2 H_xy H_x H_y] / (1 + H_x^2 +
 //      H_y^2)^{3/2} / h,
-//    second-order centred differences, s = +1 where the liquid is on the low side of d (eq. 5 of
-//    the paper with the sign making kappa = div n, n out of the liquid). The directions are tried
-//    in the order of the normal's components.
-// 2. Neighbour average: where no direction gives nine heights, the mean of the height-function
-//    curvatures of the interfacial cells of the 3x3x3 block, if any (Basilisk, curvature.h). The
-//    fits below carry an O(kappa) relative bias: each height is the column average of the
-//    interface, off its centre value by ~ kappa h^2 (1 + slope^2)^{3/2} / 24, a bias that cancels
-//    in the centred differences of one direction but not in a fit mixing directions.
-// 3. Mixed heights (sec. 4): otherwise the interface positions of all
-//    the heights found in the three directions of the block are fitted, if they are at least six
-//    and mutually distinct, by the paraboloid z = a x^2 + b y^2 + c xy + d x + e y + f in a frame
-//    whose z axis is the cell's interface normal; kappa = -2 [a (1 + e^2) + b (1 + d^2) - c d e] /
-//    (1 + d^2 + e^2)^{3/2} / h.
-// 4. Centroid fit: otherwise the same paraboloid is fitted to the centroids of the PLIC polygons of
-//    the interfacial cells in the 3x3x3 block (5x5x5 if the block has fewer than six), weighted by
-//    polygon area.
-// Closed cells and cells outside the grid read as the nearest open value along the column (for a
-// column that leaves the domain this makes the last cell repeat, so the search for a pure cell
-// stops at the wall; contact angles are not modelled here).
+//    centred differences, H_xx and H_yy filtered over the three rows with weights 1/5, 1, 1/5
+//    (Basilisk), s = +1 where the liquid is on the low side of d (eq. 5 of the paper with the sign
+//    making kappa = div n, n out of the liquid). Directions in the order of the normal's
+//    components.
+// 2. Mixed heights (sec. 4): otherwise the interface points of the heights found in the 3x3
+//    blocks of all three directions (crossings inside the 3x3x3 block, from directions with
+//    |n_d| >= |n|_max / 2), if at least nine are independent (more than half a cell apart), plus
+//    the cell's own PLIC centroid with weight 100 x its polygon area, are fitted by the paraboloid
+//    z = a x^2 + b y^2 + c xy + d x + e y + f in a frame whose z axis is the cell's normal;
+//    kappa = -2 [a (1 + e^2) + b (1 + d^2) - c d e] / (1 + d^2 + e^2)^{3/2} / h.
+//    Pinning the fit to the cell's own centroid makes its curvature respond to the cell's own
+//    volume fraction. Without that (a neighbour average in its place, or an unpinned fit) a drop
+//    at R/h = 6.4 drifts off its symmetric position exponentially and breaks up: the capillary
+//    force then has no restoring response to a rigid displacement (measured,
+//    st_static_drop_test). The price: each height is the column average of the interface, off its
+//    centre value by ~ kappa h^2 (1 + slope^2)^{3/2} / 24; that cancels in the centred differences
+//    of one direction but not in a fit mixing directions, so mixed-height curvatures carry a bias
+//    of a few to ten per cent that does not converge (curvature_sphere_test).
+// 3. Neighbour average: otherwise the mean of the curvatures from 1-2 of the 3x3x3 block.
+// 4. Centroid fit: otherwise the same paraboloid through the area-weighted centroids of the PLIC
+//    polygons of the interfacial cells of the 3x3x3 block (5x5x5 if too few).
+// |kappa| is limited to 1/h. Closed cells read as the nearest open value along the column (for a
+// column that meets a wall the last open cell repeats, so the search for a pure cell stops at the
+// wall; contact angles are not modelled here). Columns of the 3x3 block outside the grid box are
+// mirrored into it: the box walls are symmetry planes (90 degrees on grid-aligned walls).
 
 #include "sloshkit/vof_solver/height_function.hpp"
 

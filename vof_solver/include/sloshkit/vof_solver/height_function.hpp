@@ -2,10 +2,11 @@
 // Interface curvature from generalised height functions (Popinet 2009, JCP 228:5838, sec. 3-4).
 //
 // kappa = div n (n the unit normal out of the liquid), so a liquid sphere of radius R has
-// kappa = 2/R > 0. Heights along the direction closest to the normal give kappa from second-order
-// differences of the 3x3 heights; where those are inconsistent, interface positions from heights in
-// all three directions are fitted by a paraboloid; where there are too few of them, the centroids
-// of the neighbouring PLIC polygons are.
+// kappa = 2/R > 0. Heights along the direction closest to the normal give kappa from filtered
+// second-order differences of the 3x3 heights; where they are missing, interface positions from
+// heights in all three directions are fitted by a paraboloid pinned to the cell's PLIC centroid;
+// then the mean of the neighbours' curvatures; then a paraboloid through the neighbouring PLIC
+// centroids (order and reasons in src/height_function.cpp).
 
 #include "sloshkit/mesher/cut_cell_grid.hpp"
 
@@ -18,8 +19,8 @@ namespace sloshkit::vof {
 enum class CurvatureMethod : std::uint8_t {
   none = 0,              ///< not an interfacial cell (kappa = 0)
   height_function = 1,   ///< 3x3 consistent heights along one direction
-  neighbour_average = 2, ///< mean of the height-function curvatures of the 3x3x3 neighbours
-  mixed_heights = 3,     ///< paraboloid through height-function interface points of all directions
+  neighbour_average = 2, ///< mean of the heights / mixed-heights curvatures of the 3x3x3 block
+  mixed_heights = 3,     ///< paraboloid through heights of all directions and the own centroid
   centroid_fit = 4,      ///< paraboloid through PLIC polygon centroids (3x3x3, else 5x5x5)
 };
 
@@ -29,8 +30,8 @@ struct CurvatureField {
 };
 
 /// Curvature of every interfacial cell (interface_tolerance < c < 1 - interface_tolerance) of c.
-/// Closed cells and the outside of the grid count as copies of the nearest open value along a
-/// column (no contact-angle treatment yet).
+/// Closed cells count as copies of the nearest open value along a column (no contact-angle
+/// treatment yet); columns outside the grid box are mirrored across the box walls.
 CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c);
 
 } // namespace sloshkit::vof
