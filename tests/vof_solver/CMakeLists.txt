@@ -55,3 +55,6 @@ sloshkit_add_test(NAME st_oscillating_drop_test SOURCES st_oscillating_drop_test
 sloshkit_add_test(NAME st_oscillating_drop_long_test SOURCES st_oscillating_drop_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
 target_compile_definitions(st_oscillating_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_capillary_wave_long_test SOURCES st_capillary_wave_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_capillary_wave_long_test PRIVATE SLOSHKIT_ST_LONG)

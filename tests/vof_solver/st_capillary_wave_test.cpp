@@ -105,6 +105,7 @@ WaveResult run_capillary_wave(int points_per_wavelength) {
   return result;
 }
 
+#ifndef SLOSHKIT_ST_LONG
 // The reference itself against the Gerris table test/capwave/prosperetti (VALIDATION.md 3.b):
 // |a|/a0 at omega0 t = 3.38877, 6.84533, ... (alternating sign, starting negative).
 TEST(CapillaryWave, ProsperettiReferenceMatchesTheGerrisTable) {
@@ -141,6 +142,19 @@ TEST(CapillaryWave, MatchesProsperettiAt16PointsPerWavelength) {
 TEST(CapillaryWave, MatchesProsperettiAt32PointsPerWavelength) {
   check_wave(32, 0.01);
 }
+#else
+// VALIDATION.md's further demand: <= 0.004 at 64 points per wavelength, observed order >= 1.5.
+TEST(CapillaryWave, ConvergesAt64PointsPerWavelength) {
+  const WaveResult coarse = run_capillary_wave(32);
+  const WaveResult fine = run_capillary_wave(64);
+  const double order = std::log2(coarse.rms_error / fine.rms_error);
+  std::printf("capillary wave: RMS error / a0 at 32 points %.4e, at 64 points measured %.4e, "
+              "tolerance 0.004; observed order measured %.3f, tolerance >= 1.5\n",
+              coarse.rms_error, fine.rms_error, order);
+  EXPECT_LT(fine.rms_error, 0.004);
+  EXPECT_GE(order, 1.5);
+}
+#endif
 
 } // namespace
 } // namespace sloshkit::vof
