@@ -4,8 +4,10 @@
 // t = D^2 / mu. With balanced-force surface tension and height-function curvature the parasitic
 // velocity max|u| sqrt(D / sigma) stays small and the pressure jump is sigma kappa_numerical, so
 // its error is the curvature error: 2 sigma / R within the measured curvature accuracy.
-// Default suite: D/h = 12.8; with SLOSHKIT_ST_LONG: D/h = 25.6 (the demand: < 1e-9 and 1
-// %).
+// Also checked: the drop centroid stays put (the translation mode that made D/h = 12.8 unstable
+// in session 1) and the capillary bound sets dt. Default suite: D/h = 12.8 to 0.1 D^2/mu and
+// D/h = 25.6 to 0.01 D^2/mu; with SLOSHKIT_ST_LONG: D/h = 25.6 to D^2/mu (the demand:
+// < 1e-9 and 1 %; ~25000 steps, ~15 min of one core).
 
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/height_function.hpp"
