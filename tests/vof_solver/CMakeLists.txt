@@ -50,7 +50,7 @@ sloshkit_add_test(NAME st_static_drop_test SOURCES st_static_drop_test.cpp LIBS 
 sloshkit_add_test(NAME st_static_drop_long_test SOURCES st_static_drop_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
 target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
-# rotating frame and loads (branch coupling): the Coriolis step is tested on its own (internal header).
+# Rotating frame and loads: the Coriolis step is tested on its own (internal header).
 sloshkit_add_test(NAME ns_inertial_oscillation_test SOURCES ns_inertial_oscillation_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 target_include_directories(ns_inertial_oscillation_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
@@ -58,3 +58,13 @@ sloshkit_add_test(NAME ns_solid_body_rotation_test SOURCES ns_solid_body_rotatio
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME ns_loads_balance_test SOURCES ns_loads_balance_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_capillary_wave_test SOURCES st_capillary_wave_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_oscillating_drop_test SOURCES st_oscillating_drop_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_oscillating_drop_long_test SOURCES st_oscillating_drop_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_oscillating_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_capillary_wave_long_test SOURCES st_capillary_wave_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_capillary_wave_long_test PRIVATE SLOSHKIT_ST_LONG)
