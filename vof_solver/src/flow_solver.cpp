@@ -233,7 +233,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   const Clock::time_point momentum_start = Clock::now();
   detail::compute_viscous_force(grid, s.mac, s.viscosity, s.edge_viscosity, s.options.wall,
                                 state.face_velocity, s.viscous_force);
-  detail::compute_face_body_acceleration(grid, s.mac, frame, state.face_velocity, s.cell_mass, dt,
+  detail::compute_face_body_acceleration(grid, s.mac, frame, state.face_velocity, cell_mass, dt,
                                          s.acceleration);
   double momentum_seconds = seconds_since(momentum_start);
 
