@@ -22,6 +22,7 @@ add_library(sloshkit_vof_solver STATIC
   src/wall_loads.cpp
   # surface tension (branch surface-tension)
   src/surface_tension.cpp
+  src/contact_angle.cpp
   src/flow_solver.cpp
   src/checkpoint.cpp
   src/vtk_output.cpp

@@ -48,3 +48,9 @@ sloshkit_add_test(NAME st_static_drop_test SOURCES st_static_drop_test.cpp LIBS 
 sloshkit_add_test(NAME st_static_drop_long_test SOURCES st_static_drop_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
 target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
+# contact angle (branch surface-tension)
+sloshkit_add_test(NAME st_sessile_drop_test SOURCES st_sessile_drop_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_sessile_drop_long_test SOURCES st_sessile_drop_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_sessile_drop_long_test PRIVATE SLOSHKIT_ST_LONG)

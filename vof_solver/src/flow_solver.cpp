@@ -389,7 +389,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   if (capillary) {
     // Curvature of c^{n+1}: the capillary force and the pressure gradient then act on the same
     // interface with the same beta_f (Francois et al. 2006, sec. 3).
-    const CurvatureField kappa = vof::curvature(grid, s.c);
+    const CurvatureField kappa = vof::curvature(grid, s.c, fluids.contact_angle);
     detail::compute_surface_tension_acceleration(grid, s.mac, s.c, kappa, fluids.surface_tension,
                                                  s.beta, s.capillary);
   }

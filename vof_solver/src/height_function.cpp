@@ -25,10 +25,13 @@
 //    polygon area.
 // Closed cells and cells outside the grid read as the nearest open value along the column (for a
 // column that leaves the domain this makes the last cell repeat, so the search for a pure cell
-// stops at the wall; contact angles are not modelled here).
+// stops at the wall). With a contact angle (contact_angle.hpp) they read instead as the ghost
+// values of the contact plane of the last open cell, and the missing heights of a block next to a
+// wall are the ghost heights along the cell's contact plane (Afkhami & Bussmann 2008).
 
 #include "sloshkit/vof_solver/height_function.hpp"
 
+#include "sloshkit/vof_solver/contact_angle.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 
 #include <Eigen/Dense>
@@ -47,17 +50,20 @@ constexpr double pure_tolerance = 1e-6;
 struct Field {
   const mesher::CutCellGrid& grid;
   const std::vector<double>& c;
+  const ContactCells* contact = nullptr; ///< with a contact angle: ghost values across walls
 
   bool open(const Eigen::Vector3i& p) const {
     return (p.array() >= 0).all() && (p.array() < grid.cells.array()).all() &&
            grid.open_volume_fraction[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
   }
-  /// c at p; where p is closed or outside, the last open value walking from `from` to p.
+  /// c at p; where p is closed or outside, the last open value walking from `from` to p (with a
+  /// contact angle: the ghost value of the last open cell's contact plane, if it has one).
   double value(const Eigen::Vector3i& from, const Eigen::Vector3i& p) const {
     if (open(p)) {
       return c[grid.cell_index(p.x(), p.y(), p.z())];
     }
     Eigen::Vector3i q = from;
+    Eigen::Vector3i last_open = from;
     double last = open(from) ? c[grid.cell_index(from.x(), from.y(), from.z())] : 0.0;
     const Eigen::Vector3i step = (p - from).cwiseSign();
     while (q != p) {
@@ -70,9 +76,28 @@ struct Field {
       if (!open(q)) {
         break;
       }
+      last_open = q;
       last = c[grid.cell_index(q.x(), q.y(), q.z())];
     }
-    return last;
+    return contact != nullptr && open(last_open) ? ghost_value(last_open, p, last) : last;
+  }
+  /// The contact-angle ghost value at closed p seen from open q (copy_value if q has no plane).
+  double ghost_value(const Eigen::Vector3i& q, const Eigen::Vector3i& p, double copy_value) const {
+    const InterfacePlane* plane = contact->plane(grid.cell_index(q.x(), q.y(), q.z()));
+    return plane != nullptr ? ghost_volume_fraction(*plane, p - q) : copy_value;
+  }
+  /// True if a cell of the 3x3x3 block around p is closed or outside the grid.
+  bool near_wall(const Eigen::Vector3i& p) const {
+    for (int e = -1; e <= 1; ++e) {
+      for (int b = -1; b <= 1; ++b) {
+        for (int a = -1; a <= 1; ++a) {
+          if (!open(p + Eigen::Vector3i(a, b, e))) {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
   }
 };
 
@@ -146,8 +171,15 @@ std::optional<double> paraboloid_curvature(const std::vector<Point>& points,
          std::pow(1.0 + dx * dx + ey * ey, 1.5);
 }
 
-/// Interface normal (out of the liquid) of cell p from its stencil.
+/// Interface normal (out of the liquid) of cell p from its stencil (the contact normal in a
+/// contact cell).
 Eigen::Vector3d cell_normal(const Field& field, const Eigen::Vector3i& p) {
+  if (field.contact != nullptr) {
+    if (const InterfacePlane* plane =
+            field.contact->plane(field.grid.cell_index(p.x(), p.y(), p.z()))) {
+      return plane->normal;
+    }
+  }
   return mixed_youngs_centred_normal(gather_stencil(field.grid, field.c, p.x(), p.y(), p.z()));
 }
 
@@ -198,6 +230,12 @@ CellCurvature cell_curvature(const Field& field, const Eigen::Vector3i& cell, bo
           mixed.push_back({position, 1.0});
         }
       }
+    }
+    if (!all && field.contact != nullptr && std::abs(normal[d]) > 1e-3 && field.near_wall(cell)) {
+      // Ghost heights across the wall along the (contact) plane of the cell.
+      all = extrapolate_ghost_heights(height, -normal[t1] / normal[d], -normal[t2] / normal[d]) &&
+            std::all_of(height.begin(), height.end(),
+                        [](const std::optional<double>& value) { return value.has_value(); });
     }
     if (all && std::abs(*height[4]) <= (fallback ? 1.5 : 0.5)) {
       auto H = [&](int o1, int o2) {
@@ -263,14 +301,17 @@ CellCurvature cell_curvature(const Field& field, const Eigen::Vector3i& cell, bo
 
 } // namespace
 
-CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c) {
+namespace {
+
+CurvatureField curvature_with(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                              const ContactCells* contact) {
   if (c.size() != grid.cell_count() || grid.open_volume_fraction.size() != grid.cell_count()) {
     throw std::invalid_argument("curvature: c must have one value per grid cell");
   }
   CurvatureField out;
   out.curvature.assign(grid.cell_count(), 0.0);
   out.method.assign(grid.cell_count(), CurvatureMethod::none);
-  const Field field{grid, c};
+  const Field field{grid, c, contact};
   const int nx = grid.cells.x(), ny = grid.cells.y(), nz = grid.cells.z();
   auto interfacial = [&](std::size_t n) {
     return grid.open_volume_fraction[n] > 0.0 && c[n] > interface_tolerance &&
@@ -322,6 +363,18 @@ CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<doub
     }
   }
   return out;
+}
+
+} // namespace
+
+CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c) {
+  return curvature_with(grid, c, nullptr);
+}
+
+CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                         double contact_angle) {
+  const ContactCells contact = find_contact_cells(grid, c, contact_angle);
+  return curvature_with(grid, c, &contact);
 }
 
 } // namespace sloshkit::vof

@@ -30,7 +30,13 @@ struct CurvatureField {
 
 /// Curvature of every interfacial cell (interface_tolerance < c < 1 - interface_tolerance) of c.
 /// Closed cells and the outside of the grid count as copies of the nearest open value along a
-/// column (no contact-angle treatment yet).
+/// column (zero normal gradient across walls: no contact angle).
 CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c);
+
+/// The same with the static contact angle `contact_angle` (rad, measured in the liquid, [0, pi])
+/// on all walls: contact-cell normals rotated to the angle, ghost values and ghost heights across
+/// the walls from the contact planes (contact_angle.hpp, docs/contact_angle.md).
+CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                         double contact_angle);
 
 } // namespace sloshkit::vof

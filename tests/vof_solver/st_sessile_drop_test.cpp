@@ -1,0 +1,142 @@
+// Sessile drops in zero gravity (issue 4 validation 4; VALIDATION.md 2.3, the 3-D analogue of the
+// Gerris test suite's test/sessile): a drop on the bottom wall of a box, started as a spherical cap
+// of the wrong angle, relaxes to the spherical cap that meets the wall at the imposed static angle
+// theta. The cap of sphere radius R has
+//
+//   height H = R (1 - cos theta),  base radius a = R sin theta,  tan(theta / 2) = H / a,
+//   volume V = pi R^3 (2 - 3 cos theta + cos^3 theta) / 3.
+//
+// Measured: a sphere fitted to the PLIC centroids off the wall gives R and the centre height z_c =
+// -R cos theta; the angle is 2 atan(H / a) with H = R + z_c, a = sqrt(R^2 - z_c^2), and the cap
+// volume pi R^3 f(theta) / 3 is compared with the liquid volume. rho = 1 both phases, sigma = 1,
+// mu = 0.1 (Ohnesorge number 0.1 on R), free-slip walls.
+//
+// Tolerance: 3 deg on the angle and 3 % on the volume relation at R / h = 10-12: the contact
+// condition is imposed on the one cell ring at the wall, whose normal is the mean over a cell of
+// a curved interface (O(h / R) = 0.1 rad = 6 deg in the normal of that ring), and the fit then
+// sees the interface shape from k >= 1 only; Gerris reports convergence between first and second
+// order for this test. With SLOSHKIT_ST_LONG: R / h = 20, 1.5 deg and 1.5 %.
+
+#include "st_contact_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace sloshkit::vof {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double cap_factor(double theta) {
+  const double ct = std::cos(theta);
+  return 2.0 - 3.0 * ct + ct * ct * ct;
+}
+
+struct SessileResult {
+  double angle = 0.0;         // rad, from H and a of the fitted sphere
+  double volume_error = 0.0;  // |pi R^3 f(theta) / 3 / V - 1|
+  double max_deviation = 0.0; // cells
+  test::Relaxation run;
+};
+
+// Drop whose equilibrium sphere has radius 1 m at `theta` with `cells_per_radius`, started as the
+// cap of angle `initial_angle` of the same volume.
+SessileResult run_sessile(double theta, double initial_angle, int cells_per_radius,
+                          double end_time) {
+  const double radius = 1.0;
+  const double h = radius / cells_per_radius;
+  const double volume = pi * radius * radius * radius * cap_factor(theta) / 3.0;
+  const double initial_radius = std::cbrt(3.0 * volume / (pi * cap_factor(initial_angle)));
+  // The box holds the wider of the two caps with 3 cells of margin.
+  auto half_width = [](double r, double angle) { return angle > pi / 2 ? r : r * std::sin(angle); };
+  const double width =
+      2.0 * std::max(half_width(radius, theta), half_width(initial_radius, initial_angle)) +
+      6.0 * h;
+  const double top =
+      std::max(radius * (1.0 - std::cos(theta)), initial_radius * (1.0 - std::cos(initial_angle))) +
+      3.0 * h;
+  const int nxy = static_cast<int>(std::ceil(width / h / 2.0)) * 2;
+  const int nz = static_cast<int>(std::ceil(top / h));
+  const mesher::CutCellGrid grid = mesher::make_box_grid(
+      Eigen::Vector3i(nxy, nxy, nz), h, Eigen::Vector3d(-0.5 * nxy * h, -0.5 * nxy * h, 0.0));
+  Fluids fluids;
+  fluids.liquid_density = 1.0;
+  fluids.gas_density = 1.0;
+  fluids.liquid_viscosity = 0.1;
+  fluids.gas_viscosity = 0.1;
+  fluids.surface_tension = 1.0;
+  fluids.contact_angle = theta;
+  SolverOptions options;
+  options.wall = WallCondition::free_slip;
+  FlowSolver solver(grid, fluids, options);
+  const Eigen::Vector3d centre(0.0, 0.0, -initial_radius * std::cos(initial_angle));
+  FluidState state = solver.make_state(volume_fraction_from_level_set(
+      grid, [&](const Eigen::Vector3d& x) { return (x - centre).norm() - initial_radius; }, 4));
+  SessileResult result;
+  result.run = test::relax(solver, state, end_time);
+  const test::SphereFit fit = test::fit_sphere_to_interface(grid, state.volume_fraction, theta,
+                                                            [](int, int, int k) { return k >= 1; });
+  const double cap_height = fit.radius + fit.centre.z();
+  const double base_radius =
+      std::sqrt(std::max(0.0, fit.radius * fit.radius - fit.centre.z() * fit.centre.z()));
+  result.angle = 2.0 * std::atan2(cap_height, base_radius);
+  const double liquid = solver.liquid_volume(state);
+  result.volume_error =
+      std::abs(pi * std::pow(fit.radius, 3) * cap_factor(result.angle) / 3.0 / liquid - 1.0);
+  result.max_deviation = fit.max_deviation / h;
+  std::printf("sessile drop theta = %.0f deg, R/h = %d, grid %dx%dx%d, %d steps to t = %.2f: KE "
+              "peak %.3e, end %.3e, max|u| end %.3e, volume drift %.1e\n",
+              theta * 180 / pi, cells_per_radius, nxy, nxy, nz, result.run.steps, state.time,
+              result.run.kinetic_energy_peak, result.run.kinetic_energy_end,
+              result.run.max_velocity_end, result.run.volume_drift);
+  std::printf("  fitted sphere R = %.4f (exact 1), centre z = %.4f (exact %.4f), max deviation "
+              "%.2f cells, H = %.4f, a = %.4f\n",
+              fit.radius, fit.centre.z(), -std::cos(theta), result.max_deviation, cap_height,
+              base_radius);
+  return result;
+}
+
+void check_sessile(double theta_deg, double initial_deg, int cells_per_radius, double end_time,
+                   double angle_tolerance_deg, double volume_tolerance) {
+  const SessileResult r =
+      run_sessile(theta_deg * pi / 180, initial_deg * pi / 180, cells_per_radius, end_time);
+  const double angle_error = std::abs(r.angle * 180 / pi - theta_deg);
+  std::printf("  contact angle from 2 atan(H/a): %.2f deg vs %.0f deg: error measured %.2f deg, "
+              "tolerance %.2f deg\n",
+              r.angle * 180 / pi, theta_deg, angle_error, angle_tolerance_deg);
+  std::printf("  cap relation pi R^3 f(theta)/3 vs V: relative error measured %.3e, tolerance "
+              "%.3e\n",
+              r.volume_error, volume_tolerance);
+  std::printf("  liquid volume drift measured %.2e, tolerance 1e-10\n", r.run.volume_drift);
+  EXPECT_LT(angle_error, angle_tolerance_deg);
+  EXPECT_LT(r.volume_error, volume_tolerance);
+  EXPECT_LT(r.run.volume_drift, 1e-10);
+  EXPECT_LT(r.run.kinetic_energy_end, 0.05 * r.run.kinetic_energy_peak);
+}
+
+#ifndef SLOSHKIT_ST_LONG
+TEST(SessileDrop, FortyDegreesFromAHemisphere) {
+  check_sessile(40.0, 90.0, 12, 4.0, 3.0, 3e-2);
+}
+TEST(SessileDrop, NinetyDegreesFromASixtyDegreeCap) {
+  check_sessile(90.0, 60.0, 10, 3.0, 3.0, 3e-2);
+}
+TEST(SessileDrop, HundredTwentyDegreesFromAHemisphere) {
+  check_sessile(120.0, 90.0, 10, 3.0, 3.0, 3e-2);
+}
+#else
+TEST(SessileDrop, FortyDegreesFromAHemisphereFine) {
+  check_sessile(40.0, 90.0, 20, 4.0, 1.5, 1.5e-2);
+}
+TEST(SessileDrop, NinetyDegreesFromASixtyDegreeCapFine) {
+  check_sessile(90.0, 60.0, 20, 3.0, 1.5, 1.5e-2);
+}
+TEST(SessileDrop, HundredTwentyDegreesFromAHemisphereFine) {
+  check_sessile(120.0, 90.0, 20, 3.0, 1.5, 1.5e-2);
+}
+#endif
+
+} // namespace
+} // namespace sloshkit::vof
