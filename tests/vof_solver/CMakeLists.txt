@@ -54,3 +54,15 @@ sloshkit_add_test(NAME st_sessile_drop_test SOURCES st_sessile_drop_test.cpp
 sloshkit_add_test(NAME st_sessile_drop_long_test SOURCES st_sessile_drop_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
 target_compile_definitions(st_sessile_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_meniscus_test SOURCES st_meniscus_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_meniscus_long_test SOURCES st_meniscus_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_meniscus_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_capillary_slosh_test SOURCES st_capillary_slosh_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_capillary_slosh_long_test SOURCES st_capillary_slosh_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_capillary_slosh_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_contact_curvature_test SOURCES st_contact_curvature_test.cpp
+  LIBS sloshkit::vof_solver LABELS unit)

@@ -80,6 +80,7 @@ struct Relaxation {
   double kinetic_energy_end = 0.0;  ///< J, at the last step
   double max_velocity_end = 0.0;    ///< m/s
   double volume_drift = 0.0;        ///< max |V - V0| / V0 over the run
+  PhaseTimes seconds;               ///< summed over the steps
 };
 
 /// Runs `solver` in zero g from `state` to end_time.
@@ -93,6 +94,11 @@ inline Relaxation relax(FlowSolver& solver, FluidState& state, double end_time) 
     out.kinetic_energy_peak = std::max(out.kinetic_energy_peak, report.kinetic_energy);
     out.kinetic_energy_end = report.kinetic_energy;
     out.max_velocity_end = report.max_velocity;
+    out.seconds.vof += report.seconds.vof;
+    out.seconds.momentum += report.seconds.momentum;
+    out.seconds.poisson += report.seconds.poisson;
+    out.seconds.properties += report.seconds.properties;
+    out.seconds.total += report.seconds.total;
     out.volume_drift =
         std::max(out.volume_drift, std::abs(report.liquid_volume - volume0) / volume0);
   }

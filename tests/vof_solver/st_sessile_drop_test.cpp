@@ -76,25 +76,59 @@ SessileResult run_sessile(double theta, double initial_angle, int cells_per_radi
       grid, [&](const Eigen::Vector3d& x) { return (x - centre).norm() - initial_radius; }, 4));
   SessileResult result;
   result.run = test::relax(solver, state, end_time);
-  const test::SphereFit fit = test::fit_sphere_to_interface(grid, state.volume_fraction, theta,
-                                                            [](int, int, int k) { return k >= 1; });
-  const double cap_height = fit.radius + fit.centre.z();
-  const double base_radius =
-      std::sqrt(std::max(0.0, fit.radius * fit.radius - fit.centre.z() * fit.centre.z()));
+  // Cap height: the tallest liquid column (the drop may drift by a cell), plus the h^2 / (3 R) by
+  // which a column average over a cell footprint lies below the apex.
+  double column = 0.0;
+  for (int j = 0; j < nxy; ++j) {
+    for (int i = 0; i < nxy; ++i) {
+      double sum = 0.0;
+      for (int k = 0; k < nz; ++k) {
+        sum += h * state.volume_fraction[grid.cell_index(i, j, k)];
+      }
+      column = std::max(column, sum);
+    }
+  }
+  // Base radius: the wetted area of the bottom wall, the part of each bottom face under the PLIC
+  // (contact) plane of its cell.
+  const std::vector<InterfacePlane> planes =
+      reconstruct_interface(grid, state.volume_fraction, theta);
+  double wetted = 0.0;
+  for (int j = 0; j < nxy; ++j) {
+    for (int i = 0; i < nxy; ++i) {
+      const std::size_t n = grid.cell_index(i, j, 0);
+      const double cn = state.volume_fraction[n];
+      double fraction = cn;
+      if (cn > interface_tolerance && cn < 1.0 - interface_tolerance) {
+        fraction = box_liquid_fraction(planes[n], Eigen::Vector3d::Zero(),
+                                       Eigen::Vector3d(1.0, 1.0, 1e-9));
+      }
+      wetted += fraction * h * h;
+    }
+  }
+  const double base_radius = std::sqrt(wetted / pi);
+  const double first_radius = (base_radius * base_radius + column * column) / (2.0 * column);
+  const double cap_height = column + h * h / (3.0 * first_radius);
+  const double sphere_radius =
+      (base_radius * base_radius + cap_height * cap_height) / (2.0 * cap_height);
   result.angle = 2.0 * std::atan2(cap_height, base_radius);
   const double liquid = solver.liquid_volume(state);
   result.volume_error =
-      std::abs(pi * std::pow(fit.radius, 3) * cap_factor(result.angle) / 3.0 / liquid - 1.0);
+      std::abs(pi * std::pow(sphere_radius, 3) * cap_factor(result.angle) / 3.0 / liquid - 1.0);
+  const test::SphereFit fit = test::fit_sphere_to_interface(grid, state.volume_fraction, theta,
+                                                            [](int, int, int k) { return k >= 1; });
   result.max_deviation = fit.max_deviation / h;
-  std::printf("sessile drop theta = %.0f deg, R/h = %d, grid %dx%dx%d, %d steps to t = %.2f: KE "
-              "peak %.3e, end %.3e, max|u| end %.3e, volume drift %.1e\n",
+  std::printf("sessile drop theta = %.0f deg, R/h = %d, grid %dx%dx%d, %d steps to t = %.2f "
+              "(%.1f s: vof %.1f, momentum %.1f, poisson %.1f, rest %.1f): KE peak %.3e, end "
+              "%.3e, max|u| end %.3e\n",
               theta * 180 / pi, cells_per_radius, nxy, nxy, nz, result.run.steps, state.time,
+              result.run.seconds.total, result.run.seconds.vof, result.run.seconds.momentum,
+              result.run.seconds.poisson, result.run.seconds.properties,
               result.run.kinetic_energy_peak, result.run.kinetic_energy_end,
-              result.run.max_velocity_end, result.run.volume_drift);
-  std::printf("  fitted sphere R = %.4f (exact 1), centre z = %.4f (exact %.4f), max deviation "
-              "%.2f cells, H = %.4f, a = %.4f\n",
-              fit.radius, fit.centre.z(), -std::cos(theta), result.max_deviation, cap_height,
-              base_radius);
+              result.run.max_velocity_end);
+  std::printf("  cap height H = %.4f (exact %.4f), base radius a = %.4f (exact %.4f), sphere "
+              "radius %.4f (exact 1); PLIC sphere fit R = %.4f, max deviation %.2f cells\n",
+              cap_height, 1.0 - std::cos(theta), base_radius, std::sin(theta), sphere_radius,
+              fit.radius, result.max_deviation);
   return result;
 }
 

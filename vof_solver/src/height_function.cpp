@@ -81,10 +81,18 @@ struct Field {
     }
     return contact != nullptr && open(last_open) ? ghost_value(last_open, p, last) : last;
   }
-  /// The contact-angle ghost value at closed p seen from open q (copy_value if q has no plane).
-  double ghost_value(const Eigen::Vector3i& q, const Eigen::Vector3i& p, double copy_value) const {
-    const InterfacePlane* plane = contact->plane(grid.cell_index(q.x(), q.y(), q.z()));
-    return plane != nullptr ? ghost_volume_fraction(*plane, p - q) : copy_value;
+  /// The contact-angle ghost value at closed p seen from open q: q's plane extended to p (its
+  /// contact plane in a contact cell, its PLIC plane in another interfacial cell), q's value if q
+  /// is pure.
+  double ghost_value(const Eigen::Vector3i& q, const Eigen::Vector3i& p, double q_value) const {
+    if (q_value <= interface_tolerance || q_value >= 1.0 - interface_tolerance) {
+      return q_value;
+    }
+    if (const InterfacePlane* plane = contact->plane(grid.cell_index(q.x(), q.y(), q.z()))) {
+      return ghost_volume_fraction(*plane, p - q);
+    }
+    return ghost_volume_fraction(reconstruct_plane(gather_stencil(grid, c, q.x(), q.y(), q.z())),
+                                 p - q);
   }
   /// True if a cell of the 3x3x3 block around p is closed or outside the grid.
   bool near_wall(const Eigen::Vector3i& p) const {

@@ -1,0 +1,119 @@
+// Zero-g meniscus in a flat-bottomed circular cylinder (issue 4 validation 4; VALIDATION.md 2.3):
+// R = 45 mm, water/air, sigma = 0.0728 N/m, static contact angle theta = 40 deg on the cut-cell
+// side wall and the bottom. At Bo = 0 the equilibrium interface has constant mean curvature: the
+// spherical cap of radius
+//
+//   R_m = R / cos(theta) = 58.743 mm,  pressure jump  p_gas - p_liquid = 2 sigma cos(theta) / R
+//   = 2.479 Pa.
+//
+// Started flat (90 deg at the wall), the liquid climbs the wall and relaxes to the cap. Measured: a
+// sphere fitted to the PLIC centroids of the interfacial cells not touching a wall (its radius and
+// max deviation), and the mean pressures of the gas and the liquid cells farther than 2 cells
+// from the fitted sphere. The liquid viscosity is raised to 0.25 Pa s to damp the relaxation
+// within ~2 s (the equilibrium does not depend on it); no-slip walls (the contact line moves by
+// the velocity half a cell off the wall).
+// Tolerances: R_m 1 % and the jump 2 % (issue 4); default suite R/h = 12, SLOSHKIT_ST_LONG R/h
+// = 24.
+
+#include "ns_test_grids.hpp"
+#include "st_contact_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace sloshkit::vof {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+void check_meniscus(int cells_per_radius, double end_time, double radius_tolerance,
+                    double jump_tolerance) {
+  const double radius = 0.045;
+  const double theta = 40.0 * pi / 180.0;
+  const double contact_line = radius; // wall contact line height at equilibrium, m
+  const double tank_height = 1.5 * radius;
+  const mesher::CutCellGrid grid =
+      test::make_upright_cylinder_grid(radius, tank_height, cells_per_radius);
+  const double h = grid.spacing;
+  Fluids fluids; // water and air at 20 C
+  fluids.liquid_viscosity = 0.25;
+  fluids.surface_tension = 0.0728;
+  fluids.contact_angle = theta;
+  FlowSolver solver(grid, fluids, test::test_options());
+  // Flat start holding the liquid of the equilibrium: pi R^2 z_c - V_cap.
+  const double meniscus_radius = radius / std::cos(theta);
+  const double depth = meniscus_radius * (1.0 - std::sin(theta));
+  const double cap_volume = pi * depth * depth * (3.0 * meniscus_radius - depth) / 3.0;
+  const double liquid = pi * radius * radius * contact_line - cap_volume;
+  const double flat_level = liquid / (pi * radius * radius);
+  FluidState state = solver.make_state(test::liquid_from_level_set(
+      grid, [&](const Eigen::Vector3d& x) { return x.z() - flat_level; }));
+  const test::Relaxation run = test::relax(solver, state, end_time);
+
+  const test::SphereFit fit =
+      test::fit_sphere_to_interface(grid, state.volume_fraction, theta, [&](int i, int j, int k) {
+        return !cell_wall_normal(grid, i, j, k).has_value();
+      });
+  // Pressures away from the interface.
+  double gas = 0.0, liquid_pressure = 0.0;
+  int gas_cells = 0, liquid_cells = 0;
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) {
+        const std::size_t n = grid.cell_index(i, j, k);
+        if (!(grid.open_volume_fraction[n] > 0.0)) {
+          continue;
+        }
+        const double distance = (grid.cell_centre(i, j, k) - fit.centre).norm() - fit.radius;
+        if (distance > 2.0 * h && state.volume_fraction[n] == 1.0) {
+          liquid_pressure += state.pressure[n];
+          ++liquid_cells;
+        } else if (distance < -2.0 * h && state.volume_fraction[n] == 0.0) {
+          gas += state.pressure[n];
+          ++gas_cells;
+        }
+      }
+    }
+  }
+  const double jump = gas / gas_cells - liquid_pressure / liquid_cells;
+  const double exact_jump = 2.0 * fluids.surface_tension * std::cos(theta) / radius;
+  const double radius_error = std::abs(fit.radius / meniscus_radius - 1.0);
+  const double jump_error = std::abs(jump / exact_jump - 1.0);
+  std::printf("zero-g meniscus R = 45 mm, theta = 40 deg, R/h = %d (grid %dx%dx%d): %d steps to t "
+              "= %.2f s (%.1f s: vof %.1f, momentum %.1f, poisson %.1f, rest %.1f)\n",
+              cells_per_radius, grid.cells.x(), grid.cells.y(), grid.cells.z(), run.steps,
+              state.time, run.seconds.total, run.seconds.vof, run.seconds.momentum,
+              run.seconds.poisson, run.seconds.properties);
+  std::printf("  kinetic energy peak %.3e J, end %.3e J; max|u| at the end %.3e m/s; volume drift "
+              "%.1e\n",
+              run.kinetic_energy_peak, run.kinetic_energy_end, run.max_velocity_end,
+              run.volume_drift);
+  std::printf("  sphere fit to %d PLIC centroids: centre (%.2e, %.2e, %.4f) m, max deviation %.2f "
+              "cells\n",
+              fit.points, fit.centre.x(), fit.centre.y(), fit.centre.z(), fit.max_deviation / h);
+  std::printf("  cap radius %.3f mm vs R/cos(theta) = %.3f mm: relative error measured %.3e, "
+              "tolerance %.3e\n",
+              1e3 * fit.radius, 1e3 * meniscus_radius, radius_error, radius_tolerance);
+  std::printf("  pressure jump %.4f Pa vs 2 sigma cos(theta)/R = %.4f Pa: relative error "
+              "measured %.3e, tolerance %.3e\n",
+              jump, exact_jump, jump_error, jump_tolerance);
+  EXPECT_LT(radius_error, radius_tolerance);
+  EXPECT_LT(jump_error, jump_tolerance);
+  EXPECT_LT(run.volume_drift, 1e-10);
+  EXPECT_LT(run.kinetic_energy_end, 0.05 * run.kinetic_energy_peak);
+}
+
+#ifndef SLOSHKIT_ST_LONG
+TEST(Meniscus, ZeroGFortyDegreesInACylinderIsTheSphericalCap) {
+  check_meniscus(12, 2.5, 1e-2, 2e-2);
+}
+#else
+TEST(Meniscus, ZeroGFortyDegreesInACylinderIsTheSphericalCapFine) {
+  check_meniscus(24, 3.0, 1e-2, 2e-2);
+}
+#endif
+
+} // namespace
+} // namespace sloshkit::vof
