@@ -44,7 +44,7 @@ CapCurvature cap_curvature(double theta, double imposed, int cells_per_radius) {
   const double radius = 1.0;
   const double h = radius / cells_per_radius;
   const int nxy = 2 * cells_per_radius + 6;
-  const int nz = cells_per_radius + 3;
+  const int nz = 2 * cells_per_radius + 3;
   const mesher::CutCellGrid grid = mesher::make_box_grid(
       Eigen::Vector3i(nxy, nxy, nz), h, Eigen::Vector3d(-0.5 * nxy * h, -0.5 * nxy * h, 0.0));
   const Eigen::Vector3d centre(0.0, 0.0, -radius * std::cos(theta));

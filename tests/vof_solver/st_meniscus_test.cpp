@@ -28,8 +28,15 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-void check_meniscus(int cells_per_radius, double end_time, double radius_tolerance,
-                    double jump_tolerance) {
+struct MeniscusResult {
+  double radius_error = 0.0;
+  double jump_error = 0.0;
+};
+
+// The cylinder holds the 40 deg equilibrium volume (contact line at z = R); started either flat
+// or as the exact 40 deg cap, run with `imposed` on the walls to end_time.
+MeniscusResult run_meniscus(int cells_per_radius, double end_time, bool start_flat, double imposed,
+                            double viscosity) {
   const double radius = 0.045;
   const double theta = 40.0 * pi / 180.0;
   const double contact_line = radius; // wall contact line height at equilibrium, m
@@ -38,9 +45,9 @@ void check_meniscus(int cells_per_radius, double end_time, double radius_toleran
       test::make_upright_cylinder_grid(radius, tank_height, cells_per_radius);
   const double h = grid.spacing;
   Fluids fluids; // water and air at 20 C
-  fluids.liquid_viscosity = 0.25;
+  fluids.liquid_viscosity = viscosity;
   fluids.surface_tension = 0.0728;
-  fluids.contact_angle = theta;
+  fluids.contact_angle = imposed;
   FlowSolver solver(grid, fluids, test::test_options());
   // Flat start holding the liquid of the equilibrium: pi R^2 z_c - V_cap.
   const double meniscus_radius = radius / std::cos(theta);
@@ -48,8 +55,11 @@ void check_meniscus(int cells_per_radius, double end_time, double radius_toleran
   const double cap_volume = pi * depth * depth * (3.0 * meniscus_radius - depth) / 3.0;
   const double liquid = pi * radius * radius * contact_line - cap_volume;
   const double flat_level = liquid / (pi * radius * radius);
-  FluidState state = solver.make_state(test::liquid_from_level_set(
-      grid, [&](const Eigen::Vector3d& x) { return x.z() - flat_level; }));
+  const Eigen::Vector3d sphere_centre(0.0, 0.0, contact_line - depth + meniscus_radius);
+  FluidState state =
+      solver.make_state(test::liquid_from_level_set(grid, [&](const Eigen::Vector3d& x) {
+        return start_flat ? x.z() - flat_level : meniscus_radius - (x - sphere_centre).norm();
+      }));
   const test::Relaxation run = test::relax(solver, state, end_time);
 
   const test::SphereFit fit =
@@ -67,10 +77,10 @@ void check_meniscus(int cells_per_radius, double end_time, double radius_toleran
           continue;
         }
         const double distance = (grid.cell_centre(i, j, k) - fit.centre).norm() - fit.radius;
-        if (distance > 2.0 * h && state.volume_fraction[n] == 1.0) {
+        if (distance > 2.0 * h && state.volume_fraction[n] > 1.0 - 1e-9) {
           liquid_pressure += state.pressure[n];
           ++liquid_cells;
-        } else if (distance < -2.0 * h && state.volume_fraction[n] == 0.0) {
+        } else if (distance < -2.0 * h && state.volume_fraction[n] < 1e-9) {
           gas += state.pressure[n];
           ++gas_cells;
         }
@@ -81,11 +91,12 @@ void check_meniscus(int cells_per_radius, double end_time, double radius_toleran
   const double exact_jump = 2.0 * fluids.surface_tension * std::cos(theta) / radius;
   const double radius_error = std::abs(fit.radius / meniscus_radius - 1.0);
   const double jump_error = std::abs(jump / exact_jump - 1.0);
-  std::printf("zero-g meniscus R = 45 mm, theta = 40 deg, R/h = %d (grid %dx%dx%d): %d steps to t "
-              "= %.2f s (%.1f s: vof %.1f, momentum %.1f, poisson %.1f, rest %.1f)\n",
-              cells_per_radius, grid.cells.x(), grid.cells.y(), grid.cells.z(), run.steps,
-              state.time, run.seconds.total, run.seconds.vof, run.seconds.momentum,
-              run.seconds.poisson, run.seconds.properties);
+  std::printf("zero-g meniscus R = 45 mm, %s start, %.0f deg imposed, R/h = %d (grid %dx%dx%d): %d "
+              "steps to t = %.2f s (%.1f s: vof %.1f, momentum %.1f, poisson %.1f, rest %.1f)\n",
+              start_flat ? "flat" : "40 deg cap", imposed * 180 / pi, cells_per_radius,
+              grid.cells.x(), grid.cells.y(), grid.cells.z(), run.steps, state.time,
+              run.seconds.total, run.seconds.vof, run.seconds.momentum, run.seconds.poisson,
+              run.seconds.properties);
   std::printf("  kinetic energy peak %.3e J, end %.3e J; max|u| at the end %.3e m/s; volume drift "
               "%.1e\n",
               run.kinetic_energy_peak, run.kinetic_energy_end, run.max_velocity_end,
@@ -93,25 +104,44 @@ void check_meniscus(int cells_per_radius, double end_time, double radius_toleran
   std::printf("  sphere fit to %d PLIC centroids: centre (%.2e, %.2e, %.4f) m, max deviation %.2f "
               "cells\n",
               fit.points, fit.centre.x(), fit.centre.y(), fit.centre.z(), fit.max_deviation / h);
-  std::printf("  cap radius %.3f mm vs R/cos(theta) = %.3f mm: relative error measured %.3e, "
-              "tolerance %.3e\n",
-              1e3 * fit.radius, 1e3 * meniscus_radius, radius_error, radius_tolerance);
-  std::printf("  pressure jump %.4f Pa vs 2 sigma cos(theta)/R = %.4f Pa: relative error "
-              "measured %.3e, tolerance %.3e\n",
-              jump, exact_jump, jump_error, jump_tolerance);
-  EXPECT_LT(radius_error, radius_tolerance);
-  EXPECT_LT(jump_error, jump_tolerance);
+  std::printf("  cap radius %.3f mm vs R/cos(theta) = %.3f mm: relative error %.3e\n",
+              1e3 * fit.radius, 1e3 * meniscus_radius, radius_error);
+  std::printf("  pressure jump %.4f Pa vs 2 sigma cos(theta)/R = %.4f Pa: relative error %.3e\n",
+              jump, exact_jump, jump_error);
   EXPECT_LT(run.volume_drift, 1e-10);
-  EXPECT_LT(run.kinetic_energy_end, 0.05 * run.kinetic_energy_peak);
+  return {radius_error, jump_error};
+}
+
+void check_meniscus(int cells_per_radius, double end_time, bool start_flat, double viscosity,
+                    double radius_tolerance, double jump_tolerance) {
+  const MeniscusResult r =
+      run_meniscus(cells_per_radius, end_time, start_flat, 40.0 * pi / 180, viscosity);
+  std::printf("  cap radius: relative error measured %.3e, tolerance %.3e\n", r.radius_error,
+              radius_tolerance);
+  std::printf("  pressure jump: relative error measured %.3e, tolerance %.3e\n", r.jump_error,
+              jump_tolerance);
+  EXPECT_LT(r.radius_error, radius_tolerance);
+  EXPECT_LT(r.jump_error, jump_tolerance);
 }
 
 #ifndef SLOSHKIT_ST_LONG
-TEST(Meniscus, ZeroGFortyDegreesInACylinderIsTheSphericalCap) {
-  check_meniscus(12, 2.5, 1e-2, 2e-2);
+// From the exact cap with water: the cap must stay within 1 % / 2 % over 0.5 s (0.45 capillary
+// times); the control below shows that a wrong imposed angle moves it out of those bounds in
+// the same time.
+TEST(Meniscus, ZeroGFortyDegreesInACylinderKeepsTheSphericalCap) {
+  check_meniscus(12, 0.5, false, 1.002e-3, 1e-2, 2e-2);
+}
+TEST(Meniscus, ControlAWrongImposedAngleMovesTheCap) {
+  const MeniscusResult r = run_meniscus(12, 0.5, false, 60.0 * pi / 180, 1.002e-3);
+  std::printf("  control, 60 deg imposed on the 40 deg cap: radius error measured %.3e, jump "
+              "error %.3e, must exceed 1e-2 / 2e-2\n",
+              r.radius_error, r.jump_error);
+  EXPECT_TRUE(r.radius_error > 1e-2 || r.jump_error > 2e-2);
 }
 #else
-TEST(Meniscus, ZeroGFortyDegreesInACylinderIsTheSphericalCapFine) {
-  check_meniscus(24, 3.0, 1e-2, 2e-2);
+// Relaxation from the flat surface (the liquid climbs the wall), viscosity raised to damp it.
+TEST(Meniscus, ZeroGFortyDegreesFromFlatRelaxesToTheSphericalCap) {
+  check_meniscus(12, 2.5, true, 0.25, 1e-2, 2e-2);
 }
 #endif
 

@@ -8,6 +8,7 @@
 #include "sloshkit/vof_solver/contact_angle.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace sloshkit::vof {
@@ -120,6 +121,8 @@ ContactCells find_contact_cells(const mesher::CutCellGrid& grid, const std::vect
         contact.alpha = plane_alpha(contact.normal, c[n]);
         out.plane_index[n] = static_cast<std::int32_t>(out.planes.size());
         out.planes.push_back(contact);
+        out.wall_normals.push_back(wall->normal);
+        out.wall_points.push_back(wall->point);
       }
     }
   }
@@ -130,28 +133,69 @@ double ghost_volume_fraction(const InterfacePlane& plane, const Eigen::Vector3i&
   return box_liquid_fraction(plane, offset.cast<double>(), Eigen::Vector3d::Ones());
 }
 
-bool extrapolate_ghost_heights(std::array<std::optional<double>, 9>& heights, double slope_1,
-                               double slope_2) {
+std::array<double, 2> contact_line_offsets(const ContactCells& contact, std::size_t cell, int d,
+                                           double centre_height) {
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 2> out{none, none};
+  const std::int32_t p = contact.plane_index[cell];
+  if (p < 0) {
+    return out;
+  }
+  const auto index = static_cast<std::size_t>(p);
+  const Eigen::Vector3d& n = contact.planes[index].normal;
+  const Eigen::Vector3d& wall = contact.wall_normals[index];
+  Eigen::Vector3d start = Eigen::Vector3d::Constant(0.5);
+  start[d] += centre_height;
+  for (int t = 0; t < 2; ++t) {
+    const int axis = (d + 1 + t) % 3;
+    Eigen::Vector3d along = Eigen::Vector3d::Zero();
+    along[axis] = 1.0;
+    along[d] = -n[axis] / n[d]; // stays on the contact plane
+    const double rate = wall.dot(along);
+    if (std::abs(rate) > 1e-6) {
+      out[static_cast<std::size_t>(t)] = -wall.dot(start - contact.wall_points[index]) / rate;
+    }
+  }
+  return out;
+}
+
+bool extrapolate_ghost_heights(std::array<std::optional<double>, 9>& heights,
+                               const std::array<double, 2>& slope,
+                               const std::array<double, 2>& offset) {
   auto at = [&](int o1, int o2) -> std::optional<double>& {
     return heights[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))];
   };
   if (!at(0, 0)) {
     return false;
   }
-  // Edges from the centre, then corners from an edge (or the centre).
-  for (const bool corners : {false, true}) {
-    for (int o2 = -1; o2 <= 1; ++o2) {
-      for (int o1 = -1; o1 <= 1; ++o1) {
-        const bool corner = o1 != 0 && o2 != 0;
-        if (corner != corners || at(o1, o2)) {
-          continue;
-        }
-        const int candidates[3][2] = {{o1, 0}, {0, o2}, {0, 0}};
-        for (const auto& q : candidates) {
-          if ((q[0] == o1 && q[1] == o2) || !at(q[0], q[1])) {
-            continue;
-          }
-          at(o1, o2) = *at(q[0], q[1]) + slope_1 * (o1 - q[0]) + slope_2 * (o2 - q[1]);
+  const double centre = *at(0, 0);
+  // Edges: the quadratic g(x) = H(sigma x) through g(-1), g(0) with g'(x_cl) = sigma slope.
+  for (int t = 0; t < 2; ++t) {
+    for (const int sigma : {-1, 1}) {
+      std::optional<double>& ghost = t == 0 ? at(sigma, 0) : at(0, sigma);
+      if (ghost) {
+        continue;
+      }
+      const std::optional<double>& opposite = t == 0 ? at(-sigma, 0) : at(0, -sigma);
+      const double s = slope[static_cast<std::size_t>(t)];
+      const double x_cl = sigma * offset[static_cast<std::size_t>(t)];
+      if (opposite && x_cl >= 0.0 && x_cl <= 1.5) {
+        const double a = (sigma * s - (centre - *opposite)) / (1.0 + 2.0 * x_cl);
+        ghost = 2.0 * centre - *opposite + 2.0 * a;
+      } else {
+        ghost = centre + s * sigma;
+      }
+    }
+  }
+  for (const int o2 : {-1, 1}) {
+    for (const int o1 : {-1, 1}) {
+      if (at(o1, o2)) {
+        continue;
+      }
+      const int candidates[3][2] = {{o1, 0}, {0, o2}, {0, 0}};
+      for (const auto& q : candidates) {
+        if (at(q[0], q[1])) {
+          at(o1, o2) = *at(q[0], q[1]) + slope[0] * (o1 - q[0]) + slope[1] * (o2 - q[1]);
           break;
         }
       }

@@ -94,19 +94,6 @@ struct Field {
     return ghost_volume_fraction(reconstruct_plane(gather_stencil(grid, c, q.x(), q.y(), q.z())),
                                  p - q);
   }
-  /// True if a cell of the 3x3x3 block around p is closed or outside the grid.
-  bool near_wall(const Eigen::Vector3i& p) const {
-    for (int e = -1; e <= 1; ++e) {
-      for (int b = -1; b <= 1; ++b) {
-        for (int a = -1; a <= 1; ++a) {
-          if (!open(p + Eigen::Vector3i(a, b, e))) {
-            return true;
-          }
-        }
-      }
-    }
-    return false;
-  }
 };
 
 /// Interface position along d (cell units from the centre of `base`, + along +d) in the column
@@ -198,6 +185,9 @@ struct CellCurvature {
 
 CellCurvature cell_curvature(const Field& field, const Eigen::Vector3i& cell, bool fallback) {
   const Eigen::Vector3d normal = cell_normal(field, cell);
+  const bool contact_cell =
+      field.contact != nullptr &&
+      field.contact->plane(field.grid.cell_index(cell.x(), cell.y(), cell.z())) != nullptr;
   std::array<int, 3> order{0, 1, 2};
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return std::abs(normal[a]) > std::abs(normal[b]); });
@@ -239,9 +229,13 @@ CellCurvature cell_curvature(const Field& field, const Eigen::Vector3i& cell, bo
         }
       }
     }
-    if (!all && field.contact != nullptr && std::abs(normal[d]) > 1e-3 && field.near_wall(cell)) {
-      // Ghost heights across the wall along the (contact) plane of the cell.
-      all = extrapolate_ghost_heights(height, -normal[t1] / normal[d], -normal[t2] / normal[d]) &&
+    if (!all && contact_cell && std::abs(normal[d]) > 1e-3) {
+      // Ghost heights across the wall from the contact plane of the cell.
+      const std::size_t n = field.grid.cell_index(cell.x(), cell.y(), cell.z());
+      const std::array<double, 2> slope{-normal[t1] / normal[d], -normal[t2] / normal[d]};
+      all = height[4].has_value() &&
+            extrapolate_ghost_heights(height, slope,
+                                      contact_line_offsets(*field.contact, n, d, *height[4])) &&
             std::all_of(height.begin(), height.end(),
                         [](const std::optional<double>& value) { return value.has_value(); });
     }

@@ -49,6 +49,8 @@ struct ContactCells {
   std::vector<std::int32_t>
       plane_index;                    ///< per cell: index into `planes`, -1 if not a contact cell
   std::vector<InterfacePlane> planes; ///< cell-local planes with normal n_theta (unit L1 norm)
+  std::vector<Eigen::Vector3d> wall_normals; ///< per plane: unit wall normal, out of the fluid
+  std::vector<Eigen::Vector3d> wall_points;  ///< per plane: a wall point, cell-local coordinates
 
   /// The contact plane of cell n, or null.
   const InterfacePlane* plane(std::size_t n) const {
@@ -66,14 +68,26 @@ ContactCells find_contact_cells(const mesher::CutCellGrid& grid, const std::vect
 /// `plane`: the fraction of that cube below the extended contact plane.
 double ghost_volume_fraction(const InterfacePlane& plane, const Eigen::Vector3i& offset);
 
-/// Ghost heights (Afkhami & Bussmann 2008, eq. 9-10, generalised to the 3x3 block of a contact
-/// cell): every missing entry (o1, o2) of `heights` (index (o1 + 1) + 3 (o2 + 1), positions along
-/// the height direction in cell units) is the nearest available entry q towards the centre moved
-/// along the contact plane, H(o) = H(q) + slope_1 (o1 - q1) + slope_2 (o2 - q2), where
-/// slope_t = -n_t / n_d of the contact normal. Edges are filled before corners. Returns false (and
-/// leaves `heights` as it was) if the centre entry is missing.
-bool extrapolate_ghost_heights(std::array<std::optional<double>, 9>& heights, double slope_1,
-                               double slope_2);
+/// Where the contact line lies from the centre column of a contact cell, per tangential
+/// direction t1 = (d+1)%3, t2 = (d+2)%3 of a height direction d: moving from the interface point
+/// of the column (height `centre_height`, cell units from the cell centre along d) along the
+/// contact plane in +t, the signed distance (cells) to the wall plane; NaN where that path runs
+/// parallel to the wall.
+std::array<double, 2> contact_line_offsets(const ContactCells& contact, std::size_t cell, int d,
+                                           double centre_height);
+
+/// Ghost heights of a contact cell (Afkhami & Bussmann 2008, eq. 9-10, generalised to the 3x3
+/// block): each missing edge entry o = +-1 along t of `heights` (index (o1 + 1) + 3 (o2 + 1),
+/// positions along the height direction in cell units) comes from the quadratic through the
+/// opposite height H(-o), the centre H(0) and the slope slope_t = -n_t / n_d of the contact normal
+/// at the contact line x_cl = offset_t (second order; with the wall half a cell away, x_cl = 1/2,
+/// this is Afkhami & Bussmann's ghost height); without the opposite height or a contact line on
+/// that side, H(o) = H(0) + slope_t o. Corners are then moved along the contact plane from an edge
+/// (or the centre): H(o) = H(q) + slope_1 (o1 - q1) + slope_2 (o2 - q2). Returns false (heights
+/// unchanged) if the centre entry is missing.
+bool extrapolate_ghost_heights(std::array<std::optional<double>, 9>& heights,
+                               const std::array<double, 2>& slope,
+                               const std::array<double, 2>& offset);
 
 /// PLIC planes of all cells as reconstruct_interface(), with the contact planes in contact cells.
 std::vector<InterfacePlane> reconstruct_interface(const mesher::CutCellGrid& grid,
