@@ -66,3 +66,5 @@ sloshkit_add_test(NAME st_capillary_slosh_long_test SOURCES st_capillary_slosh_t
 target_compile_definitions(st_capillary_slosh_long_test PRIVATE SLOSHKIT_ST_LONG)
 sloshkit_add_test(NAME st_contact_curvature_test SOURCES st_contact_curvature_test.cpp
   LIBS sloshkit::vof_solver LABELS unit)
+sloshkit_add_test(NAME st_contact_spicesat_long_test SOURCES st_contact_spicesat_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 6000)
