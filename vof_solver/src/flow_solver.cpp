@@ -142,6 +142,10 @@ FlowSolver::FlowSolver(mesher::CutCellGrid grid, Fluids fluids, SolverOptions op
     throw std::invalid_argument("FlowSolver: densities must be > 0, viscosities and surface "
                                 "tension >= 0");
   }
+  if (!(fluids.contact_angle >= 0.0 && fluids.contact_angle <= 3.14159265358979323846)) {
+    throw std::invalid_argument("FlowSolver: contact_angle must lie in [0, pi] rad (measured "
+                                "through the liquid)");
+  }
   if (!(options.advective_cfl > 0.0 && options.advective_cfl <= 0.5)) {
     throw std::invalid_argument("FlowSolver: advective_cfl must be in (0, 0.5] (the split VOF "
                                 "sweeps are bounded up to 0.5)");
