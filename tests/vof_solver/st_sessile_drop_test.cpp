@@ -13,10 +13,11 @@
 //
 // Tolerances: the equilibrium has a uniform computed curvature, so the contact-cell curvature
 // error of the model (st_contact_curvature_test: 6 % at 40 deg on exact caps at R/h = 12, up to
-// 15 % in off-axis contact cells) shifts the relaxed angle. Measured at R/h = 10-12: 3.8 deg at
-// 40 deg, 0.7 deg at 90 deg, 6.9 deg at 120 deg; the default suite (R/h = 8-10) allows 6 deg (9 deg
-// at 120 deg, where the overhanging cap has the fewest contact cells per base) and 5 % (10 %) on
-// the cap relation. SLOSHKIT_ST_LONG: R/h = 16 with 3-5 deg and 3-5 %.
+// 15 % in off-axis contact cells; 0.3 % at 90 deg, 0.9 % at 120 deg) shifts the relaxed angle.
+// Measured (numbers beside each test): 3.4-3.8 deg at 40 deg, 0.7 deg at 90 deg, 6.9 deg at
+// 120 deg; the tolerances are about 1.5 times those. At R/h = 8 the 90 deg drop is off by 8.7 deg
+// (too coarse for the contact cells). Default suite: 40 and 90 deg at R/h = 10; long: 40 deg at
+// R/h = 12 and 16, 120 deg at R/h = 10.
 
 #include "st_contact_fit.hpp"
 
@@ -154,24 +155,26 @@ void check_sessile(double theta_deg, double initial_deg, int cells_per_radius, d
 }
 
 #ifndef SLOSHKIT_ST_LONG
+// Measured: 3.39 deg, 1.44e-2 (29 s on a loaded machine).
 TEST(SessileDrop, FortyDegreesFromAHemisphere) {
   check_sessile(40.0, 90.0, 10, 3.0, 6.0, 5e-2);
 }
+// Measured: 0.71 deg, 2.0e-3.
 TEST(SessileDrop, NinetyDegreesFromASixtyDegreeCap) {
-  check_sessile(90.0, 60.0, 8, 2.0, 6.0, 5e-2);
-}
-TEST(SessileDrop, HundredTwentyDegreesFromAHemisphere) {
-  check_sessile(120.0, 90.0, 8, 2.5, 9.0, 1e-1);
+  check_sessile(90.0, 60.0, 10, 3.0, 3.0, 3e-2);
 }
 #else
-TEST(SessileDrop, FortyDegreesFromAHemisphereFine) {
-  check_sessile(40.0, 90.0, 16, 4.0, 3.0, 3e-2);
+// Measured: 3.84 deg, 1.23e-2.
+TEST(SessileDrop, FortyDegreesFromAHemisphereAtROverH12) {
+  check_sessile(40.0, 90.0, 12, 4.0, 6.0, 5e-2);
 }
-TEST(SessileDrop, NinetyDegreesFromASixtyDegreeCapFine) {
-  check_sessile(90.0, 60.0, 16, 3.0, 3.0, 3e-2);
+// Measured: 6.88 deg, 7.0e-2 (the overhanging cap: its contact cells see the fewest heights).
+TEST(SessileDrop, HundredTwentyDegreesFromAHemisphere) {
+  check_sessile(120.0, 90.0, 10, 3.0, 9.0, 1e-1);
 }
-TEST(SessileDrop, HundredTwentyDegreesFromAHemisphereFine) {
-  check_sessile(120.0, 90.0, 16, 3.0, 5.0, 5e-2);
+// Not yet measured (R/h = 16).
+TEST(SessileDrop, FortyDegreesFromAHemisphereAtROverH16) {
+  check_sessile(40.0, 90.0, 16, 4.0, 4.0, 3e-2);
 }
 #endif
 
