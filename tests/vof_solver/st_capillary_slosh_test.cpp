@@ -65,6 +65,8 @@ void check_capillary_slosh(int cells_per_radius, double frequency_tolerance) {
   };
   std::vector<double> crossings;
   double previous = centroid_x(state.volume_fraction);
+  const double swing = std::abs(previous) / 3.0;
+  bool armed = true;
   double previous_time = 0.0;
   const double volume0 = solver.liquid_volume(state);
   double volume_drift = 0.0;
@@ -75,8 +77,12 @@ void check_capillary_slosh(int cells_per_radius, double frequency_tolerance) {
     ++steps;
     volume_drift = std::max(volume_drift, std::abs(report.liquid_volume / volume0 - 1.0));
     const double x = centroid_x(state.volume_fraction);
-    if ((x < 0.0) != (previous < 0.0)) {
+    // A crossing counts once the centroid has swung out to a third of its initial offset since
+    // the previous one (hysteresis against jitter of the centroid near zero).
+    armed = armed || std::abs(x) > swing;
+    if (armed && (x < 0.0) != (previous < 0.0)) {
       crossings.push_back(previous_time + (state.time - previous_time) * previous / (previous - x));
+      armed = false;
     }
     previous = x;
     previous_time = state.time;
