@@ -54,6 +54,7 @@ target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
 sloshkit_add_test(NAME ns_inertial_oscillation_test SOURCES ns_inertial_oscillation_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 target_include_directories(ns_inertial_oscillation_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
+target_link_libraries(ns_inertial_oscillation_test PRIVATE OpenMP::OpenMP_CXX)
 sloshkit_add_test(NAME ns_solid_body_rotation_test SOURCES ns_solid_body_rotation_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME ns_loads_balance_test SOURCES ns_loads_balance_test.cpp
@@ -68,3 +69,23 @@ target_compile_definitions(st_oscillating_drop_long_test PRIVATE SLOSHKIT_ST_LON
 sloshkit_add_test(NAME st_capillary_wave_long_test SOURCES st_capillary_wave_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
 target_compile_definitions(st_capillary_wave_long_test PRIVATE SLOSHKIT_ST_LONG)
+# Contact angle.
+sloshkit_add_test(NAME st_sessile_drop_test SOURCES st_sessile_drop_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_sessile_drop_long_test SOURCES st_sessile_drop_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_sessile_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_meniscus_test SOURCES st_meniscus_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_meniscus_long_test SOURCES st_meniscus_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_meniscus_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_capillary_slosh_test SOURCES st_capillary_slosh_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_capillary_slosh_long_test SOURCES st_capillary_slosh_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+target_compile_definitions(st_capillary_slosh_long_test PRIVATE SLOSHKIT_ST_LONG)
+sloshkit_add_test(NAME st_contact_curvature_test SOURCES st_contact_curvature_test.cpp
+  LIBS sloshkit::vof_solver LABELS unit)
+sloshkit_add_test(NAME st_contact_spicesat_long_test SOURCES st_contact_spicesat_test.cpp
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 6000)

@@ -16,7 +16,7 @@ void predict_velocity(const mesher::CutCellGrid& grid, const MacGeometry& mac, c
   if (with_capillary) {
     // Curvature of c^{n+1}: the capillary force and the pressure gradient then act on the same
     // interface with the same beta_f.
-    const CurvatureField kappa = vof::curvature(grid, c);
+    const CurvatureField kappa = vof::curvature(grid, c, fluids.contact_angle);
     compute_surface_tension_acceleration(grid, mac, c, kappa, fluids.surface_tension, beta,
                                          capillary);
   }

@@ -31,11 +31,15 @@
 //    polygons of the interfacial cells of the 3x3x3 block (5x5x5 if too few).
 // |kappa| is limited to 1/h. Closed cells read as the nearest open value along the column (for a
 // column that meets a wall the last open cell repeats, so the search for a pure cell stops at the
-// wall; contact angles are not modelled here). Columns of the 3x3 block outside the grid box are
-// mirrored into it: the box walls are symmetry planes (90 degrees on grid-aligned walls).
+// wall). With a contact angle (contact_angle.hpp) they read instead as the ghost values of the
+// contact plane of the last open cell, and the heights of a contact cell's block missing across a
+// wall are the ghost heights along its contact plane (Afkhami & Bussmann 2008). Columns of the 3x3
+// block outside the grid box are mirrored into it: without a contact angle the box walls are
+// symmetry planes (90 degrees on grid-aligned walls).
 
 #include "sloshkit/vof_solver/height_function.hpp"
 
+#include "sloshkit/vof_solver/contact_angle.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 
 #include <Eigen/Dense>
@@ -54,17 +58,23 @@ constexpr double pure_tolerance = 1e-6;
 struct Field {
   const mesher::CutCellGrid& grid;
   const std::vector<double>& c;
+  const ContactCells* contact = nullptr; ///< with a contact angle: ghost values across walls
+  /// Mirror the block's columns across the box faces (no contact angle, or exactly 90 degrees,
+  /// where the mirror image is the exact ghost); otherwise the ghost heights of the contact plane.
+  bool mirror_box_walls = true;
 
   bool open(const Eigen::Vector3i& p) const {
     return (p.array() >= 0).all() && (p.array() < grid.cells.array()).all() &&
            grid.open_volume_fraction[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
   }
-  /// c at p; where p is closed or outside, the last open value walking from `from` to p.
+  /// c at p; where p is closed or outside, the last open value walking from `from` to p (with a
+  /// contact angle: the ghost value of the last open cell's contact plane, if it has one).
   double value(const Eigen::Vector3i& from, const Eigen::Vector3i& p) const {
     if (open(p)) {
       return c[grid.cell_index(p.x(), p.y(), p.z())];
     }
     Eigen::Vector3i q = from;
+    Eigen::Vector3i last_open = from;
     double last = open(from) ? c[grid.cell_index(from.x(), from.y(), from.z())] : 0.0;
     const Eigen::Vector3i step = (p - from).cwiseSign();
     while (q != p) {
@@ -77,9 +87,23 @@ struct Field {
       if (!open(q)) {
         break;
       }
+      last_open = q;
       last = c[grid.cell_index(q.x(), q.y(), q.z())];
     }
-    return last;
+    return contact != nullptr && open(last_open) ? ghost_value(last_open, p, last) : last;
+  }
+  /// The contact-angle ghost value at closed p seen from open q: q's plane extended to p (its
+  /// contact plane in a contact cell, its PLIC plane in another interfacial cell), q's value if q
+  /// is pure.
+  double ghost_value(const Eigen::Vector3i& q, const Eigen::Vector3i& p, double q_value) const {
+    if (q_value <= interface_tolerance || q_value >= 1.0 - interface_tolerance) {
+      return q_value;
+    }
+    if (const InterfacePlane* plane = contact->plane(grid.cell_index(q.x(), q.y(), q.z()))) {
+      return ghost_volume_fraction(*plane, p - q);
+    }
+    return ghost_volume_fraction(reconstruct_plane(gather_stencil(grid, c, q.x(), q.y(), q.z())),
+                                 p - q);
   }
 };
 
@@ -153,8 +177,15 @@ std::optional<double> paraboloid_curvature(const std::vector<Point>& points,
          std::pow(1.0 + dx * dx + ey * ey, 1.5);
 }
 
-/// Interface normal (out of the liquid) of cell p from its stencil.
+/// Interface normal (out of the liquid) of cell p from its stencil (the contact normal in a
+/// contact cell).
 Eigen::Vector3d cell_normal(const Field& field, const Eigen::Vector3i& p) {
+  if (field.contact != nullptr) {
+    if (const InterfacePlane* plane =
+            field.contact->plane(field.grid.cell_index(p.x(), p.y(), p.z()))) {
+      return plane->normal;
+    }
+  }
   return mixed_youngs_centred_normal(gather_stencil(field.grid, field.c, p.x(), p.y(), p.z()));
 }
 
@@ -185,7 +216,9 @@ BlockHeights block_heights(const Field& field, const Eigen::Vector3i& cell, int 
       Eigen::Vector3i base = cell;
       base[t1] += o1;
       base[t2] += o2;
-      base = mirrored_into_box(field.grid, base);
+      if (field.mirror_box_walls) {
+        base = mirrored_into_box(field.grid, base);
+      }
       if (field.open(base)) {
         height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))] =
             column_height(field, base, d, liquid_side);
@@ -221,6 +254,24 @@ std::optional<double> height_function_curvature(const BlockHeights& height, int 
   const double hxy = 0.25 * (H(1, 1) - H(1, -1) - H(-1, 1) + H(-1, -1));
   return -liquid_side * (hxx * (1.0 + hy * hy) + hyy * (1.0 + hx * hx) - 2.0 * hxy * hx * hy) /
          std::pow(1.0 + hx * hx + hy * hy, 1.5);
+}
+
+/// In a contact cell, the heights of the block missing across the wall become ghost heights along
+/// the cell's contact plane (Afkhami & Bussmann 2008, eq. 9-10; contact_angle.hpp).
+void add_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
+                       const Eigen::Vector3d& normal, BlockHeights& height) {
+  if (field.contact == nullptr || !height[4] || !(std::abs(normal[d]) > 1e-3)) {
+    return;
+  }
+  const std::size_t n = field.grid.cell_index(cell.x(), cell.y(), cell.z());
+  if (field.contact->plane(n) == nullptr ||
+      std::all_of(height.begin(), height.end(),
+                  [](const std::optional<double>& value) { return value.has_value(); })) {
+    return;
+  }
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  const std::array<double, 2> slope{-normal[t1] / normal[d], -normal[t2] / normal[d]};
+  extrapolate_ghost_heights(height, slope, contact_line_offsets(*field.contact, n, d, *height[4]));
 }
 
 /// The directions 0, 1, 2 in decreasing order of |normal_d|.
@@ -340,8 +391,9 @@ CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& ce
   const Eigen::Vector3d normal = cell_normal(field, cell);
   for (const int d : directions_by_normal(normal)) {
     const int liquid_side = liquid_side_along(normal, d);
-    if (const std::optional<double> kappa =
-            height_function_curvature(block_heights(field, cell, d, liquid_side), liquid_side)) {
+    BlockHeights height = block_heights(field, cell, d, liquid_side);
+    add_ghost_heights(field, cell, d, normal, height);
+    if (const std::optional<double> kappa = height_function_curvature(height, liquid_side)) {
       return {*kappa, CurvatureMethod::height_function};
     }
   }
@@ -353,14 +405,17 @@ CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& ce
 
 } // namespace
 
-CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c) {
+namespace {
+
+CurvatureField curvature_with(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                              const ContactCells* contact, bool mirror_box_walls) {
   if (c.size() != grid.cell_count() || grid.open_volume_fraction.size() != grid.cell_count()) {
     throw std::invalid_argument("curvature: c must have one value per grid cell");
   }
   CurvatureField out;
   out.curvature.assign(grid.cell_count(), 0.0);
   out.method.assign(grid.cell_count(), CurvatureMethod::none);
-  const Field field{grid, c};
+  const Field field{grid, c, contact, mirror_box_walls};
   const int nx = grid.cells.x(), ny = grid.cells.y(), nz = grid.cells.z();
   auto interfacial = [&](std::size_t n) {
     return grid.open_volume_fraction[n] > 0.0 && c[n] > interface_tolerance &&
@@ -428,6 +483,19 @@ CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<doub
     }
   }
   return out;
+}
+
+} // namespace
+
+CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c) {
+  return curvature_with(grid, c, nullptr, true);
+}
+
+CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                         double contact_angle) {
+  const ContactCells contact = find_contact_cells(grid, c, contact_angle);
+  const double right_angle = 1.5707963267948966;
+  return curvature_with(grid, c, &contact, std::abs(contact_angle - right_angle) < 1e-12);
 }
 
 } // namespace sloshkit::vof

@@ -30,8 +30,16 @@ struct CurvatureField {
 };
 
 /// Curvature of every interfacial cell (interface_tolerance < c < 1 - interface_tolerance) of c.
-/// Closed cells count as copies of the nearest open value along a column (no contact-angle
-/// treatment yet); columns outside the grid box are mirrored across the box walls.
+/// Closed cells count as copies of the nearest open value along a column (zero normal gradient
+/// across cut walls: no contact angle); columns outside the grid box are mirrored across the box
+/// walls.
 CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c);
+
+/// The same with the static contact angle `contact_angle` (rad, measured in the liquid, [0, pi])
+/// on all walls: contact-cell normals rotated to the angle, ghost values and ghost heights across
+/// the walls from the contact planes (contact_angle.hpp, docs/contact_angle.md). At exactly 90
+/// degrees the box walls are mirrored as in the overload above (the exact ghost there).
+CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                         double contact_angle);
 
 } // namespace sloshkit::vof
