@@ -59,9 +59,6 @@ struct Field {
   const mesher::CutCellGrid& grid;
   const std::vector<double>& c;
   const ContactCells* contact = nullptr; ///< with a contact angle: ghost values across walls
-  /// Mirror the block's columns across the box faces (no contact angle, or exactly 90 degrees,
-  /// where the mirror image is the exact ghost); otherwise the ghost heights of the contact plane.
-  bool mirror_box_walls = true;
 
   bool open(const Eigen::Vector3i& p) const {
     return (p.array() >= 0).all() && (p.array() < grid.cells.array()).all() &&
@@ -216,7 +213,7 @@ BlockHeights block_heights(const Field& field, const Eigen::Vector3i& cell, int 
       Eigen::Vector3i base = cell;
       base[t1] += o1;
       base[t2] += o2;
-      if (field.mirror_box_walls) {
+      if (field.contact == nullptr) { // with a contact angle: the contact plane's ghost heights
         base = mirrored_into_box(field.grid, base);
       }
       if (field.open(base)) {
@@ -260,7 +257,8 @@ std::optional<double> height_function_curvature(const BlockHeights& height, int 
 /// the cell's contact plane (Afkhami & Bussmann 2008, eq. 9-10; contact_angle.hpp).
 void add_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
                        const Eigen::Vector3d& normal, BlockHeights& height) {
-  if (field.contact == nullptr || !height[4] || !(std::abs(normal[d]) > 1e-3)) {
+  if (field.contact == nullptr || !height[4] || !(std::abs(*height[4]) <= 0.5) ||
+      !(std::abs(normal[d]) > 1e-3)) {
     return;
   }
   const std::size_t n = field.grid.cell_index(cell.x(), cell.y(), cell.z());
@@ -408,14 +406,14 @@ CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& ce
 namespace {
 
 CurvatureField curvature_with(const mesher::CutCellGrid& grid, const std::vector<double>& c,
-                              const ContactCells* contact, bool mirror_box_walls) {
+                              const ContactCells* contact) {
   if (c.size() != grid.cell_count() || grid.open_volume_fraction.size() != grid.cell_count()) {
     throw std::invalid_argument("curvature: c must have one value per grid cell");
   }
   CurvatureField out;
   out.curvature.assign(grid.cell_count(), 0.0);
   out.method.assign(grid.cell_count(), CurvatureMethod::none);
-  const Field field{grid, c, contact, mirror_box_walls};
+  const Field field{grid, c, contact};
   const int nx = grid.cells.x(), ny = grid.cells.y(), nz = grid.cells.z();
   auto interfacial = [&](std::size_t n) {
     return grid.open_volume_fraction[n] > 0.0 && c[n] > interface_tolerance &&
@@ -488,14 +486,19 @@ CurvatureField curvature_with(const mesher::CutCellGrid& grid, const std::vector
 } // namespace
 
 CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c) {
-  return curvature_with(grid, c, nullptr, true);
+  return curvature_with(grid, c, nullptr);
 }
 
 CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<double>& c,
                          double contact_angle) {
+  // At exactly 90 degrees the mirror image across a wall is the exact ghost (the static-drop,
+  // capillary-wave and oscillating-drop validations use it); the ghost heights of the contact
+  // plane are the model for other angles.
+  if (std::abs(contact_angle - 1.5707963267948966) < 1e-12) {
+    return curvature(grid, c);
+  }
   const ContactCells contact = find_contact_cells(grid, c, contact_angle);
-  const double right_angle = 1.5707963267948966;
-  return curvature_with(grid, c, &contact, std::abs(contact_angle - right_angle) < 1e-12);
+  return curvature_with(grid, c, &contact);
 }
 
 } // namespace sloshkit::vof

@@ -371,6 +371,10 @@ PoissonReport PressurePoissonSolver::solve(const std::vector<double>& rhs,
     }
   }
 
+  // Convergence is judged before the gauge shift: a constant per region is in the operator's null
+  // space, so the shift changes the residual only by round-off (seen: 4.098e-14 -> 4.122e-14 on a
+  // target of 4.098e-14, which failed a converged solve).
+  const double solved_residual = report.rhs_norm == 0.0 ? 0.0 : s.residual_norm();
   // Gauge: zero open-volume-weighted mean per region.
   std::vector<double> region_mean(regions, 0.0);
   for (std::size_t c = 0; c < s.finest.padded_size; ++c) {
@@ -391,12 +395,12 @@ PoissonReport PressurePoissonSolver::solve(const std::vector<double>& rhs,
   for (std::size_t cell = 0; cell < cell_count; ++cell) {
     pressure[cell] = s.x[s.padded_of_cell[cell]];
   }
-  report.converged = std::isfinite(report.final_residual) && report.final_residual <= target;
+  report.converged = std::isfinite(report.final_residual) && solved_residual <= target;
   report.solve_seconds = seconds_since(start);
   if (!report.converged) {
     std::ostringstream message;
-    message << "pressure Poisson solve did not converge: residual " << report.final_residual
-            << " > " << s.options.relative_tolerance << " x ||rhs|| = " << target << " after "
+    message << "pressure Poisson solve did not converge: residual " << solved_residual << " > "
+            << s.options.relative_tolerance << " x ||rhs|| = " << target << " after "
             << report.iterations << " iterations (initial residual " << report.initial_residual
             << ", cap " << s.options.max_iterations << ")";
     if (report.direct_fallback) {

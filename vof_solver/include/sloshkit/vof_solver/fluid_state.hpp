@@ -46,7 +46,7 @@ struct SolverOptions {
       0.5; ///< dt <= safety sqrt(h / max|a|) (grid-scale gravity-wave stability)
   /// Cells with a smaller open-volume fraction are merged with a neighbour in each VOF sweep
   /// (vof::SweepMerging), so they no longer cap the advective dt; in [0, 1), 0 = no merging.
-  double small_cell_merge_fraction = 0.5;
+  double small_cell_merge_fraction = 0.0;
   PoissonOptions poisson = default_projection_poisson_options(); ///< pressure solver
   double max_velocity = 100.0; ///< m/s; a larger face velocity is reported as blow-up
 };
