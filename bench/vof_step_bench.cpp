@@ -6,6 +6,7 @@
 // Usage: vof_step_bench [spacings in mm, default 3,1.5] [threads, default 1,2] [steps, default 100]
 //        [small_cell_merge_fraction, default the solver's]
 
+#include "settled_fill.hpp"
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
@@ -34,25 +35,6 @@ std::vector<double> parse_list(const char* text) {
     values.push_back(std::stod(item));
   }
   return values;
-}
-
-// Volume fractions of liquid below a level z, the level bisected to the fill ratio of the grid's
-// open volume.
-std::vector<double> settled_fill(const sloshkit::mesher::CutCellGrid& grid, double fill_ratio) {
-  double open = 0.0;
-  for (double v : grid.open_volume_fraction) {
-    open += v * grid.cell_volume();
-  }
-  double low = grid.origin.z();
-  double high = grid.origin.z() + grid.spacing * grid.cells.z();
-  std::vector<double> c;
-  for (int iteration = 0; iteration < 40; ++iteration) {
-    const double level = 0.5 * (low + high);
-    c = sloshkit::vof::volume_fraction_from_level_set(
-        grid, [level](const Eigen::Vector3d& x) { return x.z() - level; }, 2);
-    (sloshkit::vof::liquid_volume(grid, c) < fill_ratio * open ? low : high) = level;
-  }
-  return c;
 }
 
 // FNV-1a hash of the bits of the state: equal hashes for 1 and 2 threads (and before/after a
@@ -102,7 +84,7 @@ int main(int argc, char** argv) {
     for (double v : grid.open_volume_fraction) {
       open_cells += v > 0.0 ? 1 : 0;
     }
-    const std::vector<double> c = settled_fill(grid, 0.7);
+    const std::vector<double> c = sloshkit::bench::settled_fill(grid, 0.7);
     for (double thread_count : threads) {
       omp_set_num_threads(static_cast<int>(thread_count));
       vof::FlowSolver solver(grid, vof::Fluids{}, options);

@@ -6,6 +6,7 @@
 // Usage: vof_step_bench_limits [spacing in mm, default 3] [simulated time in s, default 0.03]
 //        [rows, default 10] [small_cell_merge_fraction, default the solver's]
 
+#include "settled_fill.hpp"
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
@@ -20,23 +21,6 @@
 #include <vector>
 
 namespace {
-
-std::vector<double> settled_fill(const sloshkit::mesher::CutCellGrid& grid, double fill_ratio) {
-  double open = 0.0;
-  for (double v : grid.open_volume_fraction) {
-    open += v * grid.cell_volume();
-  }
-  double low = grid.origin.z();
-  double high = grid.origin.z() + grid.spacing * grid.cells.z();
-  std::vector<double> c;
-  for (int iteration = 0; iteration < 40; ++iteration) {
-    const double level = 0.5 * (low + high);
-    c = sloshkit::vof::volume_fraction_from_level_set(
-        grid, [level](const Eigen::Vector3d& x) { return x.z() - level; }, 2);
-    (sloshkit::vof::liquid_volume(grid, c) < fill_ratio * open ? low : high) = level;
-  }
-  return c;
-}
 
 struct Row {
   double rate = 0.0; // max(Q_in, Q_out) / V_open per second
@@ -66,7 +50,7 @@ int main(int argc, char** argv) {
   mesher::CutCellGrid grid = mesher::build_cut_cell_grid(tank, 1e-3 * spacing_mm);
   mesher::close_small_cells(grid, 0.1);
   vof::FlowSolver solver(grid, vof::Fluids{}, options);
-  vof::FluidState state = solver.make_state(settled_fill(grid, 0.7));
+  vof::FluidState state = solver.make_state(sloshkit::bench::settled_fill(grid, 0.7));
   vof::FrameMotion frame;
   frame.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   frame.origin_acceleration = Eigen::Vector3d(0.0, -9.81, 0.0);

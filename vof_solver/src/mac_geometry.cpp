@@ -51,31 +51,15 @@ void compute_cell_masses(const mesher::CutCellGrid& grid, const std::vector<doub
 void compute_face_masses(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                          const std::vector<double>& cell_mass, FaceArray& face_mass) {
   for (int d = 0; d < 3; ++d) {
-    const auto ud = static_cast<std::size_t>(d);
     // One pass that also zeroes the closed faces (no separate fill: this runs four times a step).
-    std::vector<double>& out = face_mass[ud];
+    std::vector<double>& out = face_mass[static_cast<std::size_t>(d)];
     out.resize(grid.face_count(d));
-    const std::vector<unsigned char>& open = mac.open[ud];
-    const Eigen::Vector3i n = grid.face_extent(d);
-    const auto face_row = static_cast<std::size_t>(n.x());
-    const auto face_slab = face_row * static_cast<std::size_t>(n.y());
-    const auto cell_row = static_cast<std::size_t>(grid.cells.x());
-    const auto cell_slab = cell_row * static_cast<std::size_t>(grid.cells.y());
-    const std::size_t step = d == 0 ? 1 : d == 1 ? cell_row : cell_slab;
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < n.z(); ++k) {
-      for (int j = 0; j < n.y(); ++j) {
-        const std::size_t face_start =
-            face_row * static_cast<std::size_t>(j) + face_slab * static_cast<std::size_t>(k);
-        const std::size_t cell_start =
-            cell_row * static_cast<std::size_t>(j) + cell_slab * static_cast<std::size_t>(k);
-        for (int i = 0; i < n.x(); ++i) {
-          const std::size_t f = face_start + static_cast<std::size_t>(i);
-          const std::size_t right = cell_start + static_cast<std::size_t>(i);
-          out[f] = open[f] ? 0.5 * (cell_mass[right - step] + cell_mass[right]) : 0.0;
-        }
-      }
-    }
+    for_each_face(
+        grid, mac, d,
+        [&](const OpenFace& face) {
+          out[face.index] = 0.5 * (cell_mass[face.left] + cell_mass[face.right]);
+        },
+        [&](std::size_t f) { out[f] = 0.0; });
   }
 }
 
