@@ -6,12 +6,10 @@
 // Usage: vof_step_bench [spacings in mm, default 3,1.5] [threads, default 1,2] [steps, default 100]
 //        [small_cell_merge_fraction, default the solver's]
 
-#include "settled_fill.hpp"
-#include "sloshkit/mesher/cut_cell_builder.hpp"
-#include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 #include "sloshkit/vof_solver/vof_advection.hpp"
+#include "spicesat_bench_case.hpp"
 
 #include <omp.h>
 
@@ -68,18 +66,11 @@ int main(int argc, char** argv) {
     options.small_cell_merge_fraction = std::atof(argv[4]);
   }
 
-  mesher::TankSpec spec;
-  spec.inside_diameter = 0.09;
-  spec.straight_length = 0.1295;
-  spec.axis = mesher::TankAxis::x;
-  const mesher::Tank tank(spec);
-
   std::printf(
       "spacing_mm,cells,open_cells,threads,steps,ms_per_step,vof_ms,momentum_ms,"
       "poisson_ms,other_ms,poisson_iterations,cells_steps_per_s,mean_dt_ms,state_hash,limit\n");
   for (double spacing_mm : spacings) {
-    mesher::CutCellGrid grid = mesher::build_cut_cell_grid(tank, 1e-3 * spacing_mm);
-    mesher::close_small_cells(grid, 0.1);
+    const mesher::CutCellGrid grid = sloshkit::bench::spicesat_bench_grid(1e-3 * spacing_mm);
     std::size_t open_cells = 0;
     for (double v : grid.open_volume_fraction) {
       open_cells += v > 0.0 ? 1 : 0;

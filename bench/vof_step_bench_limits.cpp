@@ -6,12 +6,10 @@
 // Usage: vof_step_bench_limits [spacing in mm, default 3] [simulated time in s, default 0.03]
 //        [rows, default 10] [small_cell_merge_fraction, default the solver's]
 
-#include "settled_fill.hpp"
-#include "sloshkit/mesher/cut_cell_builder.hpp"
-#include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 #include "sloshkit/vof_solver/vof_advection.hpp"
+#include "spicesat_bench_case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -42,13 +40,7 @@ int main(int argc, char** argv) {
   if (argc > 4) {
     options.small_cell_merge_fraction = std::atof(argv[4]);
   }
-  mesher::TankSpec spec;
-  spec.inside_diameter = 0.09;
-  spec.straight_length = 0.1295;
-  spec.axis = mesher::TankAxis::x;
-  const mesher::Tank tank(spec);
-  mesher::CutCellGrid grid = mesher::build_cut_cell_grid(tank, 1e-3 * spacing_mm);
-  mesher::close_small_cells(grid, 0.1);
+  const mesher::CutCellGrid grid = sloshkit::bench::spicesat_bench_grid(1e-3 * spacing_mm);
   vof::FlowSolver solver(grid, vof::Fluids{}, options);
   vof::FluidState state = solver.make_state(sloshkit::bench::settled_fill(grid, 0.7));
   vof::FrameMotion frame;
