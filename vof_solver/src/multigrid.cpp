@@ -98,7 +98,10 @@ void coarsen_conductances(const MultigridLevel<Scalar>& fine, MultigridLevel<Sca
 }
 
 /// b_c[I] = sum over the active children c of I of (b - A x)_c, i.e. R (b - A x): the residual and
-/// its restriction in one pass over the fine level, without storing the fine residual.
+/// its restriction in one pass over the fine level, without storing the fine residual. The loop
+/// runs along the fine x-lines' spans of unknowns (cells in a span that are not unknowns have zero
+/// conductances and b = x = 0, so they add exactly 0); per coarse cell the children are summed in
+/// the order (k, j, i), the same for any thread count.
 template <class Scalar>
 void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Scalar>& b,
                        const std::vector<Scalar>& x, const MultigridLevel<Scalar>& coarse,
@@ -114,35 +117,26 @@ void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Sca
   const Scalar* wz = fine.lower_conductance[2].data();
   const Scalar* xp = x.data();
   const Scalar* bp = b.data();
-  const unsigned char* active = fine.active.data();
-  const auto r = [&](std::size_t f) {
-    const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(f);
-    const Scalar xc = xp[c];
-    return bp[c] - (wx[c] * (xc - xp[c - 1]) + wx[c + 1] * (xc - xp[c + 1]) +
-                    wy[c] * (xc - xp[c - sy]) + wy[c + sy] * (xc - xp[c + sy]) +
-                    wz[c] * (xc - xp[c - sz]) + wz[c + sz] * (xc - xp[c + sz]));
-  };
 #pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
   for (int row = 0; row < rows; ++row) {
     const int j = row % nyc;
     const int k = row / nyc;
-    const int cj = child_count(j, n.y());
-    const int ck = child_count(k, n.z());
-    for (int i = 0; i < nxc; ++i) {
-      const int ci = child_count(i, n.x());
-      Scalar sum = 0;
-      for (int kk = 0; kk < ck; ++kk) {
-        for (int jj = 0; jj < cj; ++jj) {
-          const std::size_t f = fine.index(2 * i, 2 * j + jj, 2 * k + kk);
-          if (active[f] != 0) {
-            sum += r(f);
-          }
-          if (ci == 2 && active[f + 1] != 0) {
-            sum += r(f + 1);
-          }
+    Scalar* out = bc.data() + coarse.index(0, j, k);
+    std::fill(out, out + nxc, Scalar(0));
+    for (int kk = 0; kk < child_count(k, n.z()); ++kk) {
+      for (int jj = 0; jj < child_count(j, n.y()); ++jj) {
+        const int fine_row = (2 * j + jj) + n.y() * (2 * k + kk);
+        const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(fine.row_start(fine_row));
+        const int first = fine.row_first[static_cast<std::size_t>(fine_row)];
+        const int end = fine.row_end[static_cast<std::size_t>(fine_row)];
+        for (int i = first; i < end; ++i) {
+          const std::ptrdiff_t c = start + i;
+          const Scalar xc = xp[c];
+          out[i / 2] += bp[c] - (wx[c] * (xc - xp[c - 1]) + wx[c + 1] * (xc - xp[c + 1]) +
+                                 wy[c] * (xc - xp[c - sy]) + wy[c + sy] * (xc - xp[c + sy]) +
+                                 wz[c] * (xc - xp[c - sz]) + wz[c + sz] * (xc - xp[c + sz]));
         }
       }
-      bc[coarse.index(i, j, k)] = sum;
     }
   }
 }
@@ -322,16 +316,14 @@ template <class Scalar> void Multigrid<Scalar>::cycle(std::size_t l) {
   }
   std::fill(x.begin(), x.end(), Scalar(0));
   for (int sweep = 0; sweep < smoothing_sweeps_; ++sweep) {
-    gauss_seidel_colour(level, b, x, 0);
-    gauss_seidel_colour(level, b, x, 1);
+    gauss_seidel_sweep(level, b, x, 0);
   }
   restrict_residual(level, b, x, levels_[l + 1], rhs_[l + 1]);
   cycle(l + 1);
   prolong_add(levels_[l + 1], solution_[l + 1], static_cast<Scalar>(coarse_correction_scale_),
               level, x);
   for (int sweep = 0; sweep < smoothing_sweeps_; ++sweep) {
-    gauss_seidel_colour(level, b, x, 1);
-    gauss_seidel_colour(level, b, x, 0);
+    gauss_seidel_sweep(level, b, x, 1);
   }
 }
 

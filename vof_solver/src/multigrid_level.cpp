@@ -3,9 +3,13 @@
 //   (A x)_c = D_c x_c - sum_f w_f x_nb = sum_f w_f (x_c - x_nb).
 // Red-black Gauss-Seidel: cells of one colour only couple to the other colour, so a half sweep is a
 // set of independent updates x_c = (b_c + sum_f w_f x_nb) / D_c (Trottenberg, Oosterlee &
-// Schueller, "Multigrid", 2001, sec. 2.1), parallel and order independent.
+// Schueller, "Multigrid", 2001, sec. 2.1), parallel and order independent. The two half sweeps
+// run as one wavefront over the planes (gauss_seidel_sweep), so each array is streamed through
+// memory once per sweep instead of once per colour: the kernel is bound by memory traffic.
 
 #include "multigrid_level.hpp"
+
+#include <omp.h>
 
 namespace sloshkit::vof::detail {
 
@@ -119,29 +123,66 @@ void residual(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
   }
 }
 
+namespace {
+
+/// x_c = (b_c + sum_f w_f x_nb) / D_c on the cells of one colour in the x-lines of plane k.
 template <class Scalar>
-void gauss_seidel_colour(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
-                         std::vector<Scalar>& x, int colour) {
+void gauss_seidel_plane(const MultigridLevel<Scalar>& level, const Scalar* __restrict bp,
+                        Scalar* __restrict xp, int k, int colour) {
   const std::ptrdiff_t sy = level.stride_y;
   const std::ptrdiff_t sz = level.stride_z;
   const Scalar* __restrict wx = level.lower_conductance[0].data();
   const Scalar* __restrict wy = level.lower_conductance[1].data();
   const Scalar* __restrict wz = level.lower_conductance[2].data();
   const Scalar* __restrict inv = level.inverse_diagonal.data();
-  const Scalar* __restrict bp = b.data();
-  Scalar* __restrict xp = x.data();
-  const int rows = level.row_count();
   const int ny = level.cells.y();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
+  for (int j = 0; j < ny; ++j) {
+    const int row = j + ny * k;
     const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
     const int first_i = level.row_first[static_cast<std::size_t>(row)];
     const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
-    const int first = first_i + ((row % ny + row / ny + colour + first_i) & 1);
+    const int first = first_i + ((j + k + colour + first_i) & 1);
     for (std::ptrdiff_t c = start + first; c < end; c += 2) {
       xp[c] = (bp[c] + wx[c] * xp[c - 1] + wx[c + 1] * xp[c + 1] + wy[c] * xp[c - sy] +
                wy[c + sy] * xp[c + sy] + wz[c] * xp[c - sz] + wz[c + sz] * xp[c + sz]) *
               inv[c];
+    }
+  }
+}
+
+} // namespace
+
+template <class Scalar>
+void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
+                        std::vector<Scalar>& x, int first_colour) {
+  const int second_colour = 1 - first_colour;
+  const int planes = level.cells.z();
+  const Scalar* bp = b.data();
+  Scalar* xp = x.data();
+  // Wavefront over the planes k of each thread's block [begin, end): the second colour of plane
+  // k - 1 follows the first colour of plane k, when all its first-colour neighbours are new and
+  // the plane is still in cache. The second colour of a block's first and last planes needs the
+  // first colour of the neighbouring blocks, so it waits for the barrier; the first colour of a
+  // block's edge planes reads the neighbours' second colour before that barrier, i.e. old values.
+  // Every update thus reads the same operands as two separate half sweeps, for any block split.
+#pragma omp parallel if (level.row_count() >= parallel_min_rows)
+  {
+    const int threads = omp_get_num_threads();
+    const int thread = omp_get_thread_num();
+    const int begin = planes * thread / threads;
+    const int end = planes * (thread + 1) / threads;
+    for (int k = begin; k < end; ++k) {
+      gauss_seidel_plane(level, bp, xp, k, first_colour);
+      if (k - 1 > begin) {
+        gauss_seidel_plane(level, bp, xp, k - 1, second_colour);
+      }
+    }
+#pragma omp barrier
+    if (begin < end) {
+      gauss_seidel_plane(level, bp, xp, begin, second_colour);
+    }
+    if (end - 1 > begin) {
+      gauss_seidel_plane(level, bp, xp, end - 1, second_colour);
     }
   }
 }
@@ -178,10 +219,10 @@ template void residual(const MultigridLevel<double>&, const std::vector<double>&
                        const std::vector<double>&, std::vector<double>&);
 template void residual(const MultigridLevel<float>&, const std::vector<float>&,
                        const std::vector<float>&, std::vector<float>&);
-template void gauss_seidel_colour(const MultigridLevel<float>&, const std::vector<float>&,
-                                  std::vector<float>&, int);
-template void gauss_seidel_colour(const MultigridLevel<double>&, const std::vector<double>&,
-                                  std::vector<double>&, int);
+template void gauss_seidel_sweep(const MultigridLevel<float>&, const std::vector<float>&,
+                                 std::vector<float>&, int);
+template void gauss_seidel_sweep(const MultigridLevel<double>&, const std::vector<double>&,
+                                 std::vector<double>&, int);
 template double dot(const MultigridLevel<double>&, const std::vector<double>&,
                     const std::vector<double>&, std::vector<double>&);
 

@@ -72,10 +72,11 @@ void apply(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
 template <class Scalar>
 void residual(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
               const std::vector<Scalar>& x, std::vector<Scalar>& r);
-/// One Gauss-Seidel half sweep over the cells with (i + j + k) % 2 == colour.
+/// One red-black Gauss-Seidel sweep: the cells with (i + j + k) % 2 == first_colour, then the
+/// others.
 template <class Scalar>
-void gauss_seidel_colour(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
-                         std::vector<Scalar>& x, int colour);
+void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
+                        std::vector<Scalar>& x, int first_colour);
 /// Sum of a_c b_c over the unknowns in double, per-row partials summed in row order.
 template <class Scalar>
 double dot(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& a,
