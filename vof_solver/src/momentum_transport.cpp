@@ -22,19 +22,20 @@ double van_leer_slope(double backward, double forward) {
 
 using Index = std::ptrdiff_t;
 
-// Velocity of e-face `index` with coordinate `coordinate` along the sweep direction, 0 outside
-// the array or on wall faces.
+// The e faces of one sweep along d, as raw arrays: the velocity, the open flags, the index step
+// along d and the number of e faces along d. `coordinate` is a face's index along d; faces outside
+// the array count as closed, and closed faces carry u = 0.
 struct Line {
-  const std::vector<double>& velocity;
-  const std::vector<unsigned char>& open;
+  const double* velocity;
+  const unsigned char* open;
   Index stride;
   int extent;
 
   bool is_open(Index index, int coordinate) const {
-    return coordinate >= 0 && coordinate < extent && open[static_cast<std::size_t>(index)] != 0;
+    return coordinate >= 0 && coordinate < extent && open[index] != 0;
   }
   double u(Index index, int coordinate) const {
-    return is_open(index, coordinate) ? velocity[static_cast<std::size_t>(index)] : 0.0;
+    return is_open(index, coordinate) ? velocity[index] : 0.0;
   }
   // Momentum flux through the staggered face between e-faces lo and lo + 1 (along d) for the
   // mass flux `mass`: van Leer limited upwind value; a wall half cell upwind carries nothing.
@@ -47,10 +48,37 @@ struct Line {
     }
     const Index step = forward ? stride : -stride;
     const int coordinate_step = forward ? 1 : -1;
-    const double uc = velocity[static_cast<std::size_t>(upwind)];
+    const double uc = velocity[upwind];
     const double ud = u(upwind + step, upwind_coordinate + coordinate_step);
     const double uu = u(upwind - step, upwind_coordinate - coordinate_step);
     return mass * (uc + 0.5 * van_leer_slope(uc - uu, ud - uc));
+  }
+};
+
+// Staggered mass fluxes through the lower (minus) and upper (plus) staggered faces along d of the
+// e face f = (i, j, k). Along = (d == e): the staggered faces lie between the cell-face fluxes
+// Phi at f - e_d, f, f + e_d; otherwise they are the means of the two d faces of the cells
+// f - e_e and f at their lower and upper sides.
+struct StaggeredMass {
+  const double* mass_flux;
+  Index face_stride_d; ///< e-face index step along d (used when along)
+  Index flux_stride_y; ///< flux (d-face) index steps along y, z, d and e
+  Index flux_stride_z;
+  Index flux_stride_d;
+  Index flux_stride_e;
+  bool along;
+
+  void operator()(int i, int j, int k, Index f, double& minus_mass, double& plus_mass) const {
+    if (along) {
+      minus_mass = 0.5 * (mass_flux[f - face_stride_d] + mass_flux[f]);
+      plus_mass = 0.5 * (mass_flux[f] + mass_flux[f + face_stride_d]);
+    } else {
+      const Index lower = i + flux_stride_y * j + flux_stride_z * k;
+      const Index left = lower - flux_stride_e;
+      const Index up = flux_stride_d;
+      minus_mass = 0.5 * (mass_flux[left] + mass_flux[lower]);
+      plus_mass = 0.5 * (mass_flux[left + up] + mass_flux[lower + up]);
+    }
   }
 };
 
@@ -75,47 +103,35 @@ WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const Mac
   for (int e = 0; e < 3; ++e) {
     largest_face_count = std::max(largest_face_count, grid.face_count(e));
   }
-  const std::unique_ptr<double[]> plus_flux(new double[largest_face_count]);
+  const std::unique_ptr<double[]> plus_flux_storage(new double[largest_face_count]);
   // The staggered mass flux through that upper face, kept for the same reason.
-  const std::unique_ptr<double[]> plus_mass_flux(new double[largest_face_count]);
+  const std::unique_ptr<double[]> plus_mass_storage(new double[largest_face_count]);
+  double* const plus_flux = plus_flux_storage.get();
+  double* const plus_mass_flux = plus_mass_storage.get();
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
     const Eigen::Vector3i n = grid.face_extent(e);
     const Index stride[3] = {1, n.x(), static_cast<Index>(n.x()) * n.y()};
-    const Line line{velocity[ue], mac.open[ue], stride[d], n[d]};
-    const std::vector<unsigned char>& open = mac.open[ue];
-    std::vector<double>& out = scratch[ue];
-    out.resize(velocity[ue].size());
+    const Line line{velocity[ue].data(), mac.open[ue].data(), stride[d], n[d]};
+    const StaggeredMass staggered_masses{
+        mass_flux.data(), stride[d],      flux_stride[1], flux_stride[2],
+        flux_stride[d],   flux_stride[e], d == e};
+    const unsigned char* const open = mac.open[ue].data();
+    scratch[ue].resize(velocity[ue].size());
+    double* const out = scratch[ue].data();
     std::vector<WallExchange> slab(static_cast<std::size_t>(n.z()));
-    const std::vector<double>& u0 = velocity_step_start[ue];
-    const std::vector<double>& before = mass_before[ue];
-    const std::vector<double>& after = mass_after[ue];
-    // Staggered mass fluxes on the - and + side along d of e face (i, j, k).
-    auto staggered_masses = [&](int i, int j, int k, std::size_t f, double& minus_mass,
-                                double& plus_mass) {
-      if (d == e) {
-        minus_mass = 0.5 * (mass_flux[f - static_cast<std::size_t>(stride[d])] + mass_flux[f]);
-        plus_mass = 0.5 * (mass_flux[f] + mass_flux[f + static_cast<std::size_t>(stride[d])]);
-      } else {
-        // d faces (extent flux_extent) of the cells f - e_e and f, at their lower (minus) and
-        // upper (plus) side.
-        const Index lower = i + flux_stride[1] * j + flux_stride[2] * k;
-        const Index left = lower - flux_stride[e];
-        const Index up = flux_stride[d];
-        minus_mass = 0.5 * (mass_flux[static_cast<std::size_t>(left)] +
-                            mass_flux[static_cast<std::size_t>(lower)]);
-        plus_mass = 0.5 * (mass_flux[static_cast<std::size_t>(left + up)] +
-                           mass_flux[static_cast<std::size_t>(lower + up)]);
-      }
-    };
+    const double* const u = velocity[ue].data();
+    const double* const u0 = velocity_step_start[ue].data();
+    const double* const before = mass_before[ue].data();
+    const double* const after = mass_after[ue].data();
 #pragma omp parallel
     {
 #pragma omp for schedule(static)
       for (int k = 0; k < n.z(); ++k) {
         for (int j = 0; j < n.y(); ++j) {
+          const Index row = stride[1] * j + stride[2] * k;
           for (int i = 0; i < n.x(); ++i) {
-            const Index fi = i + stride[1] * j + stride[2] * k;
-            const auto f = static_cast<std::size_t>(fi);
+            const Index f = row + i;
             if (!open[f]) {
               continue;
             }
@@ -123,7 +139,7 @@ WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const Mac
             double minus_mass = 0.0;
             double plus_mass = 0.0;
             staggered_masses(i, j, k, f, minus_mass, plus_mass);
-            plus_flux[f] = line.momentum_flux(fi, c[d], plus_mass);
+            plus_flux[f] = line.momentum_flux(f, c[d], plus_mass);
             plus_mass_flux[f] = plus_mass;
           }
         }
@@ -132,9 +148,9 @@ WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const Mac
       for (int k = 0; k < n.z(); ++k) {
         WallExchange& wall = slab[static_cast<std::size_t>(k)];
         for (int j = 0; j < n.y(); ++j) {
+          const Index row = stride[1] * j + stride[2] * k;
           for (int i = 0; i < n.x(); ++i) {
-            const Index fi = i + stride[1] * j + stride[2] * k;
-            const auto f = static_cast<std::size_t>(fi);
+            const Index f = row + i;
             if (!open[f]) {
               out[f] = 0.0;
               continue;
@@ -145,22 +161,22 @@ WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const Mac
             // face is open, its mass and momentum fluxes are already known (same operands).
             const double plus_mass = plus_mass_flux[f];
             const double plus = plus_flux[f];
-            const bool below_open = line.is_open(fi - stride[d], cd - 1);
+            const bool below_open = line.is_open(f - stride[d], cd - 1);
             double minus_mass = 0.0;
             double minus = 0.0;
             if (below_open) {
-              minus_mass = plus_mass_flux[f - static_cast<std::size_t>(stride[d])];
-              minus = plus_flux[f - static_cast<std::size_t>(stride[d])];
+              minus_mass = plus_mass_flux[f - stride[d]];
+              minus = plus_flux[f - stride[d]];
             } else {
               double unused_plus_mass = 0.0;
               staggered_masses(i, j, k, f, minus_mass, unused_plus_mass);
-              minus = line.momentum_flux(fi - stride[d], cd - 1, minus_mass);
+              minus = line.momentum_flux(f - stride[d], cd - 1, minus_mass);
             }
             const double source = after[f] - before[f] - (minus_mass - plus_mass);
-            const double momentum = before[f] * velocity[ue][f] - (plus - minus) + source * u0[f];
+            const double momentum = before[f] * u[f] - (plus - minus) + source * u0[f];
             out[f] = momentum / after[f];
             // Momentum crossing into wall half cells leaves the fluid's unknowns.
-            const bool plus_wall = plus != 0.0 && !line.is_open(fi + stride[d], cd + 1);
+            const bool plus_wall = plus != 0.0 && !line.is_open(f + stride[d], cd + 1);
             const bool minus_wall = minus != 0.0 && !below_open;
             if (plus_wall || minus_wall) {
               const Eigen::Vector3d x = face_centre(grid, e, i, j, k);
