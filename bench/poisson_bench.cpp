@@ -121,13 +121,17 @@ int main(int argc, char** argv) {
   const std::string filter = argc > 4 ? argv[4] : "";
 
   std::vector<Variant> variants;
-  auto add_multigrid = [&variants](bool single, double scale, int sweeps) {
+  auto add_multigrid = [&variants](bool single, double scale, int sweeps, int coarsest = 60) {
     Variant v;
     v.options.coarse_correction_scale = scale;
     v.options.smoothing_sweeps = sweeps;
     v.options.single_precision_multigrid = single;
+    v.options.coarsest_max_unknowns = coarsest;
     std::ostringstream name;
     name << "MG-CG " << (single ? "float" : "double") << " s=" << scale << " nu=" << sweeps;
+    if (coarsest != 60) {
+      name << " coarsest " << coarsest;
+    }
     v.name = name.str();
     variants.push_back(v);
   };
@@ -137,6 +141,9 @@ int main(int argc, char** argv) {
     }
   }
   add_multigrid(false, 1.9, 2);
+  for (const int coarsest : {20, 150, 300}) {
+    add_multigrid(true, 1.9, 2, coarsest);
+  }
   Variant jacobi;
   jacobi.name = "Jacobi-CG (Eigen)";
   jacobi.options.method = PoissonMethod::jacobi_cg;

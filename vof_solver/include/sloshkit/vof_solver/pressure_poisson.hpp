@@ -48,7 +48,7 @@ struct PoissonOptions {
   /// Red-black Gauss-Seidel sweeps before and after each coarse correction.
   int smoothing_sweeps = 2;
   /// Coarsen until a level has at most this many unknowns (solved by dense Cholesky).
-  int coarsest_max_unknowns = 300;
+  int coarsest_max_unknowns = 60;
   /// Factor on the coarse-grid correction of the piecewise-constant (aggregation) hierarchy,
   /// in (0, 2).
   double coarse_correction_scale = 1.9;
