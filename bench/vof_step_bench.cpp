@@ -3,8 +3,12 @@
 // sloshing under a 1-g lateral acceleration (a_O = 9.81 m/s^2 along +y). Prints ms per step split
 // by phase (VOF, momentum, Poisson), Poisson iterations, the active dt limit and cells x steps per
 // second, for each spacing and thread count.
-// Usage: vof_step_bench [spacings in mm, default 3,1.5] [threads, default 1,2] [steps, default 100]
-//        [small_cell_merge_fraction, default the solver's]
+// With --zero-g (issue 4's benchmark): the SPICEsat case in orbit instead, zero g, 70 % water in
+// the "both ends" state (gas slab across the middle), sigma = 0.0728 N/m, contact angle 40 deg,
+// starting from rest: the capillary force, the curvature and the contact-angle model are in the
+// step.
+// Usage: vof_step_bench [--zero-g] [spacings in mm, default 3,1.5] [threads, default 1,2]
+//        [steps, default 100] [small_cell_merge_fraction, default the solver's]
 
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
@@ -58,12 +62,33 @@ std::uint64_t state_hash(const sloshkit::vof::FluidState& state) {
 
 int main(int argc, char** argv) {
   using namespace sloshkit;
-  const std::vector<double> spacings = parse_list(argc > 1 ? argv[1] : "3,1.5");
-  const std::vector<double> threads = parse_list(argc > 2 ? argv[2] : "1,2");
-  const int steps = argc > 3 ? std::atoi(argv[3]) : 100;
+  std::vector<const char*> positional;
+  bool zero_g = false;
+  for (int a = 1; a < argc; ++a) {
+    if (std::strcmp(argv[a], "--zero-g") == 0) {
+      zero_g = true;
+    } else {
+      positional.push_back(argv[a]);
+    }
+  }
+  const auto arg = [&positional](std::size_t n) {
+    return n < positional.size() ? positional[n] : nullptr;
+  };
+  const std::vector<double> spacings = parse_list(arg(0) != nullptr ? arg(0) : "3,1.5");
+  const std::vector<double> threads = parse_list(arg(1) != nullptr ? arg(1) : "1,2");
+  const int steps = arg(2) != nullptr ? std::atoi(arg(2)) : 100;
   vof::SolverOptions options;
-  if (argc > 4) {
-    options.small_cell_merge_fraction = std::atof(argv[4]);
+  if (arg(3) != nullptr) {
+    options.small_cell_merge_fraction = std::atof(arg(3));
+  }
+  vof::Fluids fluids; // water and air at 20 C
+  vof::FrameMotion frame;
+  if (zero_g) {
+    fluids.surface_tension = 0.0728;
+    fluids.contact_angle = 40.0 * 3.14159265358979323846 / 180.0;
+  } else {
+    frame.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+    frame.origin_acceleration = Eigen::Vector3d(0.0, -9.81, 0.0); // liquid pushed toward +y
   }
 
   std::printf(
@@ -75,14 +100,12 @@ int main(int argc, char** argv) {
     for (double v : grid.open_volume_fraction) {
       open_cells += v > 0.0 ? 1 : 0;
     }
-    const std::vector<double> c = sloshkit::bench::settled_fill(grid, 0.7);
+    const std::vector<double> c = zero_g ? sloshkit::bench::both_ends_fill(grid, 0.7)
+                                         : sloshkit::bench::settled_fill(grid, 0.7);
     for (double thread_count : threads) {
       omp_set_num_threads(static_cast<int>(thread_count));
-      vof::FlowSolver solver(grid, vof::Fluids{}, options);
+      vof::FlowSolver solver(grid, fluids, options);
       vof::FluidState state = solver.make_state(c);
-      vof::FrameMotion frame;
-      frame.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
-      frame.origin_acceleration = Eigen::Vector3d(0.0, -9.81, 0.0); // liquid pushed toward +y
       for (int n = 0; n < 5; ++n) {
         solver.step(state, frame, 0.005); // warm-up: the slosh gets going
       }
