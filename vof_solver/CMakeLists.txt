@@ -30,6 +30,7 @@ add_library(sloshkit_vof_solver STATIC
   src/face_accelerations.cpp
   src/projection.cpp
   src/step_diagnostics.cpp
+  src/interface_energy.cpp
   src/checkpoint.cpp
   src/vtk_output.cpp
   # wall pressure pads (branch cfd-plant)

@@ -1,151 +1,69 @@
 // The SPICEsat tank in zero g from the "both ends" state (issue 4 validation 6): 70 % water, the
 // gas as a slab across the middle of the straight part, static contact angle 40 deg on the cut
-// walls, sigma = 0.0728 N/m, no-slip walls. There is no analytic end state (the equilibrium
-// position of the bubble is not unique, VALIDATION.md 2.3); the checks are those of a robust run:
+// walls, sigma = 0.0728 N/m, no-slip walls, 20 s of relaxation. There is no analytic end state (the
+// equilibrium position of the bubble is not unique, VALIDATION.md 2.3); the checks are those of a
+// robust run and of its energy budget (st_zero_g_energy_test.cpp for the definitions):
 //   - no blow-up (FlowSolver::step throws SolverError on non-finite or runaway values),
 //   - liquid volume kept to 1e-12 relative over the run,
 //   - kinetic energy decaying: the mean over the last fifth of the run below half its peak,
+//   - total energy E = K + sigma (A_lg - cos(theta) A_wet) never above E(0) + 5 % of sigma A_lg(0),
+//   - max|u| <= 5 u_cap (all faces), u_cap = sqrt(sigma / (rho_l R)) = 0.040 m/s,
 //   - no flotsam: liquid (c > 1e-3) in face-connected pieces smaller than 1 % of the liquid
 //     volume holds less than 1e-3 of it.
-// Long suite only. ST_SPICESAT_SPACING (m, default 6e-3) and ST_SPICESAT_END (s, default 20) set
-// the grid and the run length.
+// Long suite only. ST_SPICESAT_SPACING (m, default 6e-3; 3e-3 is the cases' grid),
+// ST_SPICESAT_CLOSE (small-cell threshold, default 0; the cases use 0.01) and ST_SPICESAT_END (s,
+// default 20) set the grid and the run length.
 
-#include "st_contact_fit.hpp"
-
-#include "sloshkit/mesher/cut_cell_builder.hpp"
-#include "sloshkit/mesher/fill.hpp"
-#include "sloshkit/mesher/tank.hpp"
+#include "st_zero_g_energy.hpp"
 
 #include <gtest/gtest.h>
-
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <vector>
 
 namespace sloshkit::vof {
 namespace {
 
-double env_or(const char* name, double fallback) {
-  const char* value = std::getenv(name);
-  return value != nullptr ? std::atof(value) : fallback;
-}
-
-// Volume fraction of the liquid held in face-connected pieces (cells with c > 1e-3) smaller than
-// 1 % of the liquid volume.
-double flotsam_fraction(const mesher::CutCellGrid& grid, const std::vector<double>& c) {
-  const std::size_t count = grid.cell_count();
-  std::vector<int> label(count, -1);
-  std::vector<double> piece_volume;
-  double total = 0.0;
-  std::vector<Eigen::Vector3i> stack;
-  for (int k = 0; k < grid.cells.z(); ++k) {
-    for (int j = 0; j < grid.cells.y(); ++j) {
-      for (int i = 0; i < grid.cells.x(); ++i) {
-        const std::size_t start = grid.cell_index(i, j, k);
-        if (label[start] >= 0 || !(c[start] > 1e-3)) {
-          continue;
-        }
-        const int id = static_cast<int>(piece_volume.size());
-        piece_volume.push_back(0.0);
-        label[start] = id;
-        stack.assign(1, Eigen::Vector3i(i, j, k));
-        while (!stack.empty()) {
-          const Eigen::Vector3i p = stack.back();
-          stack.pop_back();
-          const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
-          const double v = c[n] * grid.open_volume_fraction[n] * grid.cell_volume();
-          piece_volume[static_cast<std::size_t>(id)] += v;
-          total += v;
-          for (int d = 0; d < 3; ++d) {
-            for (const int side : {-1, 1}) {
-              Eigen::Vector3i q = p;
-              q[d] += side;
-              if ((q.array() < 0).any() || (q.array() >= grid.cells.array()).any()) {
-                continue;
-              }
-              const std::size_t m = grid.cell_index(q.x(), q.y(), q.z());
-              if (label[m] < 0 && c[m] > 1e-3) {
-                label[m] = id;
-                stack.push_back(q);
-              }
-            }
-          }
-        }
-      }
-    }
-  }
-  double small = 0.0;
-  for (const double v : piece_volume) {
-    if (v < 0.01 * total) {
-      small += v;
-    }
-  }
-  return total > 0.0 ? small / total : 0.0;
-}
-
 TEST(SpicesatZeroG, BothEndsRelaxationIsRobust) {
-  const double spacing = env_or("ST_SPICESAT_SPACING", 6e-3);
-  const double end_time = env_or("ST_SPICESAT_END", 20.0);
-  mesher::TankSpec spec;
-  spec.inside_diameter = 0.09;
-  spec.straight_length = 0.1295;
-  spec.axis = mesher::TankAxis::x;
-  const mesher::Tank tank(spec);
-  const mesher::CutCellGrid grid = mesher::build_cut_cell_grid(tank, spacing);
-  Fluids fluids; // water and air at 20 C
-  fluids.surface_tension = 0.0728;
-  fluids.contact_angle = 40.0 * 3.14159265358979323846 / 180.0;
-  FlowSolver solver(grid, fluids, SolverOptions{});
-  FluidState state = solver.make_state(
-      mesher::initial_liquid_fraction(tank, grid, mesher::both_ends_liquid(tank, 0.7)));
-  const double volume0 = solver.liquid_volume(state);
-  const FrameMotion zero_g;
-  const auto start = std::chrono::steady_clock::now();
-  double peak = 0.0, volume_drift = 0.0, tail_sum = 0.0;
-  int steps = 0, tail_steps = 0;
-  double next_print = 0.0;
-  std::array<int, 5> limit_count{};
-  while (state.time < end_time * (1.0 - 1e-12)) {
-    const StepReport report = solver.step(state, zero_g, end_time - state.time);
-    ++steps;
-    ++limit_count[static_cast<std::size_t>(report.active_limit)];
-    peak = std::max(peak, report.kinetic_energy);
-    volume_drift = std::max(volume_drift, std::abs(report.liquid_volume / volume0 - 1.0));
-    if (state.time > 0.8 * end_time) {
-      tail_sum += report.kinetic_energy;
-      ++tail_steps;
-    }
-    if (state.time >= next_print) {
-      std::printf("  t = %6.3f s  dt = %.3e s (%s)  KE = %.3e J  max|u| = %.3e m/s  wall %.0f s\n",
-                  state.time, report.dt, to_string(report.active_limit), report.kinetic_energy,
-                  report.max_velocity,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      std::fflush(stdout);
-      next_print += 0.05 * end_time;
+  test::ZeroGCase spec;
+  spec.spacing = test::env_or("ST_SPICESAT_SPACING", 6e-3);
+  spec.small_cell_threshold = test::env_or("ST_SPICESAT_CLOSE", 0.0);
+  const double end_time = test::env_or("ST_SPICESAT_END", 20.0);
+  const test::ZeroGRun run = test::run_zero_g(spec, end_time, end_time / 80.0, true);
+  double peak = 0.0, tail_sum = 0.0, energy_excess = -1e300, max_velocity = 0.0;
+  int tail_samples = 0;
+  const double e0 = run.initial.surface_energy;
+  for (const test::EnergySample& s : run.samples) {
+    peak = std::max(peak, s.kinetic);
+    energy_excess = std::max(energy_excess, s.kinetic + s.surface - e0);
+    max_velocity = std::max(max_velocity, s.max_velocity);
+    if (s.time > 0.8 * end_time) {
+      tail_sum += s.kinetic;
+      ++tail_samples;
     }
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double tail = tail_sum / std::max(tail_steps, 1);
-  const double flotsam = flotsam_fraction(grid, state.volume_fraction);
+  const double tail = tail_sum / std::max(tail_samples, 1);
+  const double tolerance = 0.05 * spec.surface_tension * run.initial.interface_area;
+  const double u_cap = std::sqrt(spec.surface_tension / (998.0 * 0.045));
+  const mesher::CutCellGrid& grid = run.setup.grid;
   std::printf("SPICEsat zero g, both ends 70 %%, 40 deg, h = %.1f mm (grid %dx%dx%d): %d steps to "
               "t = %.2f s in %.0f s wall (capillary limit %d steps, advective %d, viscous %d)\n",
-              1e3 * spacing, grid.cells.x(), grid.cells.y(), grid.cells.z(), steps, state.time,
-              wall, limit_count[static_cast<std::size_t>(TimeStepLimit::capillary)],
-              limit_count[static_cast<std::size_t>(TimeStepLimit::advective)],
-              limit_count[static_cast<std::size_t>(TimeStepLimit::viscous)]);
-  std::printf("  liquid volume drift measured %.2e, tolerance 1e-12\n", volume_drift);
+              1e3 * spec.spacing, grid.cells.x(), grid.cells.y(), grid.cells.z(), run.steps,
+              run.samples.back().time, run.wall_seconds,
+              run.limit_count[static_cast<std::size_t>(TimeStepLimit::capillary)],
+              run.limit_count[static_cast<std::size_t>(TimeStepLimit::advective)],
+              run.limit_count[static_cast<std::size_t>(TimeStepLimit::viscous)]);
+  std::printf("  liquid volume drift measured %.2e, tolerance 1e-12\n", run.volume_drift);
   std::printf("  kinetic energy: peak %.3e J, mean over the last fifth %.3e J: ratio measured "
               "%.3e, tolerance 0.5\n",
               peak, tail, tail / peak);
+  std::printf("  max_t E(t) - E(0) measured %.3e J, tolerance %.3e J\n", energy_excess, tolerance);
+  std::printf("  max|u| / u_cap measured %.2f, tolerance 5\n", max_velocity / u_cap);
   std::printf("  flotsam (pieces < 1 %% of the liquid) measured %.2e of the liquid, tolerance "
               "1e-3\n",
-              flotsam);
-  EXPECT_LT(volume_drift, 1e-12);
+              run.flotsam);
+  EXPECT_LT(run.volume_drift, 1e-12);
   EXPECT_LT(tail, 0.5 * peak);
-  EXPECT_LT(flotsam, 1e-3);
+  EXPECT_LE(energy_excess, tolerance);
+  EXPECT_LE(max_velocity, 5.0 * u_cap);
+  EXPECT_LT(run.flotsam, 1e-3);
 }
 
 } // namespace

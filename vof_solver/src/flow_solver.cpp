@@ -306,6 +306,10 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   const detail::KineticSummary kinetic = detail::kinetic_summary(s.face_mass, s.velocity);
   report.kinetic_energy = kinetic.kinetic_energy;
   report.max_velocity = kinetic.max_velocity;
+  report.viscous_work = dt * detail::face_power(nullptr, s.viscous_force, state.face_velocity);
+  if (fluids.surface_tension > 0.0) {
+    report.capillary_work = dt * detail::face_power(&s.face_mass, s.capillary, s.velocity);
+  }
   const double diagnostics_seconds = seconds_since(diagnostics_start);
 
   // Commit.

@@ -112,4 +112,18 @@ KineticSummary kinetic_summary(const FaceArray& face_mass, const FaceArray& velo
   return summary;
 }
 
+double face_power(const FaceArray* weight, const FaceArray& force, const FaceArray& velocity) {
+  double power = 0.0;
+  for (std::size_t e = 0; e < 3; ++e) {
+    if (force[e].size() != velocity[e].size()) {
+      continue; // a force not computed this step (e.g. no capillary term)
+    }
+    for (std::size_t f = 0; f < velocity[e].size(); ++f) {
+      const double w = weight != nullptr ? (*weight)[e][f] : 1.0;
+      power += w * force[e][f] * velocity[e][f];
+    }
+  }
+  return power;
+}
+
 } // namespace sloshkit::vof::detail

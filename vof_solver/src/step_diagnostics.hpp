@@ -37,4 +37,8 @@ struct KineticSummary {
 };
 KineticSummary kinetic_summary(const FaceArray& face_mass, const FaceArray& velocity);
 
+/// sum_f weight_f force_f velocity_f over all faces (weight: face masses for an acceleration,
+/// empty for a force), in face order: the power of a face force field, W.
+double face_power(const FaceArray* weight, const FaceArray& force, const FaceArray& velocity);
+
 } // namespace sloshkit::vof::detail

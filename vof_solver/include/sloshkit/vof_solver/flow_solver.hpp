@@ -59,7 +59,12 @@ struct StepReport {
   double liquid_volume_step_change = 0.0; ///< (V_after - V_before) / V_before
   double max_velocity = 0.0;              ///< max |u_face| after the step, m/s
   double kinetic_energy = 0.0;            ///< J, sum of M_f u_f^2 / 2 over faces
-  WallLoads wall_loads;                   ///< from wall pressure and stresses (step end)
+  /// Energy budget of the step (interface_energy.hpp): the work of the capillary force on the
+  /// projected velocity, dt sum_f M_f a_sigma,f u_f^{n+1}, and of the viscous force on the
+  /// step-start velocity, dt sum_f F_visc,f u_f^n (<= 0: minus the viscous dissipation), J.
+  double capillary_work = 0.0;
+  double viscous_work = 0.0;
+  WallLoads wall_loads; ///< from wall pressure and stresses (step end)
   Eigen::Vector3d momentum_balance_force = Eigen::Vector3d::Zero(); ///< -(dP/dt - F_body), N
   Eigen::Vector3d body_force = Eigen::Vector3d::Zero(); ///< total body force on the fluid, N
   Eigen::Vector3d fluid_momentum =
