@@ -10,6 +10,7 @@
 #include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/contact_angle.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
+#include "sloshkit/vof_solver/height_function.hpp"
 #include "sloshkit/vof_solver/interface_energy.hpp"
 
 #include <algorithm>
@@ -40,6 +41,7 @@ struct ZeroGCase {
   double contact_angle_deg = 40.0;   ///< deg, in the liquid
   double small_cell_threshold = 0.0; ///< close_small_cells below this open fraction (0: none)
   WallCondition wall = WallCondition::no_slip;
+  double small_cell_merge_fraction = 0.0; ///< SolverOptions::small_cell_merge_fraction
 };
 
 /// The case's grid and initial c.
@@ -65,7 +67,7 @@ inline ZeroGSetup make_zero_g_setup(const ZeroGCase& spec) {
           const double x0 = i * spec.spacing, x1 = x0 + spec.spacing;
           const double g0 = 0.5 * (length - gas), g1 = 0.5 * (length + gas);
           const double gas_part = std::max(0.0, std::min(x1, g1) - std::max(x0, g0));
-          out.c[out.grid.cell_index(i, j, k)] = 1.0 - gas_part / spec.spacing;
+          out.c[out.grid.cell_index(i, j, k)] = std::clamp(1.0 - gas_part / spec.spacing, 0.0, 1.0);
         }
       }
     }
@@ -131,6 +133,70 @@ inline FastestFace fastest_face(const mesher::CutCellGrid& grid, const FluidStat
             out.open_right = grid.open_volume_fraction[r];
             out.aperture = grid.open_area_fraction[ue][grid.face_index(e, i, j, k)];
             out.contact = contact.plane_index[l] >= 0 || contact.plane_index[r] >= 0;
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+/// The capillary power sum_f M_f a_sigma,f u_f of a state (the step's own formula,
+/// surface_tension.hpp, recomputed from c and u after the step), split by where the face is: next
+/// to a contact cell, next to another cell touching a wall, or in the interior. W.
+struct CapillaryPowerSplit {
+  double contact = 0.0;
+  double wall = 0.0;
+  double interior = 0.0;
+};
+
+inline CapillaryPowerSplit capillary_power_split(const mesher::CutCellGrid& grid,
+                                                 const Fluids& fluids, const FluidState& state) {
+  CapillaryPowerSplit out;
+  const std::vector<double>& c = state.volume_fraction;
+  const CurvatureField kappa = curvature(grid, c, fluids.contact_angle);
+  const ContactCells contact = find_contact_cells(grid, c, fluids.contact_angle);
+  auto mass = [&](std::size_t n) {
+    return (fluids.gas_density + (fluids.liquid_density - fluids.gas_density) * c[n]) *
+           grid.open_volume_fraction[n] * grid.cell_volume();
+  };
+  auto has = [&](std::size_t n) { return kappa.method[n] != CurvatureMethod::none; };
+  for (int e = 0; e < 3; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    const Eigen::Vector3i n = grid.face_extent(e);
+    for (int k = 0; k < n.z(); ++k) {
+      for (int j = 0; j < n.y(); ++j) {
+        for (int i = 0; i < n.x(); ++i) {
+          const Eigen::Vector3i right(i, j, k);
+          const Eigen::Vector3i left = right - Eigen::Vector3i::Unit(e);
+          if (right[e] >= grid.cells[e] || left[e] < 0) {
+            continue;
+          }
+          const std::size_t f = grid.face_index(e, i, j, k);
+          const std::size_t l = grid.cell_index(left.x(), left.y(), left.z());
+          const std::size_t r = grid.cell_index(i, j, k);
+          if (!(grid.open_area_fraction[ue][f] > 0.0) || !(grid.open_volume_fraction[l] > 0.0) ||
+              !(grid.open_volume_fraction[r] > 0.0) || c[r] == c[l]) {
+            continue;
+          }
+          const double kappa_f = has(l) && has(r) ? 0.5 * (kappa.curvature[l] + kappa.curvature[r])
+                                 : has(l)         ? kappa.curvature[l]
+                                 : has(r)         ? kappa.curvature[r]
+                                                  : 0.0;
+          const double beta =
+              1.0 / (fluids.gas_density +
+                     0.5 * (fluids.liquid_density - fluids.gas_density) * (c[l] + c[r]));
+          const double acceleration =
+              fluids.surface_tension / grid.spacing * kappa_f * (c[r] - c[l]) * beta;
+          const double power =
+              0.5 * (mass(l) + mass(r)) * acceleration * state.face_velocity[ue][f];
+          if (contact.plane_index[l] >= 0 || contact.plane_index[r] >= 0) {
+            out.contact += power;
+          } else if (cell_wall_normal(grid, left.x(), left.y(), left.z()) ||
+                     cell_wall_normal(grid, i, j, k)) {
+            out.wall += power;
+          } else {
+            out.interior += power;
           }
         }
       }
@@ -226,6 +292,7 @@ inline ZeroGRun run_zero_g(const ZeroGCase& spec, double end_time, double sample
   fluids.contact_angle = spec.contact_angle_deg * 3.14159265358979323846 / 180.0;
   SolverOptions options;
   options.wall = spec.wall;
+  options.small_cell_merge_fraction = spec.small_cell_merge_fraction;
   FlowSolver solver(grid, fluids, options);
   FluidState state = solver.make_state(out.setup.c);
   const double volume0 = solver.liquid_volume(state);
@@ -234,12 +301,20 @@ inline ZeroGRun run_zero_g(const ZeroGCase& spec, double end_time, double sample
   const FrameMotion zero_g;
   const auto start = std::chrono::steady_clock::now();
   double capillary_work = 0.0, viscous_work = 0.0, next = sample_interval;
+  const bool split = std::getenv("ST_ZG_SPLIT") != nullptr;
+  CapillaryPowerSplit work_split;
   while (state.time < end_time * (1.0 - 1e-12)) {
     const StepReport r = solver.step(state, zero_g, end_time - state.time);
     ++out.steps;
     ++out.limit_count[static_cast<std::size_t>(r.active_limit)];
     capillary_work += r.capillary_work;
     viscous_work += r.viscous_work;
+    if (split) {
+      const CapillaryPowerSplit power = capillary_power_split(grid, fluids, state);
+      work_split.contact += r.dt * power.contact;
+      work_split.wall += r.dt * power.wall;
+      work_split.interior += r.dt * power.interior;
+    }
     out.volume_drift = std::max(out.volume_drift, std::abs(r.liquid_volume / volume0 - 1.0));
     if (state.time >= next * (1.0 - 1e-9) || state.time >= end_time * (1.0 - 1e-12)) {
       next += sample_interval;
@@ -266,6 +341,11 @@ inline ZeroGRun run_zero_g(const ZeroGCase& spec, double end_time, double sample
                     sample.capillary_work, out.initial.surface_energy - sample.surface,
                     sample.viscous_work, sample.max_velocity, f.axis, f.c_left, f.c_right,
                     f.open_left, f.open_right, f.contact ? 1 : 0, sample.liquid_velocity);
+        if (split) {
+          std::printf("    W_sigma split: contact cells %.3e, other wall cells %.3e, interior %.3e "
+                      "J\n",
+                      work_split.contact, work_split.wall, work_split.interior);
+        }
         std::fflush(stdout);
       }
     }
