@@ -148,6 +148,10 @@ struct CapillaryPowerSplit {
   double contact = 0.0;
   double wall = 0.0;
   double interior = 0.0;
+  /// The same force's power in the projection's inner product, sum_f a_f h^3 rho_f a_f u_f (in
+  /// which a gradient force does no work on a divergence-free u); differs from the sum of the
+  /// three above only in cut cells, where M_f != rho_f a_f h^3.
+  double projection_norm = 0.0;
 };
 
 inline CapillaryPowerSplit capillary_power_split(const mesher::CutCellGrid& grid,
@@ -190,6 +194,8 @@ inline CapillaryPowerSplit capillary_power_split(const mesher::CutCellGrid& grid
               fluids.surface_tension / grid.spacing * kappa_f * (c[r] - c[l]) * beta;
           const double power =
               0.5 * (mass(l) + mass(r)) * acceleration * state.face_velocity[ue][f];
+          out.projection_norm += grid.open_area_fraction[ue][f] * grid.cell_volume() / beta *
+                                 acceleration * state.face_velocity[ue][f];
           if (contact.plane_index[l] >= 0 || contact.plane_index[r] >= 0) {
             out.contact += power;
           } else if (cell_wall_normal(grid, left.x(), left.y(), left.z()) ||
@@ -314,6 +320,7 @@ inline ZeroGRun run_zero_g(const ZeroGCase& spec, double end_time, double sample
       work_split.contact += r.dt * power.contact;
       work_split.wall += r.dt * power.wall;
       work_split.interior += r.dt * power.interior;
+      work_split.projection_norm += r.dt * power.projection_norm;
     }
     out.volume_drift = std::max(out.volume_drift, std::abs(r.liquid_volume / volume0 - 1.0));
     if (state.time >= next * (1.0 - 1e-9) || state.time >= end_time * (1.0 - 1e-12)) {
@@ -343,8 +350,9 @@ inline ZeroGRun run_zero_g(const ZeroGCase& spec, double end_time, double sample
                     f.open_left, f.open_right, f.contact ? 1 : 0, sample.liquid_velocity);
         if (split) {
           std::printf("    W_sigma split: contact cells %.3e, other wall cells %.3e, interior %.3e "
-                      "J\n",
-                      work_split.contact, work_split.wall, work_split.interior);
+                      "J; in the projection norm %.3e J\n",
+                      work_split.contact, work_split.wall, work_split.interior,
+                      work_split.projection_norm);
         }
         std::fflush(stdout);
       }
