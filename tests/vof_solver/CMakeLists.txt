@@ -89,3 +89,5 @@ sloshkit_add_test(NAME st_contact_curvature_test SOURCES st_contact_curvature_te
   LIBS sloshkit::vof_solver LABELS unit)
 sloshkit_add_test(NAME st_contact_spicesat_long_test SOURCES st_contact_spicesat_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 6000)
+sloshkit_add_test(NAME st_cut_wall_curvature_test SOURCES st_cut_wall_curvature_test.cpp
+  LIBS sloshkit::vof_solver LABELS unit)

@@ -45,7 +45,10 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 
@@ -55,10 +58,171 @@ namespace {
 constexpr int reach = 5; ///< cells searched up and down a column for pure cells
 constexpr double pure_tolerance = 1e-6;
 
+/// A cut cell's liquid plane completed into its closed part (Tavares, Josserand, Limare,
+/// Lopez-Herrera & Popinet 2024, "A coupled VOF/embedded boundary method to model two-phase flows
+/// on arbitrary solid surfaces"; Basilisk contact-embed.h): c is the liquid per OPEN volume, but a
+/// height column sums its cells as fractions of whole cubes. The cell's plane n . xi <= alpha
+/// (the contact plane in a contact cell, else the MYC plane) is placed so that it holds the
+/// liquid c a of the open part {n_w . xi <= beta} (a the open fraction, n_w the wall normal,
+/// beta with plane_volume(n_w, beta) = a); the column then reads the fraction of the whole cube
+/// below that plane, i.e. the closed part is filled by the interface extended into the wall.
+struct CompletedCells {
+  std::vector<std::int32_t> index;    ///< per cell: index into `planes`, -1 if not completed
+  std::vector<InterfacePlane> planes; ///< the planes fitted to the open part
+  std::vector<double> cube_fraction;  ///< per plane: fraction of the cube below it
+};
+
+using Polygon = std::vector<Eigen::Vector3d>;
+
+/// Sutherland-Hodgman: the part of `polygon` with m . x <= b (orientation kept).
+Polygon clipped(const Polygon& polygon, const Eigen::Vector3d& m, double b) {
+  Polygon out;
+  for (std::size_t v = 0; v < polygon.size(); ++v) {
+    const Eigen::Vector3d& p = polygon[v];
+    const Eigen::Vector3d& q = polygon[(v + 1) % polygon.size()];
+    const double dp = m.dot(p) - b, dq = m.dot(q) - b;
+    if (dp <= 0.0) {
+      out.push_back(p);
+    }
+    if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
+      out.push_back(p + (dp / (dp - dq)) * (q - p));
+    }
+  }
+  return out;
+}
+
+Eigen::Vector3d area_vector(const Polygon& polygon) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t v = 0; v < polygon.size(); ++v) {
+    sum += 0.5 * polygon[v].cross(polygon[(v + 1) % polygon.size()]);
+  }
+  return sum;
+}
+
+/// The boundary of the open part of the unit cube, {n_w . xi <= beta}, as outward polygons.
+std::vector<Polygon> open_part_faces(const Eigen::Vector3d& wall_normal, double beta) {
+  std::vector<Polygon> faces;
+  for (int d = 0; d < 3; ++d) {
+    const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+    for (const int side : {0, 1}) {
+      Polygon face;
+      for (const auto& corner : {std::array<int, 2>{0, 0}, std::array<int, 2>{1, 0},
+                                 std::array<int, 2>{1, 1}, std::array<int, 2>{0, 1}}) {
+        Eigen::Vector3d x;
+        x[d] = side;
+        x[t1] = corner[0];
+        x[t2] = corner[1];
+        face.push_back(x);
+      }
+      if (area_vector(face)[d] * (side == 1 ? 1.0 : -1.0) < 0.0) {
+        std::reverse(face.begin(), face.end());
+      }
+      face = clipped(face, wall_normal, beta);
+      if (face.size() >= 3) {
+        faces.push_back(face);
+      }
+    }
+  }
+  Polygon wall = plane_polygon({wall_normal, beta});
+  if (area_vector(wall).dot(wall_normal) < 0.0) {
+    std::reverse(wall.begin(), wall.end());
+  }
+  if (wall.size() >= 3) {
+    faces.push_back(wall);
+  }
+  return faces;
+}
+
+/// Volume of the polyhedron bounded by `faces` (outward) cut by n . xi <= alpha: the divergence
+/// theorem V = (1/3) sum_f x_f . A_f, the cap on the plane closing the surface (its area vector
+/// is minus the sum of the others).
+double volume_below(const std::vector<Polygon>& faces, const Eigen::Vector3d& n, double alpha) {
+  double sum = 0.0;
+  Eigen::Vector3d cap = Eigen::Vector3d::Zero();
+  for (const Polygon& face : faces) {
+    const Polygon part = clipped(face, n, alpha);
+    if (part.size() < 3) {
+      continue;
+    }
+    const Eigen::Vector3d area = area_vector(part);
+    sum += part[0].dot(area);
+    cap -= area;
+  }
+  sum += alpha / n.squaredNorm() * n.dot(cap);
+  return sum / 3.0;
+}
+
+/// The plane of normal n holding the fraction c of the open part of a cut cell (bisection on
+/// alpha; the open volume is monotone in it).
+InterfacePlane plane_in_open_part(const Eigen::Vector3d& n, double c,
+                                  const std::vector<Polygon>& faces) {
+  double lo = 0.0, hi = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    lo += std::min(n[d], 0.0);
+    hi += std::max(n[d], 0.0);
+  }
+  const double target = c * volume_below(faces, n, hi);
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double mid = 0.5 * (lo + hi);
+    (volume_below(faces, n, mid) < target ? lo : hi) = mid;
+  }
+  return {n, 0.5 * (lo + hi)};
+}
+
+CompletedCells complete_cut_cells(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                                  const ContactCells& contact) {
+  CompletedCells out;
+  out.index.assign(grid.cell_count(), -1);
+  std::vector<Eigen::Vector3i> cells;
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) {
+        const std::size_t n = grid.cell_index(i, j, k);
+        const double open = grid.open_volume_fraction[n];
+        if (open > 0.0 && open < 1.0 && grid.wall_area[n] > 0.0 && c[n] > interface_tolerance &&
+            c[n] < 1.0 - interface_tolerance) {
+          out.index[n] = static_cast<std::int32_t>(cells.size());
+          cells.emplace_back(i, j, k);
+        }
+      }
+    }
+  }
+  out.planes.resize(cells.size());
+  out.cube_fraction.resize(cells.size());
+  const auto count = static_cast<std::ptrdiff_t>(cells.size());
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t m = 0; m < count; ++m) {
+    const Eigen::Vector3i& p = cells[static_cast<std::size_t>(m)];
+    const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
+    const Eigen::Vector3d wall_normal =
+        grid.wall_normal[n] / grid.wall_normal[n].lpNorm<1>(); // out of the fluid
+    const std::vector<Polygon> faces =
+        open_part_faces(wall_normal, plane_alpha(wall_normal, grid.open_volume_fraction[n]));
+    const InterfacePlane* plane = contact.plane(n);
+    const Eigen::Vector3d normal =
+        plane != nullptr
+            ? plane->normal
+            : mixed_youngs_centred_normal(gather_stencil(grid, c, p.x(), p.y(), p.z()));
+    const InterfacePlane fitted = plane_in_open_part(normal, c[n], faces);
+    out.planes[static_cast<std::size_t>(m)] = fitted;
+    out.cube_fraction[static_cast<std::size_t>(m)] = plane_volume(fitted.normal, fitted.alpha);
+  }
+  return out;
+}
+
 struct Field {
   const mesher::CutCellGrid& grid;
   const std::vector<double>& c;
-  const ContactCells* contact = nullptr; ///< with a contact angle: ghost values across walls
+  const ContactCells* contact = nullptr;     ///< with a contact angle: ghost values across walls
+  const CompletedCells* completed = nullptr; ///< with a contact angle: cut cells completed
+
+  /// The column value of open cell n: c, or the completed cube fraction of a cut cell.
+  double column_value(std::size_t n) const {
+    if (completed != nullptr && completed->index[n] >= 0) {
+      return completed->cube_fraction[static_cast<std::size_t>(completed->index[n])];
+    }
+    return c[n];
+  }
 
   bool open(const Eigen::Vector3i& p) const {
     return (p.array() >= 0).all() && (p.array() < grid.cells.array()).all() &&
@@ -68,11 +232,11 @@ struct Field {
   /// contact angle: the ghost value of the last open cell's contact plane, if it has one).
   double value(const Eigen::Vector3i& from, const Eigen::Vector3i& p) const {
     if (open(p)) {
-      return c[grid.cell_index(p.x(), p.y(), p.z())];
+      return column_value(grid.cell_index(p.x(), p.y(), p.z()));
     }
     Eigen::Vector3i q = from;
     Eigen::Vector3i last_open = from;
-    double last = open(from) ? c[grid.cell_index(from.x(), from.y(), from.z())] : 0.0;
+    double last = open(from) ? column_value(grid.cell_index(from.x(), from.y(), from.z())) : 0.0;
     const Eigen::Vector3i step = (p - from).cwiseSign();
     while (q != p) {
       for (int d = 0; d < 3; ++d) {
@@ -85,9 +249,51 @@ struct Field {
         break;
       }
       last_open = q;
-      last = c[grid.cell_index(q.x(), q.y(), q.z())];
+      last = column_value(grid.cell_index(q.x(), q.y(), q.z()));
     }
     return contact != nullptr && open(last_open) ? ghost_value(last_open, p, last) : last;
+  }
+  /// The value of p in a column along d through `from`: value(), except in a pure cut cell next
+  /// (along d) to completed cut cells, whose closed part is filled by their planes extended to it
+  /// (the mean over the one or two such neighbours): above a contact cell on a steep wall the
+  /// extended interface rises through the closed part of the gas cell.
+  double column_entry(const Eigen::Vector3i& from, const Eigen::Vector3i& p, int d) const {
+    if (completed == nullptr || !open(p)) {
+      return value(from, p);
+    }
+    const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
+    const double open_fraction = grid.open_volume_fraction[n];
+    if (completed->index[n] >= 0 || !(open_fraction < 1.0) || !(grid.wall_area[n] > 0.0)) {
+      return column_value(n);
+    }
+    double closed_liquid = 0.0;
+    int planes = 0;
+    std::vector<Polygon> closed_faces;
+    for (const int side : {-1, 1}) {
+      Eigen::Vector3i q = p;
+      q[d] += side;
+      if (!open(q)) {
+        continue;
+      }
+      const std::int32_t m = completed->index[grid.cell_index(q.x(), q.y(), q.z())];
+      if (m < 0) {
+        continue;
+      }
+      if (closed_faces.empty()) {
+        const Eigen::Vector3d solid_normal = -grid.wall_normal[n] / grid.wall_normal[n].lpNorm<1>();
+        closed_faces =
+            open_part_faces(solid_normal, plane_alpha(solid_normal, 1.0 - open_fraction));
+      }
+      const InterfacePlane& plane = completed->planes[static_cast<std::size_t>(m)];
+      const Eigen::Vector3d offset = (p - q).cast<double>();
+      closed_liquid +=
+          volume_below(closed_faces, plane.normal, plane.alpha - plane.normal.dot(offset));
+      ++planes;
+    }
+    if (planes == 0) {
+      return c[n];
+    }
+    return c[n] * open_fraction + closed_liquid / planes;
   }
   /// The contact-angle ghost value at closed p seen from open q: q's plane extended to p (its
   /// contact plane in a contact cell, its PLIC plane in another interfacial cell), q's value if q
@@ -96,7 +302,12 @@ struct Field {
     if (q_value <= interface_tolerance || q_value >= 1.0 - interface_tolerance) {
       return q_value;
     }
-    if (const InterfacePlane* plane = contact->plane(grid.cell_index(q.x(), q.y(), q.z()))) {
+    const std::size_t n = grid.cell_index(q.x(), q.y(), q.z());
+    if (completed != nullptr && completed->index[n] >= 0) {
+      return ghost_volume_fraction(completed->planes[static_cast<std::size_t>(completed->index[n])],
+                                   p - q);
+    }
+    if (const InterfacePlane* plane = contact->plane(n)) {
       return ghost_volume_fraction(*plane, p - q);
     }
     return ghost_volume_fraction(reconstruct_plane(gather_stencil(grid, c, q.x(), q.y(), q.z())),
@@ -113,7 +324,7 @@ std::optional<double> column_height(const Field& field, const Eigen::Vector3i& b
   auto at = [&](int a) {
     Eigen::Vector3i p = base;
     p[d] += liquid_side * a;
-    return field.value(base, p);
+    return field.column_entry(base, p, d);
   };
   int top = 0;
   while (at(top) > pure_tolerance) {
@@ -406,14 +617,15 @@ CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& ce
 namespace {
 
 CurvatureField curvature_with(const mesher::CutCellGrid& grid, const std::vector<double>& c,
-                              const ContactCells* contact) {
+                              const ContactCells* contact,
+                              const CompletedCells* completed = nullptr) {
   if (c.size() != grid.cell_count() || grid.open_volume_fraction.size() != grid.cell_count()) {
     throw std::invalid_argument("curvature: c must have one value per grid cell");
   }
   CurvatureField out;
   out.curvature.assign(grid.cell_count(), 0.0);
   out.method.assign(grid.cell_count(), CurvatureMethod::none);
-  const Field field{grid, c, contact};
+  const Field field{grid, c, contact, completed};
   const int nx = grid.cells.x(), ny = grid.cells.y(), nz = grid.cells.z();
   auto interfacial = [&](std::size_t n) {
     return grid.open_volume_fraction[n] > 0.0 && c[n] > interface_tolerance &&
@@ -498,7 +710,8 @@ CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<doub
     return curvature(grid, c);
   }
   const ContactCells contact = find_contact_cells(grid, c, contact_angle);
-  return curvature_with(grid, c, &contact);
+  const CompletedCells completed = complete_cut_cells(grid, c, contact);
+  return curvature_with(grid, c, &contact, &completed);
 }
 
 } // namespace sloshkit::vof
