@@ -71,17 +71,22 @@ CapCurvature cap_curvature(double theta, double imposed, int cells_per_radius) {
 }
 
 TEST(ContactAngle, ExactCapHasUniformCurvatureAtTheContactLine) {
-  for (const double theta_deg : {40.0, 90.0, 120.0}) {
-    const double theta = theta_deg * pi / 180;
+  // Measured (session 3, ghost corners from the neighbouring ghost edges): 6.0e-2, 5.5e-3,
+  // 8.1e-3 (with planar ghost corners: 9.2e-2, 5.5e-3, 6.2e-2).
+  const struct {
+    double theta_deg;
+    double tolerance;
+  } cases[] = {{40.0, 0.08}, {90.0, 0.015}, {120.0, 0.025}};
+  for (const auto& test_case : cases) {
+    const double theta = test_case.theta_deg * pi / 180;
     const CapCurvature r = cap_curvature(theta, theta, 12);
     const double error = std::abs(r.contact_mean - 1.0);
     std::printf("cap theta = %.0f deg, R/h = 12: %d contact cells, mean kappa R/2 there %.4f: "
-                "error measured %.3e, tolerance 0.12 (other cells max error %.3e)\n",
-                theta_deg, r.contact_cells, r.contact_mean, error, r.other_max_error);
+                "error measured %.3e, tolerance %.3g (other cells max error %.3e)\n",
+                test_case.theta_deg, r.contact_cells, r.contact_mean, error, test_case.tolerance,
+                r.other_max_error);
     EXPECT_GT(r.contact_cells, 20);
-    EXPECT_LT(
-        error,
-        0.12); // measured 9.2e-2, 5.5e-3, 6.2e-2 (6.0e-2 at 40 deg before the filtered heights)
+    EXPECT_LT(error, test_case.tolerance);
   }
 }
 

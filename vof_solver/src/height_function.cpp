@@ -441,6 +441,7 @@ BlockHeights block_heights(const Field& field, const Eigen::Vector3i& cell, int 
 /// on the two outer rows (Basilisk curvature.h): the plain five-point differences let an
 /// oscillating mode of the heights grow when the curvature drives surface tension.
 std::optional<double> height_function_curvature(const BlockHeights& height, int liquid_side) {
+  constexpr double filter = 0.2;
   if (!std::all_of(height.begin(), height.end(),
                    [](const std::optional<double>& value) { return value.has_value(); })) {
     return std::nullopt;
@@ -448,7 +449,6 @@ std::optional<double> height_function_curvature(const BlockHeights& height, int 
   auto H = [&](int o1, int o2) {
     return *height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))];
   };
-  constexpr double filter = 0.2;
   const double hx = 0.5 * (H(1, 0) - H(-1, 0));
   const double hy = 0.5 * (H(0, 1) - H(0, -1));
   const double hxx =
@@ -465,7 +465,12 @@ std::optional<double> height_function_curvature(const BlockHeights& height, int 
 }
 
 /// In a contact cell, the heights of the block missing across the wall become ghost heights along
-/// the cell's contact plane (Afkhami & Bussmann 2008, eq. 9-10; contact_angle.hpp).
+/// the cell's contact plane (Afkhami & Bussmann 2008, eq. 9-10; contact_angle.hpp). A missing
+/// corner is then set to H(o1, 0) + H(0, o2) - H(0, 0): the ghost row gets the second difference
+/// of the row beside it rather than that of a plane, so the 1/5-weighted outer rows of the
+/// filtered second differences do not pull the contact-cell curvature towards zero (with the
+/// planar corners of extrapolate_ghost_heights the 40 deg cap on a box wall was 9.2 % low, 6.0 %
+/// with these; st_contact_curvature_test).
 void add_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
                        const Eigen::Vector3d& normal, BlockHeights& height) {
   if (field.contact == nullptr || !height[4] || !(std::abs(*height[4]) <= 0.5) ||
@@ -480,7 +485,23 @@ void add_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
   }
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
   const std::array<double, 2> slope{-normal[t1] / normal[d], -normal[t2] / normal[d]};
+  std::array<bool, 4> corner_missing{};
+  for (int corner = 0; corner < 4; ++corner) {
+    corner_missing[static_cast<std::size_t>(corner)] =
+        !height[static_cast<std::size_t>(2 * (corner & 1) + 6 * (corner >> 1))];
+  }
   extrapolate_ghost_heights(height, slope, contact_line_offsets(*field.contact, n, d, *height[4]));
+  for (int corner = 0; corner < 4; ++corner) {
+    if (!corner_missing[static_cast<std::size_t>(corner)]) {
+      continue;
+    }
+    const int o1 = 2 * (corner & 1) - 1, o2 = 2 * (corner >> 1) - 1;
+    const std::optional<double>& edge1 = height[static_cast<std::size_t>((o1 + 1) + 3)];
+    const std::optional<double>& edge2 = height[static_cast<std::size_t>(1 + 3 * (o2 + 1))];
+    if (edge1 && edge2) {
+      height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))] = *edge1 + *edge2 - *height[4];
+    }
+  }
 }
 
 /// The directions 0, 1, 2 in decreasing order of |normal_d|.
