@@ -125,15 +125,14 @@ void check_meniscus(int cells_per_radius, double end_time, bool start_flat, doub
 }
 
 #ifndef SLOSHKIT_ST_LONG
-// From the exact cap with water over 0.5 s (0.45 capillary times). The issue asks 1 % on the
-// radius and 2 % on the jump; the model does not reach that on the cut cylinder wall: the
-// contact-cell curvature of the exact cap there is 24 % low at R/h = 12 (and does not improve with
-// resolution: partial cut cells enter the column sums, see docs/contact_angle.md), so the cap
-// flattens. Measured at R/h = 12: radius 13.6 %, jump 9.6 %. The default test holds the model to
-// that (20 % / 15 %) and the control shows a wrong angle (60 deg) fails by far (98 % / 45 %);
-// the long test asks the issue's 1 % / 2 % from a flat start and currently fails.
+// From the exact cap with water over 0.5 s (0.45 capillary times): the cap must stay the cap.
+// Measured at R/h = 12 (session 3, cut cells completed into the wall for the height functions,
+// docs/contact_angle.md): radius 2.46e-2, jump 9.1e-3 (session 2, before the completion: 1.50e-1
+// and 9.1e-2). The issue asks 1 % on the radius (met only after the oscillation settles, see the
+// long test) and 2 % on the jump; the default test holds 4 % and 2 %. The control shows that a
+// wrong angle (60 deg) fails by far (1.03 / 0.39).
 TEST(Meniscus, ZeroGFortyDegreesInACylinderKeepsTheSphericalCap) {
-  check_meniscus(12, 0.5, false, 1.002e-3, 0.2, 0.15);
+  check_meniscus(12, 0.5, false, 1.002e-3, 0.04, 0.02);
 }
 TEST(Meniscus, ControlAWrongImposedAngleMovesTheCap) {
   const MeniscusResult r = run_meniscus(12, 0.5, false, 60.0 * pi / 180, 1.002e-3);
