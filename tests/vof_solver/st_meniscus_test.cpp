@@ -6,14 +6,14 @@
 //   R_m = R / cos(theta) = 58.743 mm,  pressure jump  p_gas - p_liquid = 2 sigma cos(theta) / R
 //   = 2.479 Pa.
 //
-// Started flat (90 deg at the wall), the liquid climbs the wall and relaxes to the cap. Measured: a
-// sphere fitted to the PLIC centroids of the interfacial cells not touching a wall (its radius and
-// max deviation), and the mean pressures of the gas and the liquid cells farther than 2 cells
-// from the fitted sphere. The liquid viscosity is raised to 0.25 Pa s to damp the relaxation
-// within ~2 s (the equilibrium does not depend on it); no-slip walls (the contact line moves by
-// the velocity half a cell off the wall).
-// Tolerances: R_m 1 % and the jump 2 % (issue 4); default suite R/h = 12, SLOSHKIT_ST_LONG R/h
-// = 24.
+// The default test starts from the exact cap and checks it stays (0.5 s, water); the long test
+// starts flat (90 deg at the wall) and lets the liquid climb the wall and relax to the cap, with
+// the liquid viscosity raised to 0.25 Pa s to damp the relaxation (the equilibrium does not
+// depend on it). Measured: a sphere fitted to the PLIC centroids of the interfacial cells not
+// touching a wall (its radius and max deviation), and the mean pressures of the gas and the
+// liquid cells farther than 2 cells from the fitted sphere. No-slip walls (the contact line
+// moves by the velocity half a cell off the wall). Both at R/h = 12; tolerances and measured
+// values beside each test.
 
 #include "ns_test_grids.hpp"
 #include "st_contact_fit.hpp"

@@ -33,7 +33,9 @@
 // column that meets a wall the last open cell repeats, so the search for a pure cell stops at the
 // wall). With a contact angle (contact_angle.hpp) they read instead as the ghost values of the
 // contact plane of the last open cell, and the heights of a contact cell's block missing across a
-// wall are the ghost heights along its contact plane (Afkhami & Bussmann 2008). Columns of the 3x3
+// wall are the ghost heights along its contact plane (Afkhami & Bussmann 2008); the columns then
+// read cut cells as whole cubes completed by their plane extended into the wall (Tavares et al.
+// 2024; CompletedCells below), since c is the liquid per open volume. Columns of the 3x3
 // block outside the grid box are mirrored into it: without a contact angle the box walls are
 // symmetry planes (90 degrees on grid-aligned walls).
 
@@ -49,6 +51,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -66,10 +69,17 @@ constexpr double pure_tolerance = 1e-6;
 /// liquid c a of the open part {n_w . xi <= beta} (a the open fraction, n_w the wall normal,
 /// beta with plane_volume(n_w, beta) = a); the column then reads the fraction of the whole cube
 /// below that plane, i.e. the closed part is filled by the interface extended into the wall.
+/// A pure cut cell next (along a column direction d) to completed cells has its closed part filled
+/// by their planes extended to it (the mean over the one or two such neighbours): above a contact
+/// cell on a steep wall the extended interface rises through the closed part of the gas cell.
 struct CompletedCells {
-  std::vector<std::int32_t> index;    ///< per cell: index into `planes`, -1 if not completed
-  std::vector<InterfacePlane> planes; ///< the planes fitted to the open part
-  std::vector<double> cube_fraction;  ///< per plane: fraction of the cube below it
+  std::vector<std::int32_t> index;           ///< per cell: index into `planes`, -1 if not completed
+  std::vector<InterfacePlane> planes;        ///< the planes fitted to the open part
+  std::vector<double> cube_fraction;         ///< per plane: fraction of the cube below it
+  std::vector<std::int32_t> neighbour_index; ///< per cell: index into `neighbour_fill`, or -1
+  /// per pure cut cell next to completed cells: its column value along d = 0, 1, 2 (NaN where
+  /// no completed cell is next to it along d)
+  std::vector<std::array<double, 3>> neighbour_fill;
 };
 
 using Polygon = std::vector<Eigen::Vector3d>;
@@ -133,10 +143,16 @@ std::vector<Polygon> open_part_faces(const Eigen::Vector3d& wall_normal, double 
   return faces;
 }
 
+struct VolumeBelow {
+  double volume;
+  double rate; ///< d volume / d alpha = cap area / |n|
+};
+
 /// Volume of the polyhedron bounded by `faces` (outward) cut by n . xi <= alpha: the divergence
 /// theorem V = (1/3) sum_f x_f . A_f, the cap on the plane closing the surface (its area vector
 /// is minus the sum of the others).
-double volume_below(const std::vector<Polygon>& faces, const Eigen::Vector3d& n, double alpha) {
+VolumeBelow volume_below(const std::vector<Polygon>& faces, const Eigen::Vector3d& n,
+                         double alpha) {
   double sum = 0.0;
   Eigen::Vector3d cap = Eigen::Vector3d::Zero();
   for (const Polygon& face : faces) {
@@ -149,11 +165,11 @@ double volume_below(const std::vector<Polygon>& faces, const Eigen::Vector3d& n,
     cap -= area;
   }
   sum += alpha / n.squaredNorm() * n.dot(cap);
-  return sum / 3.0;
+  return {sum / 3.0, cap.norm() / n.norm()};
 }
 
-/// The plane of normal n holding the fraction c of the open part of a cut cell (bisection on
-/// alpha; the open volume is monotone in it).
+/// The plane of normal n holding the fraction c of the open part of a cut cell: Newton on alpha
+/// from the whole-cube plane, kept inside a bisection bracket (the volume is monotone in alpha).
 InterfacePlane plane_in_open_part(const Eigen::Vector3d& n, double c,
                                   const std::vector<Polygon>& faces) {
   double lo = 0.0, hi = 0.0;
@@ -161,12 +177,57 @@ InterfacePlane plane_in_open_part(const Eigen::Vector3d& n, double c,
     lo += std::min(n[d], 0.0);
     hi += std::max(n[d], 0.0);
   }
-  const double target = c * volume_below(faces, n, hi);
+  const double open = volume_below(faces, n, hi).volume;
+  const double target = c * open;
+  double alpha = std::clamp(plane_alpha(n, c), lo, hi);
   for (int iteration = 0; iteration < 60; ++iteration) {
-    const double mid = 0.5 * (lo + hi);
-    (volume_below(faces, n, mid) < target ? lo : hi) = mid;
+    const VolumeBelow below = volume_below(faces, n, alpha);
+    const double residual = below.volume - target;
+    if (std::abs(residual) <= 1e-14 * open) {
+      break;
+    }
+    (residual < 0.0 ? lo : hi) = alpha;
+    const double newton = below.rate > 0.0 ? alpha - residual / below.rate : lo - 1.0;
+    alpha = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
   }
-  return {n, 0.5 * (lo + hi)};
+  return {n, alpha};
+}
+
+/// The column value along each direction of the pure cut cell p (open fraction a, value c_p)
+/// next to completed cells: c_p a + the liquid of its closed part below their extended planes.
+std::array<double, 3> neighbour_fill(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                                     const CompletedCells& completed, const Eigen::Vector3i& p) {
+  const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
+  const double open_fraction = grid.open_volume_fraction[n];
+  const Eigen::Vector3d solid_normal = -grid.wall_normal[n] / grid.wall_normal[n].lpNorm<1>();
+  const std::vector<Polygon> closed_faces =
+      open_part_faces(solid_normal, plane_alpha(solid_normal, 1.0 - open_fraction));
+  std::array<double, 3> out;
+  out.fill(std::numeric_limits<double>::quiet_NaN());
+  for (int d = 0; d < 3; ++d) {
+    double closed_liquid = 0.0;
+    int planes = 0;
+    for (const int side : {-1, 1}) {
+      Eigen::Vector3i q = p;
+      q[d] += side;
+      if ((q.array() < 0).any() || (q.array() >= grid.cells.array()).any()) {
+        continue;
+      }
+      const std::int32_t m = completed.index[grid.cell_index(q.x(), q.y(), q.z())];
+      if (m < 0) {
+        continue;
+      }
+      const InterfacePlane& plane = completed.planes[static_cast<std::size_t>(m)];
+      const Eigen::Vector3d offset = (p - q).cast<double>();
+      closed_liquid +=
+          volume_below(closed_faces, plane.normal, plane.alpha - plane.normal.dot(offset)).volume;
+      ++planes;
+    }
+    if (planes > 0) {
+      out[static_cast<std::size_t>(d)] = c[n] * open_fraction + closed_liquid / planes;
+    }
+  }
+  return out;
 }
 
 CompletedCells complete_cut_cells(const mesher::CutCellGrid& grid, const std::vector<double>& c,
@@ -206,6 +267,34 @@ CompletedCells complete_cut_cells(const mesher::CutCellGrid& grid, const std::ve
     const InterfacePlane fitted = plane_in_open_part(normal, c[n], faces);
     out.planes[static_cast<std::size_t>(m)] = fitted;
     out.cube_fraction[static_cast<std::size_t>(m)] = plane_volume(fitted.normal, fitted.alpha);
+  }
+  // The pure cut cells next to completed ones.
+  out.neighbour_index.assign(grid.cell_count(), -1);
+  std::vector<Eigen::Vector3i> neighbours;
+  for (const Eigen::Vector3i& q : cells) {
+    for (int d = 0; d < 3; ++d) {
+      for (const int side : {-1, 1}) {
+        Eigen::Vector3i p = q;
+        p[d] += side;
+        if ((p.array() < 0).any() || (p.array() >= grid.cells.array()).any()) {
+          continue;
+        }
+        const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
+        const double open = grid.open_volume_fraction[n];
+        if (open > 0.0 && open < 1.0 && grid.wall_area[n] > 0.0 && out.index[n] < 0 &&
+            out.neighbour_index[n] < 0) {
+          out.neighbour_index[n] = static_cast<std::int32_t>(neighbours.size());
+          neighbours.push_back(p);
+        }
+      }
+    }
+  }
+  out.neighbour_fill.resize(neighbours.size());
+  const auto neighbour_count = static_cast<std::ptrdiff_t>(neighbours.size());
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t m = 0; m < neighbour_count; ++m) {
+    out.neighbour_fill[static_cast<std::size_t>(m)] =
+        neighbour_fill(grid, c, out, neighbours[static_cast<std::size_t>(m)]);
   }
   return out;
 }
@@ -253,47 +342,20 @@ struct Field {
     }
     return contact != nullptr && open(last_open) ? ghost_value(last_open, p, last) : last;
   }
-  /// The value of p in a column along d through `from`: value(), except in a pure cut cell next
-  /// (along d) to completed cut cells, whose closed part is filled by their planes extended to it
-  /// (the mean over the one or two such neighbours): above a contact cell on a steep wall the
-  /// extended interface rises through the closed part of the gas cell.
+  /// The value of p in a column along d through `from`: value(), or the filled value of a pure
+  /// cut cell next to completed cells along d (CompletedCells).
   double column_entry(const Eigen::Vector3i& from, const Eigen::Vector3i& p, int d) const {
-    if (completed == nullptr || !open(p)) {
-      return value(from, p);
-    }
-    const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
-    const double open_fraction = grid.open_volume_fraction[n];
-    if (completed->index[n] >= 0 || !(open_fraction < 1.0) || !(grid.wall_area[n] > 0.0)) {
-      return column_value(n);
-    }
-    double closed_liquid = 0.0;
-    int planes = 0;
-    std::vector<Polygon> closed_faces;
-    for (const int side : {-1, 1}) {
-      Eigen::Vector3i q = p;
-      q[d] += side;
-      if (!open(q)) {
-        continue;
+    if (completed != nullptr && open(p)) {
+      const std::int32_t m = completed->neighbour_index[grid.cell_index(p.x(), p.y(), p.z())];
+      if (m >= 0) {
+        const double fill =
+            completed->neighbour_fill[static_cast<std::size_t>(m)][static_cast<std::size_t>(d)];
+        if (!std::isnan(fill)) {
+          return fill;
+        }
       }
-      const std::int32_t m = completed->index[grid.cell_index(q.x(), q.y(), q.z())];
-      if (m < 0) {
-        continue;
-      }
-      if (closed_faces.empty()) {
-        const Eigen::Vector3d solid_normal = -grid.wall_normal[n] / grid.wall_normal[n].lpNorm<1>();
-        closed_faces =
-            open_part_faces(solid_normal, plane_alpha(solid_normal, 1.0 - open_fraction));
-      }
-      const InterfacePlane& plane = completed->planes[static_cast<std::size_t>(m)];
-      const Eigen::Vector3d offset = (p - q).cast<double>();
-      closed_liquid +=
-          volume_below(closed_faces, plane.normal, plane.alpha - plane.normal.dot(offset));
-      ++planes;
     }
-    if (planes == 0) {
-      return c[n];
-    }
-    return c[n] * open_fraction + closed_liquid / planes;
+    return value(from, p);
   }
   /// The contact-angle ghost value at closed p seen from open q: q's plane extended to p (its
   /// contact plane in a contact cell, its PLIC plane in another interfacial cell), q's value if q
