@@ -91,3 +91,5 @@ sloshkit_add_test(NAME st_contact_spicesat_long_test SOURCES st_contact_spicesat
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 6000)
 sloshkit_add_test(NAME st_zero_g_energy_test SOURCES st_zero_g_energy_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_cut_wall_curvature_test SOURCES st_cut_wall_curvature_test.cpp
+  LIBS sloshkit::vof_solver LABELS unit)

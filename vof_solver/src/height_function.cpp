@@ -33,7 +33,9 @@
 // column that meets a wall the last open cell repeats, so the search for a pure cell stops at the
 // wall). With a contact angle (contact_angle.hpp) they read instead as the ghost values of the
 // contact plane of the last open cell, and the heights of a contact cell's block missing across a
-// wall are the ghost heights along its contact plane (Afkhami & Bussmann 2008). Columns of the 3x3
+// wall are the ghost heights along its contact plane (Afkhami & Bussmann 2008); the columns then
+// read cut cells as whole cubes completed by their plane extended into the wall (Tavares et al.
+// 2024; CompletedCells below), since c is the liquid per open volume. Columns of the 3x3
 // block outside the grid box are mirrored into it: without a contact angle the box walls are
 // symmetry planes (90 degrees on grid-aligned walls).
 
@@ -45,7 +47,11 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -55,10 +61,257 @@ namespace {
 constexpr int reach = 5; ///< cells searched up and down a column for pure cells
 constexpr double pure_tolerance = 1e-6;
 
+/// A cut cell's liquid plane completed into its closed part (Tavares, Josserand, Limare,
+/// Lopez-Herrera & Popinet 2024, "A coupled VOF/embedded boundary method to model two-phase flows
+/// on arbitrary solid surfaces"; Basilisk contact-embed.h): c is the liquid per OPEN volume, but a
+/// height column sums its cells as fractions of whole cubes. The cell's plane n . xi <= alpha
+/// (the contact plane in a contact cell, else the MYC plane) is placed so that it holds the
+/// liquid c a of the open part {n_w . xi <= beta} (a the open fraction, n_w the wall normal,
+/// beta with plane_volume(n_w, beta) = a); the column then reads the fraction of the whole cube
+/// below that plane, i.e. the closed part is filled by the interface extended into the wall.
+/// A pure cut cell next (along a column direction d) to completed cells has its closed part filled
+/// by their planes extended to it (the mean over the one or two such neighbours): above a contact
+/// cell on a steep wall the extended interface rises through the closed part of the gas cell.
+struct CompletedCells {
+  std::vector<std::int32_t> index;           ///< per cell: index into `planes`, -1 if not completed
+  std::vector<InterfacePlane> planes;        ///< the planes fitted to the open part
+  std::vector<double> cube_fraction;         ///< per plane: fraction of the cube below it
+  std::vector<std::int32_t> neighbour_index; ///< per cell: index into `neighbour_fill`, or -1
+  /// per pure cut cell next to completed cells: its column value along d = 0, 1, 2 (NaN where
+  /// no completed cell is next to it along d)
+  std::vector<std::array<double, 3>> neighbour_fill;
+};
+
+using Polygon = std::vector<Eigen::Vector3d>;
+
+/// Sutherland-Hodgman: the part of `polygon` with m . x <= b (orientation kept).
+Polygon clipped(const Polygon& polygon, const Eigen::Vector3d& m, double b) {
+  Polygon out;
+  for (std::size_t v = 0; v < polygon.size(); ++v) {
+    const Eigen::Vector3d& p = polygon[v];
+    const Eigen::Vector3d& q = polygon[(v + 1) % polygon.size()];
+    const double dp = m.dot(p) - b, dq = m.dot(q) - b;
+    if (dp <= 0.0) {
+      out.push_back(p);
+    }
+    if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
+      out.push_back(p + (dp / (dp - dq)) * (q - p));
+    }
+  }
+  return out;
+}
+
+Eigen::Vector3d area_vector(const Polygon& polygon) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t v = 0; v < polygon.size(); ++v) {
+    sum += 0.5 * polygon[v].cross(polygon[(v + 1) % polygon.size()]);
+  }
+  return sum;
+}
+
+/// The boundary of the open part of the unit cube, {n_w . xi <= beta}, as outward polygons.
+std::vector<Polygon> open_part_faces(const Eigen::Vector3d& wall_normal, double beta) {
+  std::vector<Polygon> faces;
+  for (int d = 0; d < 3; ++d) {
+    const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+    for (const int side : {0, 1}) {
+      Polygon face;
+      for (const auto& corner : {std::array<int, 2>{0, 0}, std::array<int, 2>{1, 0},
+                                 std::array<int, 2>{1, 1}, std::array<int, 2>{0, 1}}) {
+        Eigen::Vector3d x;
+        x[d] = side;
+        x[t1] = corner[0];
+        x[t2] = corner[1];
+        face.push_back(x);
+      }
+      if (area_vector(face)[d] * (side == 1 ? 1.0 : -1.0) < 0.0) {
+        std::reverse(face.begin(), face.end());
+      }
+      face = clipped(face, wall_normal, beta);
+      if (face.size() >= 3) {
+        faces.push_back(face);
+      }
+    }
+  }
+  Polygon wall = plane_polygon({wall_normal, beta});
+  if (area_vector(wall).dot(wall_normal) < 0.0) {
+    std::reverse(wall.begin(), wall.end());
+  }
+  if (wall.size() >= 3) {
+    faces.push_back(wall);
+  }
+  return faces;
+}
+
+struct VolumeBelow {
+  double volume;
+  double rate; ///< d volume / d alpha = cap area / |n|
+};
+
+/// Volume of the polyhedron bounded by `faces` (outward) cut by n . xi <= alpha: the divergence
+/// theorem V = (1/3) sum_f x_f . A_f, the cap on the plane closing the surface (its area vector
+/// is minus the sum of the others).
+VolumeBelow volume_below(const std::vector<Polygon>& faces, const Eigen::Vector3d& n,
+                         double alpha) {
+  double sum = 0.0;
+  Eigen::Vector3d cap = Eigen::Vector3d::Zero();
+  for (const Polygon& face : faces) {
+    const Polygon part = clipped(face, n, alpha);
+    if (part.size() < 3) {
+      continue;
+    }
+    const Eigen::Vector3d area = area_vector(part);
+    sum += part[0].dot(area);
+    cap -= area;
+  }
+  sum += alpha / n.squaredNorm() * n.dot(cap);
+  return {sum / 3.0, cap.norm() / n.norm()};
+}
+
+/// The plane of normal n holding the fraction c of the open part of a cut cell: Newton on alpha
+/// from the whole-cube plane, kept inside a bisection bracket (the volume is monotone in alpha).
+InterfacePlane plane_in_open_part(const Eigen::Vector3d& n, double c,
+                                  const std::vector<Polygon>& faces) {
+  double lo = 0.0, hi = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    lo += std::min(n[d], 0.0);
+    hi += std::max(n[d], 0.0);
+  }
+  const double open = volume_below(faces, n, hi).volume;
+  const double target = c * open;
+  double alpha = std::clamp(plane_alpha(n, c), lo, hi);
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const VolumeBelow below = volume_below(faces, n, alpha);
+    const double residual = below.volume - target;
+    if (std::abs(residual) <= 1e-14 * open) {
+      break;
+    }
+    (residual < 0.0 ? lo : hi) = alpha;
+    const double newton = below.rate > 0.0 ? alpha - residual / below.rate : lo - 1.0;
+    alpha = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
+  }
+  return {n, alpha};
+}
+
+/// The column value along each direction of the pure cut cell p (open fraction a, value c_p)
+/// next to completed cells: c_p a + the liquid of its closed part below their extended planes.
+std::array<double, 3> neighbour_fill(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                                     const CompletedCells& completed, const Eigen::Vector3i& p) {
+  const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
+  const double open_fraction = grid.open_volume_fraction[n];
+  const Eigen::Vector3d solid_normal = -grid.wall_normal[n] / grid.wall_normal[n].lpNorm<1>();
+  const std::vector<Polygon> closed_faces =
+      open_part_faces(solid_normal, plane_alpha(solid_normal, 1.0 - open_fraction));
+  std::array<double, 3> out;
+  out.fill(std::numeric_limits<double>::quiet_NaN());
+  for (int d = 0; d < 3; ++d) {
+    double closed_liquid = 0.0;
+    int planes = 0;
+    for (const int side : {-1, 1}) {
+      Eigen::Vector3i q = p;
+      q[d] += side;
+      if ((q.array() < 0).any() || (q.array() >= grid.cells.array()).any()) {
+        continue;
+      }
+      const std::int32_t m = completed.index[grid.cell_index(q.x(), q.y(), q.z())];
+      if (m < 0) {
+        continue;
+      }
+      const InterfacePlane& plane = completed.planes[static_cast<std::size_t>(m)];
+      const Eigen::Vector3d offset = (p - q).cast<double>();
+      closed_liquid +=
+          volume_below(closed_faces, plane.normal, plane.alpha - plane.normal.dot(offset)).volume;
+      ++planes;
+    }
+    if (planes > 0) {
+      out[static_cast<std::size_t>(d)] = c[n] * open_fraction + closed_liquid / planes;
+    }
+  }
+  return out;
+}
+
+CompletedCells complete_cut_cells(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                                  const ContactCells& contact) {
+  CompletedCells out;
+  out.index.assign(grid.cell_count(), -1);
+  std::vector<Eigen::Vector3i> cells;
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) {
+        const std::size_t n = grid.cell_index(i, j, k);
+        const double open = grid.open_volume_fraction[n];
+        if (open > 0.0 && open < 1.0 && grid.wall_area[n] > 0.0 && c[n] > interface_tolerance &&
+            c[n] < 1.0 - interface_tolerance) {
+          out.index[n] = static_cast<std::int32_t>(cells.size());
+          cells.emplace_back(i, j, k);
+        }
+      }
+    }
+  }
+  out.planes.resize(cells.size());
+  out.cube_fraction.resize(cells.size());
+  const auto count = static_cast<std::ptrdiff_t>(cells.size());
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t m = 0; m < count; ++m) {
+    const Eigen::Vector3i& p = cells[static_cast<std::size_t>(m)];
+    const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
+    const Eigen::Vector3d wall_normal =
+        grid.wall_normal[n] / grid.wall_normal[n].lpNorm<1>(); // out of the fluid
+    const std::vector<Polygon> faces =
+        open_part_faces(wall_normal, plane_alpha(wall_normal, grid.open_volume_fraction[n]));
+    const InterfacePlane* plane = contact.plane(n);
+    const Eigen::Vector3d normal =
+        plane != nullptr
+            ? plane->normal
+            : mixed_youngs_centred_normal(gather_stencil(grid, c, p.x(), p.y(), p.z()));
+    const InterfacePlane fitted = plane_in_open_part(normal, c[n], faces);
+    out.planes[static_cast<std::size_t>(m)] = fitted;
+    out.cube_fraction[static_cast<std::size_t>(m)] = plane_volume(fitted.normal, fitted.alpha);
+  }
+  // The pure cut cells next to completed ones.
+  out.neighbour_index.assign(grid.cell_count(), -1);
+  std::vector<Eigen::Vector3i> neighbours;
+  for (const Eigen::Vector3i& q : cells) {
+    for (int d = 0; d < 3; ++d) {
+      for (const int side : {-1, 1}) {
+        Eigen::Vector3i p = q;
+        p[d] += side;
+        if ((p.array() < 0).any() || (p.array() >= grid.cells.array()).any()) {
+          continue;
+        }
+        const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
+        const double open = grid.open_volume_fraction[n];
+        if (open > 0.0 && open < 1.0 && grid.wall_area[n] > 0.0 && out.index[n] < 0 &&
+            out.neighbour_index[n] < 0) {
+          out.neighbour_index[n] = static_cast<std::int32_t>(neighbours.size());
+          neighbours.push_back(p);
+        }
+      }
+    }
+  }
+  out.neighbour_fill.resize(neighbours.size());
+  const auto neighbour_count = static_cast<std::ptrdiff_t>(neighbours.size());
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t m = 0; m < neighbour_count; ++m) {
+    out.neighbour_fill[static_cast<std::size_t>(m)] =
+        neighbour_fill(grid, c, out, neighbours[static_cast<std::size_t>(m)]);
+  }
+  return out;
+}
+
 struct Field {
   const mesher::CutCellGrid& grid;
   const std::vector<double>& c;
-  const ContactCells* contact = nullptr; ///< with a contact angle: ghost values across walls
+  const ContactCells* contact = nullptr;     ///< with a contact angle: ghost values across walls
+  const CompletedCells* completed = nullptr; ///< with a contact angle: cut cells completed
+
+  /// The column value of open cell n: c, or the completed cube fraction of a cut cell.
+  double column_value(std::size_t n) const {
+    if (completed != nullptr && completed->index[n] >= 0) {
+      return completed->cube_fraction[static_cast<std::size_t>(completed->index[n])];
+    }
+    return c[n];
+  }
 
   bool open(const Eigen::Vector3i& p) const {
     return (p.array() >= 0).all() && (p.array() < grid.cells.array()).all() &&
@@ -68,11 +321,11 @@ struct Field {
   /// contact angle: the ghost value of the last open cell's contact plane, if it has one).
   double value(const Eigen::Vector3i& from, const Eigen::Vector3i& p) const {
     if (open(p)) {
-      return c[grid.cell_index(p.x(), p.y(), p.z())];
+      return column_value(grid.cell_index(p.x(), p.y(), p.z()));
     }
     Eigen::Vector3i q = from;
     Eigen::Vector3i last_open = from;
-    double last = open(from) ? c[grid.cell_index(from.x(), from.y(), from.z())] : 0.0;
+    double last = open(from) ? column_value(grid.cell_index(from.x(), from.y(), from.z())) : 0.0;
     const Eigen::Vector3i step = (p - from).cwiseSign();
     while (q != p) {
       for (int d = 0; d < 3; ++d) {
@@ -85,9 +338,24 @@ struct Field {
         break;
       }
       last_open = q;
-      last = c[grid.cell_index(q.x(), q.y(), q.z())];
+      last = column_value(grid.cell_index(q.x(), q.y(), q.z()));
     }
     return contact != nullptr && open(last_open) ? ghost_value(last_open, p, last) : last;
+  }
+  /// The value of p in a column along d through `from`: value(), or the filled value of a pure
+  /// cut cell next to completed cells along d (CompletedCells).
+  double column_entry(const Eigen::Vector3i& from, const Eigen::Vector3i& p, int d) const {
+    if (completed != nullptr && open(p)) {
+      const std::int32_t m = completed->neighbour_index[grid.cell_index(p.x(), p.y(), p.z())];
+      if (m >= 0) {
+        const double fill =
+            completed->neighbour_fill[static_cast<std::size_t>(m)][static_cast<std::size_t>(d)];
+        if (!std::isnan(fill)) {
+          return fill;
+        }
+      }
+    }
+    return value(from, p);
   }
   /// The contact-angle ghost value at closed p seen from open q: q's plane extended to p (its
   /// contact plane in a contact cell, its PLIC plane in another interfacial cell), q's value if q
@@ -96,7 +364,12 @@ struct Field {
     if (q_value <= interface_tolerance || q_value >= 1.0 - interface_tolerance) {
       return q_value;
     }
-    if (const InterfacePlane* plane = contact->plane(grid.cell_index(q.x(), q.y(), q.z()))) {
+    const std::size_t n = grid.cell_index(q.x(), q.y(), q.z());
+    if (completed != nullptr && completed->index[n] >= 0) {
+      return ghost_volume_fraction(completed->planes[static_cast<std::size_t>(completed->index[n])],
+                                   p - q);
+    }
+    if (const InterfacePlane* plane = contact->plane(n)) {
       return ghost_volume_fraction(*plane, p - q);
     }
     return ghost_volume_fraction(reconstruct_plane(gather_stencil(grid, c, q.x(), q.y(), q.z())),
@@ -113,7 +386,7 @@ std::optional<double> column_height(const Field& field, const Eigen::Vector3i& b
   auto at = [&](int a) {
     Eigen::Vector3i p = base;
     p[d] += liquid_side * a;
-    return field.value(base, p);
+    return field.column_entry(base, p, d);
   };
   int top = 0;
   while (at(top) > pure_tolerance) {
@@ -230,6 +503,7 @@ BlockHeights block_heights(const Field& field, const Eigen::Vector3i& cell, int 
 /// on the two outer rows (Basilisk curvature.h): the plain five-point differences let an
 /// oscillating mode of the heights grow when the curvature drives surface tension.
 std::optional<double> height_function_curvature(const BlockHeights& height, int liquid_side) {
+  constexpr double filter = 0.2;
   if (!std::all_of(height.begin(), height.end(),
                    [](const std::optional<double>& value) { return value.has_value(); })) {
     return std::nullopt;
@@ -237,7 +511,6 @@ std::optional<double> height_function_curvature(const BlockHeights& height, int 
   auto H = [&](int o1, int o2) {
     return *height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))];
   };
-  constexpr double filter = 0.2;
   const double hx = 0.5 * (H(1, 0) - H(-1, 0));
   const double hy = 0.5 * (H(0, 1) - H(0, -1));
   const double hxx =
@@ -254,7 +527,12 @@ std::optional<double> height_function_curvature(const BlockHeights& height, int 
 }
 
 /// In a contact cell, the heights of the block missing across the wall become ghost heights along
-/// the cell's contact plane (Afkhami & Bussmann 2008, eq. 9-10; contact_angle.hpp).
+/// the cell's contact plane (Afkhami & Bussmann 2008, eq. 9-10; contact_angle.hpp). A missing
+/// corner is then set to H(o1, 0) + H(0, o2) - H(0, 0): the ghost row gets the second difference
+/// of the row beside it rather than that of a plane, so the 1/5-weighted outer rows of the
+/// filtered second differences do not pull the contact-cell curvature towards zero (with the
+/// planar corners of extrapolate_ghost_heights the 40 deg cap on a box wall was 9.2 % low, 6.0 %
+/// with these; st_contact_curvature_test).
 void add_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
                        const Eigen::Vector3d& normal, BlockHeights& height) {
   if (field.contact == nullptr || !height[4] || !(std::abs(*height[4]) <= 0.5) ||
@@ -269,7 +547,23 @@ void add_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
   }
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
   const std::array<double, 2> slope{-normal[t1] / normal[d], -normal[t2] / normal[d]};
+  std::array<bool, 4> corner_missing{};
+  for (int corner = 0; corner < 4; ++corner) {
+    corner_missing[static_cast<std::size_t>(corner)] =
+        !height[static_cast<std::size_t>(2 * (corner & 1) + 6 * (corner >> 1))];
+  }
   extrapolate_ghost_heights(height, slope, contact_line_offsets(*field.contact, n, d, *height[4]));
+  for (int corner = 0; corner < 4; ++corner) {
+    if (!corner_missing[static_cast<std::size_t>(corner)]) {
+      continue;
+    }
+    const int o1 = 2 * (corner & 1) - 1, o2 = 2 * (corner >> 1) - 1;
+    const std::optional<double>& edge1 = height[static_cast<std::size_t>((o1 + 1) + 3)];
+    const std::optional<double>& edge2 = height[static_cast<std::size_t>(1 + 3 * (o2 + 1))];
+    if (edge1 && edge2) {
+      height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))] = *edge1 + *edge2 - *height[4];
+    }
+  }
 }
 
 /// The directions 0, 1, 2 in decreasing order of |normal_d|.
@@ -406,14 +700,15 @@ CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& ce
 namespace {
 
 CurvatureField curvature_with(const mesher::CutCellGrid& grid, const std::vector<double>& c,
-                              const ContactCells* contact) {
+                              const ContactCells* contact,
+                              const CompletedCells* completed = nullptr) {
   if (c.size() != grid.cell_count() || grid.open_volume_fraction.size() != grid.cell_count()) {
     throw std::invalid_argument("curvature: c must have one value per grid cell");
   }
   CurvatureField out;
   out.curvature.assign(grid.cell_count(), 0.0);
   out.method.assign(grid.cell_count(), CurvatureMethod::none);
-  const Field field{grid, c, contact};
+  const Field field{grid, c, contact, completed};
   const int nx = grid.cells.x(), ny = grid.cells.y(), nz = grid.cells.z();
   auto interfacial = [&](std::size_t n) {
     return grid.open_volume_fraction[n] > 0.0 && c[n] > interface_tolerance &&
@@ -498,7 +793,8 @@ CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<doub
     return curvature(grid, c);
   }
   const ContactCells contact = find_contact_cells(grid, c, contact_angle);
-  return curvature_with(grid, c, &contact);
+  const CompletedCells completed = complete_cut_cells(grid, c, contact);
+  return curvature_with(grid, c, &contact, &completed);
 }
 
 } // namespace sloshkit::vof
