@@ -60,6 +60,14 @@ namespace {
 
 constexpr int reach = 5; ///< cells searched up and down a column for pure cells
 constexpr double pure_tolerance = 1e-6;
+/// Pure cut cells open less than this keep the plain column value (c a) instead of the neighbour
+/// fill of CompletedCells: their closed part is most of the cube, and the neighbour's plane
+/// extended across it is an extrapolation over up to a cell that the column then reads as liquid.
+/// Measured (session 3): filling every pure cut cell gave a gas jet of 16.5 u_cap between two pure
+/// gas cut cells (open 0.18) under the meniscus foot in the SPICEsat zero-g test; from 0.3 up the
+/// jet is gone (2.7 u_cap) and the 40 deg meniscus keeps its accuracy (radius 2.1 %, jump 1.1 %;
+/// 0.5: 3.4 %, 1.7 %; no neighbour fill: 3.5 %, 2.5 %).
+constexpr double neighbour_fill_min_open_fraction = 0.3;
 
 /// A cut cell's liquid plane completed into its closed part (Tavares, Josserand, Limare,
 /// Lopez-Herrera & Popinet 2024, "A coupled VOF/embedded boundary method to model two-phase flows
@@ -69,9 +77,10 @@ constexpr double pure_tolerance = 1e-6;
 /// liquid c a of the open part {n_w . xi <= beta} (a the open fraction, n_w the wall normal,
 /// beta with plane_volume(n_w, beta) = a); the column then reads the fraction of the whole cube
 /// below that plane, i.e. the closed part is filled by the interface extended into the wall.
-/// A pure cut cell next (along a column direction d) to completed cells has its closed part filled
-/// by their planes extended to it (the mean over the one or two such neighbours): above a contact
-/// cell on a steep wall the extended interface rises through the closed part of the gas cell.
+/// A pure cut cell next (along a column direction d) to completed cells, and open at least
+/// neighbour_fill_min_open_fraction, has its closed part filled by their planes extended to it
+/// (the mean over the one or two such neighbours): above a contact cell on a steep wall the
+/// extended interface rises through the closed part of the gas cell.
 struct CompletedCells {
   std::vector<std::int32_t> index;           ///< per cell: index into `planes`, -1 if not completed
   std::vector<InterfacePlane> planes;        ///< the planes fitted to the open part
@@ -281,8 +290,8 @@ CompletedCells complete_cut_cells(const mesher::CutCellGrid& grid, const std::ve
         }
         const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
         const double open = grid.open_volume_fraction[n];
-        if (open > 0.0 && open < 1.0 && grid.wall_area[n] > 0.0 && out.index[n] < 0 &&
-            out.neighbour_index[n] < 0) {
+        if (open >= neighbour_fill_min_open_fraction && open < 1.0 && grid.wall_area[n] > 0.0 &&
+            out.index[n] < 0 && out.neighbour_index[n] < 0) {
           out.neighbour_index[n] = static_cast<std::int32_t>(neighbours.size());
           neighbours.push_back(p);
         }
