@@ -103,11 +103,10 @@ struct FastestFace {
   double liquid_max = 0.0; ///< the largest |u_f| on faces with both sides c > 0.5
 };
 
-inline FastestFace fastest_face(const mesher::CutCellGrid& grid, const FluidState& state,
-                                const ContactCells& contact) {
-  FastestFace out;
+/// Calls visit(e, right, left, f, l, r) for every face normal to e between two cells of the grid
+/// (right the cell above the face, left the one below; f, l, r their indices).
+template <class Visit> void for_each_interior_face(const mesher::CutCellGrid& grid, Visit&& visit) {
   for (int e = 0; e < 3; ++e) {
-    const auto ue = static_cast<std::size_t>(e);
     const Eigen::Vector3i n = grid.face_extent(e);
     for (int k = 0; k < n.z(); ++k) {
       for (int j = 0; j < n.y(); ++j) {
@@ -117,27 +116,37 @@ inline FastestFace fastest_face(const mesher::CutCellGrid& grid, const FluidStat
           if (right[e] >= grid.cells[e] || left[e] < 0) {
             continue;
           }
-          const double u = std::abs(state.face_velocity[ue][grid.face_index(e, i, j, k)]);
-          const std::size_t l = grid.cell_index(left.x(), left.y(), left.z());
-          const std::size_t r = grid.cell_index(i, j, k);
-          if (state.volume_fraction[l] > 0.5 && state.volume_fraction[r] > 0.5) {
-            out.liquid_max = std::max(out.liquid_max, u);
-          }
-          if (u > out.speed) {
-            out.speed = u;
-            out.axis = e;
-            out.cell = right;
-            out.c_left = state.volume_fraction[l];
-            out.c_right = state.volume_fraction[r];
-            out.open_left = grid.open_volume_fraction[l];
-            out.open_right = grid.open_volume_fraction[r];
-            out.aperture = grid.open_area_fraction[ue][grid.face_index(e, i, j, k)];
-            out.contact = contact.plane_index[l] >= 0 || contact.plane_index[r] >= 0;
-          }
+          visit(e, right, left, grid.face_index(e, i, j, k),
+                grid.cell_index(left.x(), left.y(), left.z()), grid.cell_index(i, j, k));
         }
       }
     }
   }
+}
+
+inline FastestFace fastest_face(const mesher::CutCellGrid& grid, const FluidState& state,
+                                const ContactCells& contact) {
+  FastestFace out;
+  for_each_interior_face(grid, [&](int e, const Eigen::Vector3i& right,
+                                   const Eigen::Vector3i& /*left*/, std::size_t f, std::size_t l,
+                                   std::size_t r) {
+    const auto ue = static_cast<std::size_t>(e);
+    const double u = std::abs(state.face_velocity[ue][f]);
+    if (state.volume_fraction[l] > 0.5 && state.volume_fraction[r] > 0.5) {
+      out.liquid_max = std::max(out.liquid_max, u);
+    }
+    if (u > out.speed) {
+      out.speed = u;
+      out.axis = e;
+      out.cell = right;
+      out.c_left = state.volume_fraction[l];
+      out.c_right = state.volume_fraction[r];
+      out.open_left = grid.open_volume_fraction[l];
+      out.open_right = grid.open_volume_fraction[r];
+      out.aperture = grid.open_area_fraction[ue][f];
+      out.contact = contact.plane_index[l] >= 0 || contact.plane_index[r] >= 0;
+    }
+  });
   return out;
 }
 
@@ -165,49 +174,33 @@ inline CapillaryPowerSplit capillary_power_split(const mesher::CutCellGrid& grid
            grid.open_volume_fraction[n] * grid.cell_volume();
   };
   auto has = [&](std::size_t n) { return kappa.method[n] != CurvatureMethod::none; };
-  for (int e = 0; e < 3; ++e) {
+  for_each_interior_face(grid, [&](int e, const Eigen::Vector3i& right, const Eigen::Vector3i& left,
+                                   std::size_t f, std::size_t l, std::size_t r) {
     const auto ue = static_cast<std::size_t>(e);
-    const Eigen::Vector3i n = grid.face_extent(e);
-    for (int k = 0; k < n.z(); ++k) {
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const Eigen::Vector3i right(i, j, k);
-          const Eigen::Vector3i left = right - Eigen::Vector3i::Unit(e);
-          if (right[e] >= grid.cells[e] || left[e] < 0) {
-            continue;
-          }
-          const std::size_t f = grid.face_index(e, i, j, k);
-          const std::size_t l = grid.cell_index(left.x(), left.y(), left.z());
-          const std::size_t r = grid.cell_index(i, j, k);
-          if (!(grid.open_area_fraction[ue][f] > 0.0) || !(grid.open_volume_fraction[l] > 0.0) ||
-              !(grid.open_volume_fraction[r] > 0.0) || c[r] == c[l]) {
-            continue;
-          }
-          const double kappa_f = has(l) && has(r) ? 0.5 * (kappa.curvature[l] + kappa.curvature[r])
-                                 : has(l)         ? kappa.curvature[l]
-                                 : has(r)         ? kappa.curvature[r]
-                                                  : 0.0;
-          const double beta =
-              1.0 / (fluids.gas_density +
-                     0.5 * (fluids.liquid_density - fluids.gas_density) * (c[l] + c[r]));
-          const double acceleration =
-              fluids.surface_tension / grid.spacing * kappa_f * (c[r] - c[l]) * beta;
-          const double power =
-              0.5 * (mass(l) + mass(r)) * acceleration * state.face_velocity[ue][f];
-          out.projection_norm += grid.open_area_fraction[ue][f] * grid.cell_volume() / beta *
-                                 acceleration * state.face_velocity[ue][f];
-          if (contact.plane_index[l] >= 0 || contact.plane_index[r] >= 0) {
-            out.contact += power;
-          } else if (cell_wall_normal(grid, left.x(), left.y(), left.z()) ||
-                     cell_wall_normal(grid, i, j, k)) {
-            out.wall += power;
-          } else {
-            out.interior += power;
-          }
-        }
-      }
+    if (!(grid.open_area_fraction[ue][f] > 0.0) || !(grid.open_volume_fraction[l] > 0.0) ||
+        !(grid.open_volume_fraction[r] > 0.0) || c[r] == c[l]) {
+      return;
     }
-  }
+    const double kappa_f = has(l) && has(r) ? 0.5 * (kappa.curvature[l] + kappa.curvature[r])
+                           : has(l)         ? kappa.curvature[l]
+                           : has(r)         ? kappa.curvature[r]
+                                            : 0.0;
+    const double beta = 1.0 / (fluids.gas_density +
+                               0.5 * (fluids.liquid_density - fluids.gas_density) * (c[l] + c[r]));
+    const double acceleration =
+        fluids.surface_tension / grid.spacing * kappa_f * (c[r] - c[l]) * beta;
+    const double power = 0.5 * (mass(l) + mass(r)) * acceleration * state.face_velocity[ue][f];
+    out.projection_norm += grid.open_area_fraction[ue][f] * grid.cell_volume() / beta *
+                           acceleration * state.face_velocity[ue][f];
+    if (contact.plane_index[l] >= 0 || contact.plane_index[r] >= 0) {
+      out.contact += power;
+    } else if (cell_wall_normal(grid, left.x(), left.y(), left.z()) ||
+               cell_wall_normal(grid, right.x(), right.y(), right.z())) {
+      out.wall += power;
+    } else {
+      out.interior += power;
+    }
+  });
   return out;
 }
 
