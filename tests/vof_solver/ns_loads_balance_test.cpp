@@ -41,34 +41,21 @@ Momenta fluid_momenta(const mesher::CutCellGrid& grid, const Fluids& fluids,
       }
     }
   }
-  for (int e = 0; e < 3; ++e) {
-    const Eigen::Vector3i n = grid.face_extent(e);
-    for (int k = 0; k < n.z(); ++k) {
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const Eigen::Vector3i right(i, j, k);
-          if (right[e] == 0 || right[e] == grid.cells[e]) {
-            continue;
-          }
-          const Eigen::Vector3i left = right - Eigen::Vector3i::Unit(e);
-          const std::size_t f = grid.face_index(e, i, j, k);
-          const std::size_t cl = grid.cell_index(left.x(), left.y(), left.z());
-          const std::size_t cr = grid.cell_index(i, j, k);
-          if (!(grid.open_area_fraction[static_cast<std::size_t>(e)][f] > 0.0 &&
-                grid.open_volume_fraction[cl] > 0.0 && grid.open_volume_fraction[cr] > 0.0)) {
-            continue;
-          }
-          Eigen::Vector3d r = grid.cell_centre(i, j, k);
-          r[e] -= 0.5 * grid.spacing;
-          const Eigen::Vector3d p = 0.5 * (mass[cl] + mass[cr]) *
-                                    state.face_velocity[static_cast<std::size_t>(e)][f] *
-                                    Eigen::Vector3d::Unit(e);
-          m.linear += p;
-          m.angular += r.cross(p);
-        }
-      }
+  test::for_each_interior_face(grid, [&](int e, const Eigen::Vector3i& right,
+                                         const Eigen::Vector3i& /*left*/, std::size_t f,
+                                         std::size_t cl, std::size_t cr) {
+    if (!(grid.open_area_fraction[static_cast<std::size_t>(e)][f] > 0.0 &&
+          grid.open_volume_fraction[cl] > 0.0 && grid.open_volume_fraction[cr] > 0.0)) {
+      return;
     }
-  }
+    Eigen::Vector3d r = grid.cell_centre(right.x(), right.y(), right.z());
+    r[e] -= 0.5 * grid.spacing;
+    const Eigen::Vector3d p = 0.5 * (mass[cl] + mass[cr]) *
+                              state.face_velocity[static_cast<std::size_t>(e)][f] *
+                              Eigen::Vector3d::Unit(e);
+    m.linear += p;
+    m.angular += r.cross(p);
+  });
   return m;
 }
 

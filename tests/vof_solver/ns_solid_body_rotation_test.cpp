@@ -76,26 +76,14 @@ TEST(NsSolidBodyRotation, SurfaceBecomesTheParaboloid) {
   // Largest velocity in the liquid (faces between two cells with c > 0.99; the air above the
   // surface keeps a weak circulation where the centrifugal force meets the density jump).
   double max_velocity = 0.0;
-  for (int e = 0; e < 3; ++e) {
-    const auto ue = static_cast<std::size_t>(e);
-    const Eigen::Vector3i n = grid.face_extent(e);
-    for (int k = 0; k < n.z(); ++k) {
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const Eigen::Vector3i right(i, j, k);
-          if (right[e] == 0 || right[e] == grid.cells[e]) {
-            continue;
-          }
-          const Eigen::Vector3i left = right - Eigen::Vector3i::Unit(e);
-          if (state.volume_fraction[grid.cell_index(i, j, k)] > 0.99 &&
-              state.volume_fraction[grid.cell_index(left.x(), left.y(), left.z())] > 0.99) {
-            max_velocity = std::max(max_velocity,
-                                    std::abs(state.face_velocity[ue][grid.face_index(e, i, j, k)]));
-          }
-        }
-      }
+  test::for_each_interior_face(grid, [&](int e, const Eigen::Vector3i& /*right*/,
+                                         const Eigen::Vector3i& /*left*/, std::size_t f,
+                                         std::size_t l, std::size_t r) {
+    if (state.volume_fraction[r] > 0.99 && state.volume_fraction[l] > 0.99) {
+      max_velocity =
+          std::max(max_velocity, std::abs(state.face_velocity[static_cast<std::size_t>(e)][f]));
     }
-  }
+  });
   // z0 from the volume over the columns' open areas.
   const double volume = solver.liquid_volume(state);
   double area = 0.0;

@@ -157,6 +157,27 @@ liquid_from_level_set(const mesher::CutCellGrid& grid,
   return volume_fraction_from_level_set(grid, signed_distance, 3);
 }
 
+/// Calls visit(e, right, left, f, l, r) for every face normal to e between two cells of the grid
+/// (right the cell above the face, left the one below; f, l, r their indices).
+template <class Visit> void for_each_interior_face(const mesher::CutCellGrid& grid, Visit&& visit) {
+  for (int e = 0; e < 3; ++e) {
+    const Eigen::Vector3i n = grid.face_extent(e);
+    for (int k = 0; k < n.z(); ++k) {
+      for (int j = 0; j < n.y(); ++j) {
+        for (int i = 0; i < n.x(); ++i) {
+          const Eigen::Vector3i right(i, j, k);
+          const Eigen::Vector3i left = right - Eigen::Vector3i::Unit(e);
+          if (right[e] >= grid.cells[e] || left[e] < 0) {
+            continue;
+          }
+          visit(e, right, left, grid.face_index(e, i, j, k),
+                grid.cell_index(left.x(), left.y(), left.z()), grid.cell_index(i, j, k));
+        }
+      }
+    }
+  }
+}
+
 } // namespace sloshkit::vof::test
 
 #include "sloshkit/vof_solver/fluid_state.hpp"

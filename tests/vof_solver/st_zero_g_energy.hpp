@@ -5,6 +5,8 @@
 // E = K + sigma (A_lg - cos(theta) A_wet) (interface_energy.hpp) and where the fastest face sits
 // are recorded.
 
+#include "ns_test_grids.hpp"
+
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/fill.hpp"
 #include "sloshkit/mesher/tank.hpp"
@@ -102,27 +104,6 @@ struct FastestFace {
   bool contact = false;    ///< either side a contact cell
   double liquid_max = 0.0; ///< the largest |u_f| on faces with both sides c > 0.5
 };
-
-/// Calls visit(e, right, left, f, l, r) for every face normal to e between two cells of the grid
-/// (right the cell above the face, left the one below; f, l, r their indices).
-template <class Visit> void for_each_interior_face(const mesher::CutCellGrid& grid, Visit&& visit) {
-  for (int e = 0; e < 3; ++e) {
-    const Eigen::Vector3i n = grid.face_extent(e);
-    for (int k = 0; k < n.z(); ++k) {
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const Eigen::Vector3i right(i, j, k);
-          const Eigen::Vector3i left = right - Eigen::Vector3i::Unit(e);
-          if (right[e] >= grid.cells[e] || left[e] < 0) {
-            continue;
-          }
-          visit(e, right, left, grid.face_index(e, i, j, k),
-                grid.cell_index(left.x(), left.y(), left.z()), grid.cell_index(i, j, k));
-        }
-      }
-    }
-  }
-}
 
 inline FastestFace fastest_face(const mesher::CutCellGrid& grid, const FluidState& state,
                                 const ContactCells& contact) {
