@@ -17,6 +17,7 @@
 #include "sloshkit/coupling/checkpoint_io.hpp"
 #include "sloshkit/vof_solver/checkpoint.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -232,11 +233,20 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
   long substeps = 0;
   std::vector<double> mass = cell_masses(grid, fluids, state.volume_fraction);
   FluidMomenta momenta = fluid_momenta(grid, mass, state, start.angular_velocity);
-  // The last sub-step ends exactly at dt: the solver takes dt_max = dt - t when no limit is
-  // tighter; a remainder below 1e-12 dt is round-off of the sum of sub-steps.
+  // Sub-steps come in pairs. The solver alternates the VOF sweep order (x y z, then z y x:
+  // second order over a pair, vof_advection.hpp), so with an odd number of sub-steps successive
+  // coupling steps would end on alternating orders, and the first-order splitting error of an
+  // unpaired step would show as a period-2 oscillation of P, amplified by 1/dt in -dP/dt. The
+  // first step of a pair takes at most half the remainder, the second at most the first's dt
+  // (their own stability limits may cut either); the last pair halves the remainder and ends
+  // at dt, up to a round-off below 1e-12 dt.
+  double pair_first_dt = 0.0;
   while (dt - t > 1e-12 * dt) {
     const vof::FrameMotion motion = interpolate(start, end, t / dt);
-    const vof::StepReport report = solver_.step(state, motion, dt - t);
+    const bool second_of_pair = substeps % 2 == 1;
+    const double dt_max = second_of_pair ? std::min(pair_first_dt, dt - t) : 0.5 * (dt - t);
+    const vof::StepReport report = solver_.step(state, motion, dt_max);
+    pair_first_dt = report.dt;
     const double w = report.dt / dt;
     const SloshLoads wall = loads_from_total(frozen_, motion, report.wall_loads.force,
                                              report.wall_loads.moment_about_origin);
