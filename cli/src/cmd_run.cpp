@@ -452,6 +452,7 @@ void run_case(const RunOptions& options) {
     write_vtk(simulation);
   }
 
+  const double resumed_from = simulation.time();
   const auto start = std::chrono::steady_clock::now();
   double last_print = -1.0;
   simulation.run([&](const coupling::CoupledSimulation& sim) {
@@ -473,7 +474,9 @@ void run_case(const RunOptions& options) {
     }
     last_print = wall;
     const double done = (sim.time() - config.start_time) / (config.end_time - config.start_time);
-    const double eta = done > 0.0 ? wall * (1.0 - done) / done : 0.0;
+    // The rate of this invocation: after --restart, the simulated time since the checkpoint.
+    const double simulated = sim.time() - resumed_from;
+    const double eta = simulated > 0.0 ? wall * (config.end_time - sim.time()) / simulated : 0.0;
     std::fprintf(stderr, "\rslosh run: t = %.2f / %.2f s (%3.0f %%), wall %s, ETA %s    ",
                  sim.time(), config.end_time, 100.0 * done, format_seconds(wall).c_str(),
                  format_seconds(eta).c_str());
