@@ -11,8 +11,8 @@
 // damp the oscillation (the equilibrium does not depend on it). Measured: a sphere fitted to the
 // PLIC centroids of the interfacial cells not touching a wall (its radius and max deviation), and
 // the mean pressures of the gas and the liquid cells farther than 2 cells from the fitted sphere.
-// No-slip walls (the contact line moves by the velocity half a cell off the wall). Both at R/h =
-// 12; tolerances and measured values beside each test.
+// No-slip walls (the contact line moves by the velocity half a cell off the wall). R/h = 12 and
+// 18 (the issue's 1 % and 2 % hold from R/h = 18); tolerances and measured values beside each test.
 
 #include "ns_test_grids.hpp"
 #include "st_contact_fit.hpp"
@@ -125,13 +125,16 @@ void check_meniscus(int cells_per_radius, double end_time, bool start_flat, doub
 
 #ifndef SLOSHKIT_ST_LONG
 // From the exact cap with water over 0.5 s (0.45 capillary times): the cap must stay the cap.
-// Measured at R/h = 12 (session 3, cut cells completed into the wall for the height functions,
-// docs/contact_angle.md): radius 2.46e-2, jump 9.1e-3 (session 2, before the completion: 1.50e-1
-// and 9.1e-2). The issue asks 1 % on the radius (not met at R/h = 12: 1.75 % after relaxation,
-// the long test) and 2 % on the jump; the default test holds 4 % and 2 %. The control shows that a
-// wrong angle (60 deg) fails by far (1.03 / 0.39).
+// Measured (session 4, docs/contact_angle.md): radius / jump errors 2.13e-2 / 1.14e-2 at R/h = 12
+// (session 2, before the cut-cell completion: 1.50e-1 / 9.1e-2), 1.31e-2 / 1.07e-2 at 16,
+// 6.17e-3 / 3.46e-3 at 18, 2.23e-3 / 1.60e-3 at 20, 6.73e-3 / 8.35e-3 at 24 (the cap still
+// oscillates at 0.5 s; the long tests relax it). R/h = 12 holds 4 % and 2 %; R/h = 18 the
+// issue's 1 % and 2 %. The control shows that a wrong angle (60 deg) fails by far (1.03 / 0.39).
 TEST(Meniscus, ZeroGFortyDegreesInACylinderKeepsTheSphericalCap) {
   check_meniscus(12, 0.5, false, 1.002e-3, 0.04, 0.02);
+}
+TEST(Meniscus, ZeroGFortyDegreesKeepsTheCapWithinOnePercentAtRh18) {
+  check_meniscus(18, 0.5, false, 1.002e-3, 0.01, 0.02);
 }
 TEST(Meniscus, ControlAWrongImposedAngleMovesTheCap) {
   const MeniscusResult r = run_meniscus(12, 0.5, false, 60.0 * pi / 180, 1.002e-3);
@@ -142,13 +145,17 @@ TEST(Meniscus, ControlAWrongImposedAngleMovesTheCap) {
 }
 #else
 // Relaxation to the numerical equilibrium from the exact cap, the liquid viscosity raised to 0.05
-// Pa s (the equilibrium does not depend on it): 2.5 s, 1753 steps; the kinetic energy falls from
-// its peak 2.3e-7 J to 6.5e-9 J. Measured (session 3): radius 1.75e-2, jump 1.47e-2. The issue
-// asks 1 % and 2 %: the jump is met, the radius is not at R/h = 12 (the contact-cell curvature,
-// docs/contact_angle.md); the test holds 2.5 % and 2 %. (A start from the flat surface with
-// 0.25 Pa s takes ~9000 steps, the explicit viscous limit in the small cut cells.)
+// Pa s (the equilibrium does not depend on it), 2.5 s. Measured (session 4): R/h = 12, 1753
+// steps: radius 2.04e-2, jump 1.84e-2 (held at 2.5 % and 2 %); R/h = 18, 3639 steps, kinetic
+// energy 7.1e-8 J (peak) -> 1.5e-9 J: radius 3.65e-3, jump 3.34e-3 (held at the issue's 1 % and
+// 2 %); by hand at R/h = 24 (8602 steps, too long for the suite): 3.81e-3, 3.83e-3. (A start
+// from the flat surface with 0.25 Pa s takes ~9000 steps at R/h = 12, the explicit
+// viscous limit in the small cut cells.)
 TEST(Meniscus, ZeroGFortyDegreesRelaxesToTheSphericalCap) {
   check_meniscus(12, 2.5, false, 0.05, 2.5e-2, 2e-2);
+}
+TEST(Meniscus, ZeroGFortyDegreesRelaxesToTheCapWithinOnePercentAtRh18) {
+  check_meniscus(18, 2.5, false, 0.05, 1e-2, 2e-2);
 }
 #endif
 
