@@ -28,8 +28,6 @@ struct Strides {
   }
 };
 
-// Serial: a pass costs about as much as one sweep of a Jacobi smoother, a few passes per step,
-// and many short parallel regions cost more than they save when the cores are shared.
 // result_f = (C v)_f = -(2 w x (m_L U_L + m_R U_R))_e / (m_L + m_R) on open faces, U_c the cell
 // means of v (closed faces carry 0).
 void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
@@ -38,6 +36,7 @@ void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                     std::vector<Eigen::Vector3d>& cell_momentum, FaceArray& result) {
   const Eigen::Vector3i& cells = grid.cells;
   cell_momentum.resize(grid.cell_count());
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < cells.z(); ++k) {
     for (int j = 0; j < cells.y(); ++j) {
       for (int i = 0; i < cells.x(); ++i) {
@@ -56,6 +55,7 @@ void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
     const auto ue = static_cast<std::size_t>(e);
     result[ue].resize(grid.face_count(e));
     const Eigen::Vector3i n = grid.face_extent(e);
+#pragma omp parallel for schedule(static)
     for (int k = 0; k < n.z(); ++k) {
       for (int j = 0; j < n.y(); ++j) {
         for (int i = 0; i < n.x(); ++i) {
@@ -77,8 +77,10 @@ void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
 double max_abs(const FaceArray& v) {
   double largest = 0.0;
   for (const std::vector<double>& component : v) {
-    for (double value : component) {
-      largest = std::max(largest, std::abs(value));
+    const auto count = static_cast<std::ptrdiff_t>(component.size());
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (std::ptrdiff_t f = 0; f < count; ++f) {
+      largest = std::max(largest, std::abs(component[static_cast<std::size_t>(f)]));
     }
   }
   return largest;
@@ -114,8 +116,11 @@ void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGe
         closed);
   }
   const double spin = frame.angular_velocity.norm();
+  if (!(spin > 0.0)) {
+    return;
+  }
   const double scale = max_abs(velocity);
-  if (!(spin > 0.0) || !(scale > 0.0)) {
+  if (!(scale > 0.0)) {
     return;
   }
   if (!(spin * dt < 0.5)) {
@@ -133,10 +138,13 @@ void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGe
   constexpr int max_passes = 100;
   for (int pass = 0;; ++pass) {
     apply_coriolis(grid, mac, two_w, cell_mass, strides, midpoint, cell_momentum, coriolis);
-    double change = 0.0;
+    double change = 0.0; // a max: the same with any thread count
     for (int e = 0; e < 3; ++e) {
       const auto ue = static_cast<std::size_t>(e);
-      for (std::size_t f = 0; f < coriolis[ue].size(); ++f) {
+      const auto count = static_cast<std::ptrdiff_t>(coriolis[ue].size());
+#pragma omp parallel for schedule(static) reduction(max : change)
+      for (std::ptrdiff_t m = 0; m < count; ++m) {
+        const auto f = static_cast<std::size_t>(m);
         const double next = mac.open[ue][f] ? velocity[ue][f] + tau * coriolis[ue][f] : 0.0;
         change = std::max(change, std::abs(next - midpoint[ue][f]));
         midpoint[ue][f] = next;
@@ -155,7 +163,10 @@ void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGe
   // u^+ - u^n = 2 (m - u^n).
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
-    for (std::size_t f = 0; f < acceleration[ue].size(); ++f) {
+    const auto count = static_cast<std::ptrdiff_t>(acceleration[ue].size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t m = 0; m < count; ++m) {
+      const auto f = static_cast<std::size_t>(m);
       if (mac.open[ue][f]) {
         acceleration[ue][f] += 2.0 * (midpoint[ue][f] - velocity[ue][f]) / dt;
       }

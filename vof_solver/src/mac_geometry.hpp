@@ -9,6 +9,8 @@
 // A face is an unknown ("open") when its aperture is > 0 and both cells exist and are open;
 // every other face is wall: its velocity is 0 and its half cells belong to the wall.
 
+#include "deterministic_sum.hpp"
+
 #include "sloshkit/mesher/cut_cell_grid.hpp"
 
 #include <Eigen/Core>
@@ -98,15 +100,6 @@ inline Eigen::Vector3d face_centre(const mesher::CutCellGrid& grid, int d, int i
   Eigen::Vector3d x = grid.origin + grid.spacing * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
   x[d] -= 0.5 * grid.spacing;
   return x;
-}
-
-/// Sum of per-slab partial results in slab order: the reduction pattern that makes OpenMP loops
-/// give the same bits with any thread count.
-template <typename T> T ordered_sum(const std::vector<T>& partial, T zero) {
-  for (const T& value : partial) {
-    zero += value;
-  }
-  return zero;
 }
 
 } // namespace sloshkit::vof::detail

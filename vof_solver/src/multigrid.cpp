@@ -314,7 +314,11 @@ template <class Scalar> void Multigrid<Scalar>::cycle(std::size_t l) {
     solve_coarsest(b, x);
     return;
   }
-  std::fill(x.begin(), x.end(), Scalar(0));
+  const auto size = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static) if (size >= 16384)
+  for (std::ptrdiff_t c = 0; c < size; ++c) {
+    x[static_cast<std::size_t>(c)] = Scalar(0);
+  }
   for (int sweep = 0; sweep < smoothing_sweeps_; ++sweep) {
     gauss_seidel_sweep(level, b, x, 0);
   }

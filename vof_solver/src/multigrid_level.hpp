@@ -89,14 +89,32 @@ void MultigridLevel<Scalar>::assign_from(const MultigridLevel<Other>& other) {
   stride_y = other.stride_y;
   stride_z = other.stride_z;
   padded_size = other.padded_size;
+  // Element-wise conversions, in parallel: this runs once per projection.
+  // (`to` has from's size: resized before the parallel region.)
+  auto convert = [](const std::vector<Other>& from, std::vector<Scalar>& to) {
+    const auto count = static_cast<std::ptrdiff_t>(from.size());
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t c = 0; c < count; ++c) {
+      to[static_cast<std::size_t>(c)] = static_cast<Scalar>(from[static_cast<std::size_t>(c)]);
+    }
+  };
   for (std::size_t d = 0; d < 3; ++d) {
-    lower_conductance[d].assign(other.lower_conductance[d].begin(),
-                                other.lower_conductance[d].end());
+    lower_conductance[d].resize(other.lower_conductance[d].size());
   }
-  diagonal.assign(other.diagonal.begin(), other.diagonal.end());
+  diagonal.resize(other.diagonal.size());
   inverse_diagonal.resize(padded_size);
-  for (std::size_t c = 0; c < padded_size; ++c) {
-    inverse_diagonal[c] = diagonal[c] > Scalar(0) ? Scalar(1) / diagonal[c] : Scalar(0);
+  const auto padded = static_cast<std::ptrdiff_t>(padded_size);
+#pragma omp parallel
+  {
+    for (std::size_t d = 0; d < 3; ++d) {
+      convert(other.lower_conductance[d], lower_conductance[d]);
+    }
+    convert(other.diagonal, diagonal); // implicit barrier: the diagonal is complete below
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t m = 0; m < padded; ++m) {
+      const auto c = static_cast<std::size_t>(m);
+      inverse_diagonal[c] = diagonal[c] > Scalar(0) ? Scalar(1) / diagonal[c] : Scalar(0);
+    }
   }
   active = other.active;
   row_first = other.row_first;

@@ -6,11 +6,13 @@
 
 #include "sloshkit/vof_solver/pressure_poisson.hpp"
 
+#include "deterministic_sum.hpp"
 #include "multigrid.hpp"
 #include "multigrid_level.hpp"
 #include "pressure_poisson_cg.hpp"
 #include "pressure_poisson_sparse.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -56,9 +58,47 @@ struct PressurePoissonSolver::Impl {
 
   Impl(const mesher::CutCellGrid& grid, const PoissonOptions& opts);
   void find_regions();
+  /// Scratch of apply_operator (a const call: one solver is not used by two threads at once).
+  mutable std::vector<double> operator_input;
+  mutable std::vector<double> operator_output;
   double residual_norm();
   int direct_solve(detail::SparsePoissonSolver& solver, double target);
+  /// Per region, the sum of value(cell, padded index) over its unknowns; `finite` false if a
+  /// value is not finite. Partial sums over fixed blocks of cells added in block order: the same
+  /// bits with any thread count.
+  template <class Value> std::vector<double> region_sums(Value&& value, bool& finite) const;
 };
+
+template <class Value>
+std::vector<double> PressurePoissonSolver::Impl::region_sums(Value&& value, bool& finite) const {
+  constexpr std::size_t block = 4096;
+  const std::size_t regions = region_open_volume.size();
+  const std::size_t cell_count = padded_of_cell.size();
+  const auto blocks = static_cast<std::ptrdiff_t>((cell_count + block - 1) / block);
+  std::vector<double> partial(static_cast<std::size_t>(blocks) * regions, 0.0);
+  bool all_finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : all_finite)
+  for (std::ptrdiff_t block_index = 0; block_index < blocks; ++block_index) {
+    double* sum = partial.data() + static_cast<std::size_t>(block_index) * regions;
+    const std::size_t begin = static_cast<std::size_t>(block_index) * block;
+    for (std::size_t cell = begin; cell < std::min(cell_count, begin + block); ++cell) {
+      const std::size_t c = padded_of_cell[cell];
+      if (finest.active[c] != 0) {
+        const double v = value(cell, c);
+        all_finite = all_finite && std::isfinite(v);
+        sum[to_size(region_of_padded[c])] += v;
+      }
+    }
+  }
+  finite = all_finite;
+  std::vector<double> total(regions, 0.0);
+  for (std::ptrdiff_t block_index = 0; block_index < blocks; ++block_index) {
+    for (std::size_t region = 0; region < regions; ++region) {
+      total[region] += partial[static_cast<std::size_t>(block_index) * regions + region];
+    }
+  }
+  return total;
+}
 
 /// Solves with an assembled solver, then refines on the full residual: the grounded rows are left
 /// out of the assembled system, so its residual can sit slightly above the full one.
@@ -315,29 +355,30 @@ PoissonReport PressurePoissonSolver::solve(const std::vector<double>& rhs,
   // Compatibility: per region, remove sum(rhs) as a uniform source per open volume. The SPD form
   // solves A x = b with A = -L, b = -rhs.
   const std::size_t regions = s.region_open_volume.size();
-  std::vector<double> region_sum(regions, 0.0);
-  for (std::size_t cell = 0; cell < cell_count; ++cell) {
-    const std::size_t c = s.padded_of_cell[cell];
-    if (s.finest.active[c] != 0) {
-      if (!std::isfinite(rhs[cell])) {
-        throw std::invalid_argument("PressurePoissonSolver::solve: rhs must be finite");
-      }
-      region_sum[to_size(s.region_of_padded[c])] += rhs[cell];
-    }
+  bool finite = true;
+  const std::vector<double> region_sum =
+      s.region_sums([&](std::size_t cell, std::size_t) { return rhs[cell]; }, finite);
+  if (!finite) {
+    throw std::invalid_argument("PressurePoissonSolver::solve: rhs must be finite");
   }
   for (std::size_t region = 0; region < regions; ++region) {
     report.rhs_incompatibility = std::max(report.rhs_incompatibility, std::abs(region_sum[region]));
   }
-  double rhs_squared = 0.0;
-  for (std::size_t cell = 0; cell < cell_count; ++cell) {
+  const auto cells_signed = static_cast<std::ptrdiff_t>(cell_count);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t m = 0; m < cells_signed; ++m) {
+    const auto cell = static_cast<std::size_t>(m);
     const std::size_t c = s.padded_of_cell[cell];
     if (s.finest.active[c] != 0) {
       const std::size_t region = to_size(s.region_of_padded[c]);
       s.b[c] = -(rhs[cell] - s.open_volume[c] * region_sum[region] / s.region_open_volume[region]);
-      rhs_squared += s.b[c] * s.b[c];
       s.x[c] = pressure.empty() ? 0.0 : pressure[cell];
     }
   }
+  const double rhs_squared = detail::blocked_sum(cell_count, [&](std::size_t cell) {
+    const std::size_t c = s.padded_of_cell[cell];
+    return s.finest.active[c] != 0 ? s.b[c] * s.b[c] : 0.0;
+  });
   report.rhs_norm = std::sqrt(rhs_squared);
   const double target = s.options.relative_tolerance * report.rhs_norm;
 
@@ -376,25 +417,23 @@ PoissonReport PressurePoissonSolver::solve(const std::vector<double>& rhs,
   // target of 4.098e-14, which failed a converged solve).
   const double solved_residual = report.rhs_norm == 0.0 ? 0.0 : s.residual_norm();
   // Gauge: zero open-volume-weighted mean per region.
-  std::vector<double> region_mean(regions, 0.0);
-  for (std::size_t c = 0; c < s.finest.padded_size; ++c) {
-    if (s.finest.active[c] != 0) {
-      region_mean[to_size(s.region_of_padded[c])] += s.open_volume[c] * s.x[c];
-    }
-  }
+  bool unused_finite = true;
+  std::vector<double> region_mean = s.region_sums(
+      [&](std::size_t, std::size_t c) { return s.open_volume[c] * s.x[c]; }, unused_finite);
   for (std::size_t region = 0; region < regions; ++region) {
     region_mean[region] /= s.region_open_volume[region];
   }
-  for (std::size_t c = 0; c < s.finest.padded_size; ++c) {
+  pressure.resize(cell_count);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t m = 0; m < cells_signed; ++m) {
+    const auto cell = static_cast<std::size_t>(m);
+    const std::size_t c = s.padded_of_cell[cell];
     if (s.finest.active[c] != 0) {
       s.x[c] -= region_mean[to_size(s.region_of_padded[c])];
     }
+    pressure[cell] = s.x[c];
   }
   report.final_residual = s.residual_norm();
-  pressure.assign(cell_count, 0.0);
-  for (std::size_t cell = 0; cell < cell_count; ++cell) {
-    pressure[cell] = s.x[s.padded_of_cell[cell]];
-  }
   report.converged = std::isfinite(report.final_residual) && solved_residual <= target;
   report.solve_seconds = seconds_since(start);
   if (!report.converged) {
@@ -424,15 +463,24 @@ void PressurePoissonSolver::apply_operator(const std::vector<double>& pressure,
     throw std::logic_error(
         "PressurePoissonSolver::apply_operator: call set_face_coefficients first");
   }
-  std::vector<double> padded(s.finest.padded_size, 0.0);
-  std::vector<double> product(s.finest.padded_size, 0.0);
-  for (std::size_t cell = 0; cell < cell_count; ++cell) {
+  // Scratch kept between calls, so no per-call allocation and zero fill: the padding layer and
+  // the product outside the unknowns' row spans stay 0 from the first allocation.
+  std::vector<double>& padded = s.operator_input;
+  std::vector<double>& product = s.operator_output;
+  padded.resize(s.finest.padded_size, 0.0);
+  product.resize(s.finest.padded_size, 0.0);
+  result.resize(cell_count);
+  const auto cells_signed = static_cast<std::ptrdiff_t>(cell_count);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t m = 0; m < cells_signed; ++m) {
+    const auto cell = static_cast<std::size_t>(m);
     const std::size_t c = s.padded_of_cell[cell];
     padded[c] = s.finest.active[c] != 0 ? pressure[cell] : 0.0;
   }
   detail::apply(s.finest, padded, product);
-  result.assign(cell_count, 0.0);
-  for (std::size_t cell = 0; cell < cell_count; ++cell) {
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t m = 0; m < cells_signed; ++m) {
+    const auto cell = static_cast<std::size_t>(m);
     result[cell] = -product[s.padded_of_cell[cell]];
   }
 }

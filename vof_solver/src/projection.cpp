@@ -11,6 +11,8 @@
 
 #include "projection.hpp"
 
+#include "deterministic_sum.hpp"
+
 #include <cmath>
 
 namespace sloshkit::vof::detail {
@@ -65,20 +67,22 @@ ProjectionResult project_velocity(const mesher::CutCellGrid& grid, const MacGeom
       }
     }
   }
-  double rhs_squared = 0.0;
-  for (double value : rhs) {
-    rhs_squared += value * value;
-  }
+  const double rhs_squared =
+      blocked_sum(rhs.size(), [&](std::size_t c) { return rhs[c] * rhs[c]; });
   poisson.apply_operator(pressure_step_start, work.operator_result);
-  for (std::size_t c = 0; c < rhs.size(); ++c) {
-    rhs[c] -= work.operator_result[c];
+  const auto cell_count = static_cast<std::ptrdiff_t>(rhs.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t c = 0; c < cell_count; ++c) {
+    rhs[static_cast<std::size_t>(c)] -= work.operator_result[static_cast<std::size_t>(c)];
   }
 
   ProjectionResult result;
   work.increment.clear();
   result.poisson = poisson.solve(rhs, work.increment);
   pressure.resize(grid.cell_count());
-  for (std::size_t c = 0; c < pressure.size(); ++c) {
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t m = 0; m < cell_count; ++m) {
+    const auto c = static_cast<std::size_t>(m);
     pressure[c] = pressure_step_start[c] + work.increment[c];
   }
   result.relative_residual =

@@ -33,14 +33,45 @@ Eigen::Vector3d total_momentum(const mesher::CutCellGrid& grid, const FaceArray&
   return total;
 }
 
+namespace {
+
+bool is_bad_velocity(double u, double max_velocity) {
+  return !std::isfinite(u) || std::abs(u) > max_velocity;
+}
+
+bool is_bad_cell(double c, double p) {
+  return !std::isfinite(c) || c < -1e-9 || c > 1.0 + 1e-9 || !std::isfinite(p);
+}
+
+} // namespace
+
 std::string find_bad_value(const mesher::CutCellGrid& grid, const std::vector<double>& c,
                            const FaceArray& velocity, const std::vector<double>& pressure,
                            double max_velocity) {
+  // A parallel test first; the ordered search for the first bad value (the message) only on a
+  // blow-up.
+  bool any_bad = false;
+  for (const std::vector<double>& u : velocity) {
+    const auto count = static_cast<std::ptrdiff_t>(u.size());
+#pragma omp parallel for schedule(static) reduction(|| : any_bad)
+    for (std::ptrdiff_t f = 0; f < count; ++f) {
+      any_bad = any_bad || is_bad_velocity(u[static_cast<std::size_t>(f)], max_velocity);
+    }
+  }
+  const auto cells = static_cast<std::ptrdiff_t>(grid.cell_count());
+#pragma omp parallel for schedule(static) reduction(|| : any_bad)
+  for (std::ptrdiff_t n = 0; n < cells; ++n) {
+    any_bad = any_bad ||
+              is_bad_cell(c[static_cast<std::size_t>(n)], pressure[static_cast<std::size_t>(n)]);
+  }
+  if (!any_bad) {
+    return {};
+  }
   std::ostringstream message;
   for (int d = 0; d < 3; ++d) {
     const std::vector<double>& u = velocity[static_cast<std::size_t>(d)];
     for (std::size_t f = 0; f < u.size(); ++f) {
-      if (!std::isfinite(u[f]) || std::abs(u[f]) > max_velocity) {
+      if (is_bad_velocity(u[f], max_velocity)) {
         message << "face velocity " << u[f] << " m/s on face " << f << " normal to axis " << d
                 << " (limit " << max_velocity << " m/s)";
         return message.str();
@@ -48,14 +79,15 @@ std::string find_bad_value(const mesher::CutCellGrid& grid, const std::vector<do
     }
   }
   for (std::size_t n = 0; n < grid.cell_count(); ++n) {
-    if (!std::isfinite(c[n]) || c[n] < -1e-9 || c[n] > 1.0 + 1e-9) {
+    if (!is_bad_cell(c[n], pressure[n])) {
+      continue;
+    }
+    if (std::isfinite(pressure[n])) {
       message << "volume fraction " << c[n] << " in cell " << n;
-      return message.str();
-    }
-    if (!std::isfinite(pressure[n])) {
+    } else {
       message << "pressure " << pressure[n] << " in cell " << n;
-      return message.str();
     }
+    return message.str();
   }
   return {};
 }
@@ -68,34 +100,37 @@ Eigen::Vector3d total_body_force(const mesher::CutCellGrid& grid, const MacGeome
   if (frame.angular_velocity.squaredNorm() == 0.0 &&
       frame.angular_acceleration.squaredNorm() == 0.0) {
     // Uniform acceleration: the total mass times it (no Coriolis part).
-    double mass = 0.0;
-    for (double m : cell_mass) {
-      mass += m > 0.0 ? m : 0.0;
-    }
+    const double mass = blocked_sum(
+        cell_mass.size(), [&](std::size_t c) { return cell_mass[c] > 0.0 ? cell_mass[c] : 0.0; });
     return mass * (frame.gravity - frame.origin_acceleration);
   }
+  // Per-slab partial sums added in slab order: the same bits with any thread count.
+  std::vector<Eigen::Vector3d> slab(static_cast<std::size_t>(cells.z()), Eigen::Vector3d::Zero());
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < cells.z(); ++k) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int j = 0; j < cells.y(); ++j) {
       for (int i = 0; i < cells.x(); ++i) {
         const std::size_t c = grid.cell_index(i, j, k);
         if (cell_mass[c] > 0.0) {
-          body_force += cell_mass[c] * position_acceleration(frame, grid.cell_centre(i, j, k));
+          sum += cell_mass[c] * position_acceleration(frame, grid.cell_centre(i, j, k));
         }
       }
     }
+    slab[static_cast<std::size_t>(k)] = sum;
   }
+  body_force = ordered_sum(slab, body_force);
   if (frame.angular_velocity.squaredNorm() > 0.0) {
     for (int e = 0; e < 3; ++e) {
       const auto ue = static_cast<std::size_t>(e);
-      for_each_open_face(
-          grid, mac, e,
-          [&](const OpenFace& face) {
-            const double coriolis =
-                acceleration[ue][face.index] -
-                position_acceleration(frame, face_centre(grid, e, face.i, face.j, face.k))[e];
-            body_force[e] += face_mass[ue][face.index] * coriolis;
-          },
-          false); // one sum in a fixed order
+      std::vector<double> face_slab(static_cast<std::size_t>(grid.face_extent(e).z()), 0.0);
+      for_each_open_face(grid, mac, e, [&](const OpenFace& face) {
+        const double coriolis =
+            acceleration[ue][face.index] -
+            position_acceleration(frame, face_centre(grid, e, face.i, face.j, face.k))[e];
+        face_slab[static_cast<std::size_t>(face.k)] += face_mass[ue][face.index] * coriolis;
+      });
+      body_force[e] = ordered_sum(face_slab, body_force[e]);
     }
   }
   return body_force;
@@ -104,10 +139,17 @@ Eigen::Vector3d total_body_force(const mesher::CutCellGrid& grid, const MacGeome
 KineticSummary kinetic_summary(const FaceArray& face_mass, const FaceArray& velocity) {
   KineticSummary summary;
   for (std::size_t e = 0; e < 3; ++e) {
-    for (std::size_t f = 0; f < velocity[e].size(); ++f) {
-      summary.kinetic_energy += 0.5 * face_mass[e][f] * velocity[e][f] * velocity[e][f];
-      summary.max_velocity = std::max(summary.max_velocity, std::abs(velocity[e][f]));
+    const std::vector<double>& u = velocity[e];
+    const std::vector<double>& m = face_mass[e];
+    summary.kinetic_energy +=
+        blocked_sum(u.size(), [&](std::size_t f) { return 0.5 * m[f] * u[f] * u[f]; });
+    double largest = summary.max_velocity;
+    const auto count = static_cast<std::ptrdiff_t>(u.size());
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (std::ptrdiff_t f = 0; f < count; ++f) {
+      largest = std::max(largest, std::abs(u[static_cast<std::size_t>(f)]));
     }
+    summary.max_velocity = largest;
   }
   return summary;
 }
@@ -118,9 +160,13 @@ double face_power(const FaceArray* weight, const FaceArray& force, const FaceArr
     if (force[e].size() != velocity[e].size()) {
       continue; // a force not computed this step (e.g. no capillary term)
     }
-    for (std::size_t f = 0; f < velocity[e].size(); ++f) {
-      const double w = weight != nullptr ? (*weight)[e][f] : 1.0;
-      power += w * force[e][f] * velocity[e][f];
+    const std::vector<double>& u = velocity[e];
+    const std::vector<double>& a = force[e];
+    if (weight != nullptr) {
+      const std::vector<double>& w = (*weight)[e];
+      power += blocked_sum(u.size(), [&](std::size_t f) { return w[f] * a[f] * u[f]; });
+    } else {
+      power += blocked_sum(u.size(), [&](std::size_t f) { return a[f] * u[f]; });
     }
   }
   return power;

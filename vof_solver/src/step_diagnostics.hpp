@@ -35,10 +35,11 @@ struct KineticSummary {
   double kinetic_energy = 0.0; ///< J
   double max_velocity = 0.0;   ///< max |u_f|, m/s
 };
+/// Sums in fixed blocks (blocked_sum): the same bits with any thread count.
 KineticSummary kinetic_summary(const FaceArray& face_mass, const FaceArray& velocity);
 
 /// sum_f weight_f force_f velocity_f over all faces (weight: face masses for an acceleration,
-/// empty for a force), in face order: the power of a face force field, W.
+/// empty for a force), summed in fixed blocks: the power of a face force field, W.
 double face_power(const FaceArray* weight, const FaceArray& force, const FaceArray& velocity);
 
 } // namespace sloshkit::vof::detail

@@ -35,6 +35,8 @@
 
 #include "sloshkit/vof_solver/vof_advection.hpp"
 
+#include "deterministic_sum.hpp"
+
 #include "sloshkit/vof_solver/plic.hpp"
 
 #include <algorithm>
@@ -572,7 +574,9 @@ void advect_sweep(const mesher::CutCellGrid& grid, int direction,
     for (std::ptrdiff_t g = 0; g < group_count; ++g) {
       s.group_c[static_cast<std::size_t>(g)] = group_mean((*s.groups)[static_cast<std::size_t>(g)]);
     }
-#pragma omp for collapse(2) schedule(static)
+    // Dynamic: the interfacial cells, whose reconstruction is the cost, lie in a few slabs.
+    // Each cell's plane depends on c only, so the result does not depend on the schedule.
+#pragma omp for collapse(2) schedule(dynamic, 8)
     for (int k = 0; k < cz; ++k) {
       for (int j = 0; j < cy; ++j) {
         for (int i = 0; i < cx; ++i) {
@@ -666,10 +670,9 @@ double liquid_volume(const mesher::CutCellGrid& grid, const std::vector<double>&
   if (c.size() != grid.cell_count()) {
     throw std::invalid_argument("liquid_volume: c must have one value per grid cell");
   }
-  double sum = 0.0;
-  for (std::size_t n = 0; n < c.size(); ++n) {
-    sum += c[n] * grid.open_volume_fraction[n];
-  }
+  // Summed in fixed blocks: the same bits with any thread count.
+  const double sum = detail::blocked_sum(
+      c.size(), [&](std::size_t n) { return c[n] * grid.open_volume_fraction[n]; });
   return sum * grid.cell_volume();
 }
 
