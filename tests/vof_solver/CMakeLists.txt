@@ -11,6 +11,8 @@ sloshkit_add_test(NAME vof_deformation_long_test SOURCES vof_deformation_long_te
 # Navier-Stokes step (branch vof-core)
 sloshkit_add_test(NAME ns_hydrostatic_test SOURCES ns_hydrostatic_test.cpp LIBS sloshkit::vof_solver
   LABELS validation)
+sloshkit_add_test(NAME ns_time_step_test SOURCES ns_time_step_test.cpp LIBS sloshkit::vof_solver
+  LABELS unit)
 sloshkit_add_test(NAME ns_slosh_test SOURCES ns_slosh_test.cpp LIBS sloshkit::vof_solver
   LABELS validation)
 sloshkit_add_test(NAME ns_conservation_test SOURCES ns_conservation_test.cpp

@@ -215,7 +215,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   const Clock::time_point start = Clock::now();
   StepReport report;
 
-  // 0. Properties of c^n (masses M^n, viscosities) and the time step.
+  // 0. Properties of c^n (masses M^n, viscosities).
   std::vector<double>& cell_mass = s.advection.cell_mass;
   detail::compute_cell_masses(grid, state.volume_fraction, fluids.liquid_density,
                               fluids.gas_density, cell_mass);
@@ -228,20 +228,26 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   // c_c of Weymouth & Yue, fixed from c^n over the three sweeps, and this step's small-cell groups.
   s.indicator = cell_centred_indicator(state.volume_fraction);
   update_sweep_merging(grid, s.indicator, s.merging);
-  detail::choose_time_step(grid, s.mac, s.merging, fluids, s.options, state.face_velocity,
-                           s.viscosity, s.edge_viscosity, s.face_mass, frame, dt_max, report);
-  const double dt = report.dt;
-  const double properties_seconds = seconds_since(start);
 
-  // 1. Explicit viscous force and body acceleration from the step-start velocity u^n.
+  // 1. Explicit viscous force from the step-start velocity u^n; the same pass gives the
+  // operator's diagonal for the viscous limit of the time step, chosen next.
+  const Clock::time_point viscous_start = Clock::now();
+  const double viscous_rate =
+      detail::compute_viscous_force(grid, s.mac, s.viscosity, s.edge_viscosity, s.options.wall,
+                                    state.face_velocity, s.face_mass, s.viscous_force);
+  double momentum_seconds = seconds_since(viscous_start);
+  detail::choose_time_step(grid, s.merging, fluids, s.options, state.face_velocity, viscous_rate,
+                           frame, dt_max, report);
+  const double dt = report.dt;
+  const double properties_seconds = seconds_since(start) - momentum_seconds;
+
+  // 2. Body acceleration from u^n (the Coriolis step needs dt).
   const Clock::time_point momentum_start = Clock::now();
-  detail::compute_viscous_force(grid, s.mac, s.viscosity, s.edge_viscosity, s.options.wall,
-                                state.face_velocity, s.viscous_force);
   detail::compute_face_body_acceleration(grid, s.mac, frame, state.face_velocity, cell_mass, dt,
                                          s.acceleration);
-  double momentum_seconds = seconds_since(momentum_start);
+  momentum_seconds += seconds_since(momentum_start);
 
-  // 2. Reconstruct and advect c with the consistent momentum transport: c^{n+1}, M^{n+1}, u~.
+  // 3. Reconstruct and advect c with the consistent momentum transport: c^{n+1}, M^{n+1}, u~.
   s.c = state.volume_fraction;
   s.velocity = state.face_velocity;
   detail::AdvectionResult advection;
@@ -256,7 +262,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   }
   momentum_seconds += advection.momentum_seconds;
 
-  // 3. Predictor u* = u~ + dt (viscous, body and capillary face accelerations), with the
+  // 4. Predictor u* = u~ + dt (viscous, body and capillary face accelerations), with the
   // projection's face coefficients beta_f of c^{n+1}.
   const Clock::time_point predictor_start = Clock::now();
   detail::compute_face_density_coefficients(grid, s.mac, fluids, s.c, s.beta);
@@ -264,7 +270,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
                            s.acceleration, s.beta, s.capillary, s.velocity);
   momentum_seconds += seconds_since(predictor_start);
 
-  // 4. Projection: p^{n+1} and the divergence-free u^{n+1}.
+  // 5. Projection: p^{n+1} and the divergence-free u^{n+1}.
   const Clock::time_point poisson_start = Clock::now();
   detail::ProjectionResult projection;
   try {
@@ -282,7 +288,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   report.poisson_residual = projection.relative_residual;
   report.seconds.poisson = seconds_since(poisson_start);
 
-  // 5. Checks, wall loads and diagnostics.
+  // 6. Checks, wall loads and diagnostics.
   const std::string bad =
       detail::find_bad_value(grid, s.c, s.velocity, s.pressure, s.options.max_velocity);
   if (!bad.empty()) {

@@ -10,7 +10,6 @@
 #include "time_step_control.hpp"
 
 #include "body_acceleration.hpp"
-#include "viscous_stress.hpp"
 
 #include "sloshkit/vof_solver/vof_advection.hpp"
 
@@ -20,11 +19,9 @@
 
 namespace sloshkit::vof::detail {
 
-void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                      const SweepMerging& merging, const Fluids& fluids,
-                      const SolverOptions& options, const FaceArray& velocity,
-                      const std::vector<double>& viscosity, const FaceArray& edge_viscosity,
-                      const FaceArray& face_mass, const FrameMotion& frame, double dt_max,
+void choose_time_step(const mesher::CutCellGrid& grid, const SweepMerging& merging,
+                      const Fluids& fluids, const SolverOptions& options, const FaceArray& velocity,
+                      double viscous_rate, const FrameMotion& frame, double dt_max,
                       StepReport& report) {
   const double h = grid.spacing;
   constexpr double infinity = std::numeric_limits<double>::infinity();
@@ -36,8 +33,10 @@ void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac,
     limit[static_cast<std::size_t>(TimeStepLimit::advective)] =
         options.advective_cfl / courant_per_second;
   }
-  limit[static_cast<std::size_t>(TimeStepLimit::viscous)] = viscous_time_step_limit(
-      grid, mac, viscosity, edge_viscosity, options.wall, face_mass, options.viscous_safety);
+  if (viscous_rate > 0.0) {
+    limit[static_cast<std::size_t>(TimeStepLimit::viscous)] =
+        options.viscous_safety / (2.0 * viscous_rate);
+  }
   const double body = max_position_acceleration(grid, frame);
   if (body > 0.0) {
     limit[static_cast<std::size_t>(TimeStepLimit::body_force)] =

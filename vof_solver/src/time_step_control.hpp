@@ -11,12 +11,11 @@
 namespace sloshkit::vof::detail {
 
 /// Fills report.limit_dt, report.active_limit, report.dt and report.cfl for the step-start state:
-/// face velocity `velocity`, cell viscosities and edge viscosities from c^n, face masses M^n.
-void choose_time_step(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                      const SweepMerging& merging, const Fluids& fluids,
-                      const SolverOptions& options, const FaceArray& velocity,
-                      const std::vector<double>& viscosity, const FaceArray& edge_viscosity,
-                      const FaceArray& face_mass, const FrameMotion& frame, double dt_max,
+/// face velocity `velocity` and `viscous_rate`, the largest diagonal of the explicit viscous
+/// operator for c^n and M^n (compute_viscous_force; 0 without viscosity).
+void choose_time_step(const mesher::CutCellGrid& grid, const SweepMerging& merging,
+                      const Fluids& fluids, const SolverOptions& options, const FaceArray& velocity,
+                      double viscous_rate, const FrameMotion& frame, double dt_max,
                       StepReport& report);
 
 } // namespace sloshkit::vof::detail

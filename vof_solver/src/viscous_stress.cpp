@@ -132,10 +132,11 @@ std::array<std::size_t, 3> strides_of(const Eigen::Vector3i& extent) {
 
 } // namespace
 
-void compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                           const std::vector<double>& cell_viscosity,
-                           const FaceArray& edge_viscosity, WallCondition wall,
-                           const FaceArray& velocity, FaceArray& force) {
+double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                             const std::vector<double>& cell_viscosity,
+                             const FaceArray& edge_viscosity, WallCondition wall,
+                             const FaceArray& velocity, const FaceArray& face_mass,
+                             FaceArray& force) {
   // The formulas of StressStencil with linear strides and bounds checks only along the axis that
   // can leave the grid (this is a hot loop of the step). An open e face has both cells inside
   // the grid, so only the tangential neighbours along d need a check.
@@ -153,9 +154,14 @@ void compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& m
   auto cell_mu = [&](std::size_t n) -> double {
     return open_volume[n] > 0.0 ? cell_viscosity[n] : 0.0;
   };
+  // The operator's diagonal D_f = (2 mu_L + 2 mu_R + the four edge viscosities, each 2x at a
+  // no-slip wall and 0 at a free-slip wall) h / M_f, from the same operands as the force.
+  const double wall_factor = no_slip ? 2.0 : 0.0;
+  double largest_rate = 0.0;
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
     std::vector<double>& out = force[ue];
+    const std::vector<double>& mass = face_mass[ue];
     out.resize(grid.face_count(e));
     const Eigen::Vector3i n = grid.face_extent(e);
     const std::vector<double>& u = velocity[ue];
@@ -168,7 +174,7 @@ void compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& m
          edge_viscosity[static_cast<std::size_t>(3 - e - tangent[0])], h, no_slip},
         {u, open, velocity[static_cast<std::size_t>(tangent[1])],
          edge_viscosity[static_cast<std::size_t>(3 - e - tangent[1])], h, no_slip}};
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) reduction(max : largest_rate)
     for (int k = 0; k < n.z(); ++k) {
       for (int j = 0; j < n.y(); ++j) {
         for (int i = 0; i < n.x(); ++i) {
@@ -186,6 +192,7 @@ void compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& m
           const double uf = u[f];
           double total = 2.0 * cell_mu(right) * (u[f + se[ue]] - uf) / h -
                          2.0 * cell_mu(left) * (uf - u[f - se[ue]]) / h;
+          double diagonal = 2.0 * cell_mu(right) + 2.0 * cell_mu(left);
           const int coordinate[3] = {i, j, k};
           for (int t = 0; t < 2; ++t) {
             const int d = tangent[t];
@@ -202,82 +209,18 @@ void compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& m
             const double lower =
                 shear[t](f - se[ud], cd - 1 >= 0, f, true, d_face, d_face - sd[ue], edge);
             total += upper - lower;
+            const bool below_open = cd - 1 >= 0 && open[f - se[ud]] != 0;
+            const bool above_open = cd + 1 < n[d] && open[f + se[ud]] != 0;
+            diagonal += shear[t].edge[edge] * (below_open ? 1.0 : wall_factor);
+            diagonal += shear[t].edge[edge + sa[ud]] * (above_open ? 1.0 : wall_factor);
           }
           out[f] = total * area;
+          largest_rate = std::max(largest_rate, diagonal * h / mass[f]);
         }
       }
     }
   }
-}
-
-double viscous_time_step_limit(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                               const std::vector<double>& cell_viscosity,
-                               const FaceArray& edge_viscosity, WallCondition wall,
-                               const FaceArray& face_mass, double safety) {
-  const double h = grid.spacing;
-  const double wall_factor = wall == WallCondition::no_slip ? 2.0 : 0.0;
-  const std::array<std::size_t, 3> cell_stride = strides_of(grid.cells);
-  std::array<std::array<std::size_t, 3>, 3> edge_stride{};
-  for (int d = 0; d < 3; ++d) {
-    edge_stride[static_cast<std::size_t>(d)] = strides_of(edge_extent(grid, d));
-  }
-  const std::vector<double>& open_volume = grid.open_volume_fraction;
-  auto cell_mu = [&](std::size_t n) -> double {
-    return open_volume[n] > 0.0 ? cell_viscosity[n] : 0.0;
-  };
-  double largest_rate = 0.0;
-  for (int e = 0; e < 3; ++e) {
-    const auto ue = static_cast<std::size_t>(e);
-    const Eigen::Vector3i n = grid.face_extent(e);
-    const std::array<std::size_t, 3> se = strides_of(n);
-    const std::vector<unsigned char>& open = mac.open[ue];
-    const std::vector<double>& mass = face_mass[ue];
-    std::vector<double> slab(static_cast<std::size_t>(n.z()), 0.0);
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < n.z(); ++k) {
-      double rate = 0.0;
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const auto ui = static_cast<std::size_t>(i);
-          const auto uj = static_cast<std::size_t>(j);
-          const auto uk = static_cast<std::size_t>(k);
-          const std::size_t f = ui + se[1] * uj + se[2] * uk;
-          if (!open[f]) {
-            continue;
-          }
-          // Diagonal of the operator: 2 mu_c / h^2 from both cells, mu_edge / h^2 (2x at a
-          // no-slip wall, 0 at a free-slip wall) from the four edges, times h^3 / M_f.
-          const std::size_t right = ui + cell_stride[1] * uj + cell_stride[2] * uk;
-          double coefficient = 2.0 * cell_mu(right) + 2.0 * cell_mu(right - cell_stride[ue]);
-          const int coordinate[3] = {i, j, k};
-          for (int d = 0; d < 3; ++d) {
-            if (d == e) {
-              continue;
-            }
-            const auto ud = static_cast<std::size_t>(d);
-            const std::vector<double>& edge = edge_viscosity[static_cast<std::size_t>(3 - e - d)];
-            const std::array<std::size_t, 3>& sa = edge_stride[static_cast<std::size_t>(3 - e - d)];
-            const std::size_t node = ui + sa[1] * uj + sa[2] * uk;
-            // Edges between this face and its neighbour below and above along d; the cells of
-            // an edge are this face's two cells and the two beyond the edge.
-            const bool below_open = coordinate[d] - 1 >= 0 && open[f - se[ud]] != 0;
-            coefficient += edge[node] * (below_open ? 1.0 : wall_factor);
-            const bool above_open = coordinate[d] + 1 < n[d] && open[f + se[ud]] != 0;
-            coefficient += edge[node + sa[ud]] * (above_open ? 1.0 : wall_factor);
-          }
-          rate = std::max(rate, coefficient * h / mass[f]);
-        }
-      }
-      slab[static_cast<std::size_t>(k)] = rate;
-    }
-    for (double rate : slab) {
-      largest_rate = std::max(largest_rate, rate);
-    }
-  }
-  if (!(largest_rate > 0.0)) {
-    return std::numeric_limits<double>::infinity();
-  }
-  return safety / (2.0 * largest_rate);
+  return largest_rate;
 }
 
 } // namespace sloshkit::vof::detail

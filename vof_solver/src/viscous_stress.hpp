@@ -27,16 +27,13 @@ void compute_cell_viscosity(const std::vector<double>& c, const Fluids& fluids,
 void compute_edge_viscosity(const mesher::CutCellGrid& grid,
                             const std::vector<double>& cell_viscosity, FaceArray& edge_viscosity);
 
-/// F_f (N) on every open face from `velocity`; 0 on wall faces.
-void compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                           const std::vector<double>& cell_viscosity,
-                           const FaceArray& edge_viscosity, WallCondition wall,
-                           const FaceArray& velocity, FaceArray& force);
-
-/// The explicit stability bound (s) for the face masses `face_mass`; infinity without viscosity.
-double viscous_time_step_limit(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                               const std::vector<double>& cell_viscosity,
-                               const FaceArray& edge_viscosity, WallCondition wall,
-                               const FaceArray& face_mass, double safety);
+/// F_f (N) on every open face from `velocity`; 0 on wall faces. Returns the largest diagonal of
+/// the explicit operator, max_f D_f (1/s; D_f = the velocity coefficient of F_f / M_f for the face
+/// masses `face_mass`), from the same pass: the step is stable for dt <= safety / (2 max_f D_f).
+double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                             const std::vector<double>& cell_viscosity,
+                             const FaceArray& edge_viscosity, WallCondition wall,
+                             const FaceArray& velocity, const FaceArray& face_mass,
+                             FaceArray& force);
 
 } // namespace sloshkit::vof::detail
