@@ -1,13 +1,12 @@
 // Benchmark of the two-phase flow step (not a test): the SPICEsat tank (ASME F&D heads, D = 90 mm,
 // straight length 129.5 mm, axis x), 70 % water settled under g = 9.81 m/s^2 along -z, then
 // sloshing under a 1-g lateral acceleration (a_O = 9.81 m/s^2 along +y). Prints ms per step split
-// by phase (VOF, momentum, Poisson), Poisson iterations, the active dt limit and cells x steps per
-// second, for each spacing and thread count.
-// With --zero-g (issue 4's benchmark): the SPICEsat case in orbit instead, zero g, 70 % water in
-// the "both ends" state (gas slab across the middle), sigma = 0.0728 N/m, contact angle 40 deg,
-// starting from rest: the capillary force, the curvature and the contact-angle model are in the
-// step.
-// Usage: vof_step_bench [--zero-g] [spacings in mm, default 3,1.5] [threads, default 1,2]
+// by phase (VOF, momentum, Poisson), the median step, Poisson iterations, the active dt limit and
+// cells x steps per second, for each spacing and thread count. With --zero-g (issue 4's benchmark):
+// the SPICEsat case in orbit instead, zero g, 70 % water in the "both ends" state (gas slab across
+// the middle), sigma = 0.0728 N/m, contact angle 40 deg, starting from rest: the capillary force,
+// the curvature and the contact-angle model are in the step. Usage: vof_step_bench [--zero-g]
+// [spacings in mm, default 3,1.5] [threads, default 1,2]
 //        [steps, default 100] [small_cell_merge_fraction, default the solver's]
 
 #include "sloshkit/vof_solver/flow_solver.hpp"
@@ -17,6 +16,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   }
 
   std::printf(
-      "spacing_mm,cells,open_cells,threads,steps,ms_per_step,vof_ms,momentum_ms,"
+      "spacing_mm,cells,open_cells,threads,steps,ms_per_step,median_ms,vof_ms,momentum_ms,"
       "poisson_ms,other_ms,poisson_iterations,cells_steps_per_s,mean_dt_ms,state_hash,limit\n");
   for (double spacing_mm : spacings) {
     const mesher::CutCellGrid grid = sloshkit::bench::spicesat_bench_grid(1e-3 * spacing_mm);
@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
       double dt_sum = 0.0;
       long iterations = 0;
       std::map<std::string, int> limits;
+      std::vector<double> step_seconds;
       const auto start = std::chrono::steady_clock::now();
       for (int n = 0; n < steps; ++n) {
         const vof::StepReport report = solver.step(state, frame, 0.005);
@@ -120,21 +121,29 @@ int main(int argc, char** argv) {
         sum.momentum += report.seconds.momentum;
         sum.poisson += report.seconds.poisson;
         sum.properties += report.seconds.properties;
+        step_seconds.push_back(report.seconds.total);
         dt_sum += report.dt;
         iterations += report.poisson_iterations;
         limits[vof::to_string(report.active_limit)] += 1;
       }
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      // The median step: on a shared virtual machine a few steps that lose the core for
+      // milliseconds move the mean, not the median.
+      std::sort(step_seconds.begin(), step_seconds.end());
+      const double median = steps > 0
+                                ? 0.5 * (step_seconds[static_cast<std::size_t>((steps - 1) / 2)] +
+                                         step_seconds[static_cast<std::size_t>(steps / 2)])
+                                : 0.0;
       std::string limit_text;
       for (const auto& [name, count] : limits) {
         limit_text += name + " x" + std::to_string(count) + " ";
       }
-      std::printf("%.2f,%zu,%zu,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.3e,%.3f,%016llx,%s\n",
+      std::printf("%.2f,%zu,%zu,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.3e,%.3f,%016llx,%s\n",
                   spacing_mm, grid.cell_count(), open_cells, static_cast<int>(thread_count), steps,
-                  1e3 * wall / steps, 1e3 * sum.vof / steps, 1e3 * sum.momentum / steps,
-                  1e3 * sum.poisson / steps, 1e3 * sum.properties / steps,
-                  static_cast<double>(iterations) / steps,
+                  1e3 * wall / steps, 1e3 * median, 1e3 * sum.vof / steps,
+                  1e3 * sum.momentum / steps, 1e3 * sum.poisson / steps,
+                  1e3 * sum.properties / steps, static_cast<double>(iterations) / steps,
                   static_cast<double>(grid.cell_count()) * steps / wall, 1e3 * dt_sum / steps,
                   static_cast<unsigned long long>(state_hash(state)), limit_text.c_str());
       std::fflush(stdout);
