@@ -137,8 +137,8 @@ double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry&
                              const FaceArray& edge_viscosity, WallCondition wall,
                              const FaceArray& velocity, const FaceArray& face_mass,
                              FaceArray& force) {
-  // The formulas of StressStencil with linear strides and bounds checks only along the axis that
-  // can leave the grid (this is a hot loop of the step). An open e face has both cells inside
+  // The stresses of viscous_stress.hpp with linear strides and bounds checks only along the axis
+  // that can leave the grid (this is a hot loop of the step). An open e face has both cells inside
   // the grid, so only the tangential neighbours along d need a check.
   const double h = grid.spacing;
   const double area = h * h;
