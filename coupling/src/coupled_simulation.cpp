@@ -311,10 +311,13 @@ void CoupledSimulation::step() {
 }
 
 void CoupledSimulation::run(const std::function<void(const CoupledSimulation&)>& progress) {
+  // A restarted run adds to the wall time of the runs before it (kept in the checkpoint).
+  const double wall_time_before = summary_.wall_time;
   const auto begin = std::chrono::steady_clock::now();
   while (!finished()) {
     step();
     summary_.wall_time =
+        wall_time_before +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (progress) {
       progress(*this);
@@ -324,12 +327,13 @@ void CoupledSimulation::run(const std::function<void(const CoupledSimulation&)>&
   record(config_.prescribed_rate ? Eigen::Vector3d::Zero()
                                  : wheels_.delivered(state_.wheel_momentum));
   summary_.wall_time =
+      wall_time_before +
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 }
 
 namespace {
 
-constexpr const char* kCheckpointHeader = "sloshkit-coupling-checkpoint-2";
+constexpr const char* kCheckpointHeader = "sloshkit-coupling-checkpoint-3";
 
 void put_loads(std::ostream& out, const SloshLoads& l) {
   checkpoint::put<3>(out, l.force);
@@ -401,6 +405,7 @@ void CoupledSimulation::write_checkpoint(std::ostream& out) const {
   checkpoint::put<3>(out, summary_.peak_wheel_torque);
   checkpoint::put(out, summary_.peak_angular_momentum_drift);
   checkpoint::put(out, summary_.plant_steps);
+  checkpoint::put(out, summary_.wall_time);
   checkpoint::put(out, static_cast<long>(controller_clock_.has_value()));
   if (controller_clock_) {
     controller_clock_->write_state(out);
@@ -471,6 +476,7 @@ void CoupledSimulation::read_checkpoint(std::istream& in) {
   summary_.peak_wheel_torque = checkpoint::get_vector<3>(in);
   summary_.peak_angular_momentum_drift = checkpoint::get_double(in);
   summary_.plant_steps = checkpoint::get_long(in);
+  summary_.wall_time = checkpoint::get_double(in);
   summary_.steps = step_count_;
   summary_.final_time = time_;
   if ((checkpoint::get_long(in) != 0) != controller_clock_.has_value()) {

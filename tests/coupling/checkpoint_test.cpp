@@ -100,6 +100,13 @@ void expect_restart_reproduces(const Factory& make) {
     EXPECT_EQ(ga.str(), gb.str());
   }
   EXPECT_EQ(whole->summary().peak_slosh_torque, resumed->summary().peak_slosh_torque);
+  // The wall time travels with the checkpoint, so a restarted run reports the whole run's.
+  std::stringstream finished;
+  whole->write_checkpoint(finished);
+  const std::unique_ptr<CoupledSimulation> restored = make();
+  restored->read_checkpoint(finished);
+  EXPECT_GT(whole->summary().wall_time, 0.0);
+  EXPECT_EQ(restored->summary().wall_time, whole->summary().wall_time);
   EXPECT_EQ(whole->summary().peak_angular_momentum_drift,
             resumed->summary().peak_angular_momentum_drift);
 }

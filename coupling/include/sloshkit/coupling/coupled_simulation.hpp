@@ -79,7 +79,7 @@ struct SimulationSummary {
   double peak_pad_pressure = 0.0; ///< max over pads and time of |p - p_tare|, Pa (0: no pads)
   int peak_pad = -1;              ///< index of the pad that saw it (-1: no pads)
   double peak_pad_time = 0.0;     ///< s
-  double wall_time = 0.0;         ///< s spent in run()
+  double wall_time = 0.0;         ///< s spent in run(), the runs before a restart included
   long steps = 0;
   long plant_steps = 0; ///< trial steps including sub-iterations
   double final_time = 0.0;
