@@ -7,7 +7,8 @@
 // Also checked: the drop centroid stays put (the translation mode that made D/h = 12.8 unstable
 // in session 1) and the capillary bound sets dt. Default suite: D/h = 12.8 to 0.1 D^2/mu and
 // D/h = 25.6 to 0.01 D^2/mu; with SLOSHKIT_ST_LONG: D/h = 25.6 to D^2/mu (the demand:
-// < 1e-9 and 1 %; ~25000 steps, ~15 min of one core).
+// < 1e-9 and 1 %; ~25000 steps, ~15 min of one core), in 3-D and in 2-D (a circle in a square
+// one cell thick, spurious.c's problem).
 
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/height_function.hpp"
@@ -51,25 +52,33 @@ Eigen::Vector3d drop_centroid(const mesher::CutCellGrid& grid, const std::vector
 }
 
 // A drop of `diameter` at the centre of a cube of side diameter / 0.8, run to end_time (s).
+// two_dimensional: a circular drop in a square one cell thick (a cylinder between the free-slip
+// walls z = 0 and z = h, which the height functions mirror: the 2-D problem of spurious.c).
 DropResult run_drop(const Fluids& fluids, double diameter, double diameter_in_cells,
-                    double end_time) {
+                    double end_time, bool two_dimensional = false) {
   const double radius = 0.5 * diameter;
   const double h = diameter / diameter_in_cells;
   const int n = static_cast<int>(std::lround(diameter / 0.8 / h));
-  const mesher::CutCellGrid grid = mesher::make_box_grid(Eigen::Vector3i::Constant(n), h);
+  const mesher::CutCellGrid grid =
+      mesher::make_box_grid(Eigen::Vector3i(n, n, two_dimensional ? 1 : n), h);
+  // Distance from the drop's centre (its axis in 2-D).
+  const auto distance = [two_dimensional](const Eigen::Vector3d& r) {
+    return two_dimensional ? r.head<2>().norm() : r.norm();
+  };
   const double sigma = fluids.surface_tension;
   SolverOptions options;
   options.wall = WallCondition::free_slip;
   FlowSolver solver(grid, fluids, options);
-  const Eigen::Vector3d centre = Eigen::Vector3d::Constant(0.5 * n * h);
+  const Eigen::Vector3d centre(0.5 * n * h, 0.5 * n * h, two_dimensional ? 0.5 * h : 0.5 * n * h);
   const std::vector<double> c = volume_fraction_from_level_set(
-      grid, [&](const Eigen::Vector3d& x) { return (x - centre).norm() - radius; }, 5);
+      grid, [&](const Eigen::Vector3d& x) { return distance(x - centre) - radius; }, 5);
   DropResult result;
+  const double exact_curvature = (two_dimensional ? 1.0 : 2.0) / radius;
   const CurvatureField field = curvature(grid, c);
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (field.method[i] != CurvatureMethod::none) {
       result.curvature_error =
-          std::max(result.curvature_error, std::abs(field.curvature[i] * radius / 2.0 - 1.0));
+          std::max(result.curvature_error, std::abs(field.curvature[i] / exact_curvature - 1.0));
     }
   }
   FluidState state = solver.make_state(c);
@@ -97,15 +106,15 @@ DropResult run_drop(const Fluids& fluids, double diameter, double diameter_in_ce
   // Pressure jump between the cells well inside and well outside the interface.
   double inside = 0.0, outside = 0.0;
   int inside_cells = 0, outside_cells = 0;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < grid.cells.z(); ++k) {
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < n; ++i) {
-        const double distance = (grid.cell_centre(i, j, k) - centre).norm() - radius;
+        const double from_interface = distance(grid.cell_centre(i, j, k) - centre) - radius;
         const double p = state.pressure[grid.cell_index(i, j, k)];
-        if (distance < -2.0 * h) {
+        if (from_interface < -2.0 * h) {
           inside += p;
           ++inside_cells;
-        } else if (distance > 2.0 * h) {
+        } else if (from_interface > 2.0 * h) {
           outside += p;
           ++outside_cells;
         }
@@ -117,7 +126,8 @@ DropResult run_drop(const Fluids& fluids, double diameter, double diameter_in_ce
 }
 
 // Popinet's setup: D = 0.8, rho = 1, sigma = 1, mu = sqrt(D / La), La = 12000.
-DropResult run_static_drop(double diameter_in_cells, double end_time_in_viscous_times) {
+DropResult run_static_drop(double diameter_in_cells, double end_time_in_viscous_times,
+                           bool two_dimensional = false) {
   const double diameter = 0.8;
   const double laplace = 12000.0;
   Fluids fluids;
@@ -127,7 +137,8 @@ DropResult run_static_drop(double diameter_in_cells, double end_time_in_viscous_
   fluids.gas_viscosity = fluids.liquid_viscosity;
   fluids.surface_tension = 1.0;
   return run_drop(fluids, diameter, diameter_in_cells,
-                  end_time_in_viscous_times * diameter * diameter / fluids.liquid_viscosity);
+                  end_time_in_viscous_times * diameter * diameter / fluids.liquid_viscosity,
+                  two_dimensional);
 }
 
 struct DropTolerances {
@@ -138,14 +149,17 @@ struct DropTolerances {
 };
 
 void check_static_drop(double diameter_in_cells, double end_time_in_viscous_times,
-                       const DropTolerances& tolerance) {
-  const DropResult r = run_static_drop(diameter_in_cells, end_time_in_viscous_times);
-  const double exact_jump = 2.0 * 1.0 / 0.4; // 2 sigma / R
+                       const DropTolerances& tolerance, bool two_dimensional = false) {
+  const DropResult r =
+      run_static_drop(diameter_in_cells, end_time_in_viscous_times, two_dimensional);
+  // 2 sigma / R for the sphere, sigma / R for the circle (sigma = 1, R = 0.4).
+  const double exact_jump = (two_dimensional ? 1.0 : 2.0) * 1.0 / 0.4;
   const double jump_error = std::abs(r.pressure_jump / exact_jump - 1.0);
-  std::printf("static drop D/h = %.1f, La = 12000: %d steps to t = %.4g (%.3g D^2/mu)\n",
-              diameter_in_cells, r.steps, r.time, end_time_in_viscous_times);
+  std::printf("static drop (%s) D/h = %.1f, La = 12000: %d steps to t = %.4g (%.3g D^2/mu)\n",
+              two_dimensional ? "2-D" : "3-D", diameter_in_cells, r.steps, r.time,
+              end_time_in_viscous_times);
   std::printf("  initial max relative curvature error %.3e\n", r.curvature_error);
-  std::printf("  pressure jump %.6f vs 2 sigma/R = %.6f: relative error measured %.3e, "
+  std::printf("  pressure jump %.6f vs the Laplace jump %.6f: relative error measured %.3e, "
               "tolerance %.3e\n",
               r.pressure_jump, exact_jump, jump_error, tolerance.pressure);
   std::printf("  max|u| sqrt(D/sigma) at the end measured %.3e, tolerance %.3e\n", r.velocity_end,
@@ -209,6 +223,12 @@ TEST(StaticDrop, PressureJumpAtDOverH25_6Shortened) {
 #else
 TEST(StaticDrop, ParasiticCurrentsDecayByTheViscousTimeAtDOverH25_6) {
   check_static_drop(25.6, 1.0, {1e-2, 1e-9, 1e-2, 1e-2});
+}
+
+// The 2-D drop of spurious.c (one cell thick) at the D/h = 25.6 to t = D^2/mu (25150
+// steps, ~30 s).
+TEST(StaticDrop, TwoDimensionalParasiticCurrentsDecayByTheViscousTimeAtDOverH25_6) {
+  check_static_drop(25.6, 1.0, {1e-2, 1e-9, 1e-2, 1e-2}, true);
 }
 #endif
 
