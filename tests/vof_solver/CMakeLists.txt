@@ -48,9 +48,9 @@ sloshkit_add_test(NAME poisson_density_ratio_long_test SOURCES poisson_density_r
 target_compile_definitions(poisson_density_ratio_long_test PRIVATE SLOSHKIT_POISSON_LONG)
 # surface tension (branch surface-tension)
 sloshkit_add_test(NAME st_static_drop_test SOURCES st_static_drop_test.cpp LIBS sloshkit::vof_solver
-  LABELS validation)
+  OpenMP::OpenMP_CXX LABELS validation)
 sloshkit_add_test(NAME st_static_drop_long_test SOURCES st_static_drop_test.cpp
-  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+  LIBS sloshkit::vof_solver OpenMP::OpenMP_CXX LABELS long TIMEOUT 3000)
 target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
 # Rotating frame and loads: the Coriolis step is tested on its own (internal header).
 sloshkit_add_test(NAME ns_inertial_oscillation_test SOURCES ns_inertial_oscillation_test.cpp

@@ -16,6 +16,7 @@
 #include "sloshkit/vof_solver/plic.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -238,7 +239,13 @@ TEST(StaticDrop, PressureJumpAtDOverH25_6Shortened) {
 // The 2-D case in the published setup (spurious.c: the circle on a corner, symmetry
 // planes through its centre), D/h = 25.6, to t = D^2/mu (25150 steps, ~30 s).
 TEST(StaticDrop, TwoDimensionalParasiticCurrentsDecayByTheViscousTimeAtDOverH25_6) {
+  // 1024 cells: one thread. A parallel region costs more than its work on so small a grid, and
+  // under ctest (OMP_WAIT_POLICY=passive) each of the step's regions sleeps and wakes: 4 min
+  // instead of 25 s.
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
   check_static_drop(25.6, 1.0, {1e-2, 1e-9, 1e-2, 1e-2}, {true, true});
+  omp_set_num_threads(threads);
 }
 #else
 // The 3-D case in the published setup (an eighth of the sphere on a corner of the box),
