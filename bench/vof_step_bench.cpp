@@ -2,11 +2,14 @@
 // straight length 129.5 mm, axis x), 70 % water settled under g = 9.81 m/s^2 along -z, then
 // sloshing under a 1-g lateral acceleration (a_O = 9.81 m/s^2 along +y). Prints ms per step split
 // by phase (VOF, momentum, Poisson), the median step, Poisson iterations, the active dt limit and
-// cells x steps per second, for each spacing and thread count. With --zero-g (issue 4's benchmark):
-// the SPICEsat case in orbit instead, zero g, 70 % water in the "both ends" state (gas slab across
-// the middle), sigma = 0.0728 N/m, contact angle 40 deg, starting from rest: the capillary force,
-// the curvature and the contact-angle model are in the step. Usage: vof_step_bench [--zero-g]
-// [spacings in mm, default 3,1.5] [threads, default 1,2]
+// cells x steps per second, for each spacing and thread count.
+//
+// With --zero-g (issue 4's benchmark): the SPICEsat case in orbit instead, zero g, 70 % water in
+// the "both ends" state (gas slab across the middle), sigma = 0.0728 N/m, contact angle 40 deg,
+// starting from rest: the capillary force, the curvature and the contact-angle model are in the
+// step.
+//
+// Usage: vof_step_bench [--zero-g] [spacings in mm, default 3,1.5] [threads, default 1,2]
 //        [steps, default 100] [small_cell_merge_fraction, default the solver's]
 
 #include "sloshkit/vof_solver/flow_solver.hpp"

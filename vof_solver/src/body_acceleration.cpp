@@ -74,18 +74,6 @@ void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
   }
 }
 
-double max_abs(const FaceArray& v) {
-  double largest = 0.0;
-  for (const std::vector<double>& component : v) {
-    const auto count = static_cast<std::ptrdiff_t>(component.size());
-#pragma omp parallel for schedule(static) reduction(max : largest)
-    for (std::ptrdiff_t f = 0; f < count; ++f) {
-      largest = std::max(largest, std::abs(component[static_cast<std::size_t>(f)]));
-    }
-  }
-  return largest;
-}
-
 } // namespace
 
 void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGeometry& mac,

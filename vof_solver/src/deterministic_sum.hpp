@@ -18,10 +18,14 @@ template <typename T> T ordered_sum(const std::vector<T>& partial, T zero) {
   return zero;
 }
 
+/// Indices per block of blocked_sum (and of other block-partitioned sums): fixed, so the
+/// partition does not depend on the thread count.
+constexpr std::size_t sum_block_size = 4096;
+
 /// sum over m in [0, count) of term(m) (a double), as partial sums over fixed blocks of indices
 /// added in block order: parallel, and the same bits with any thread count.
 template <typename Term> double blocked_sum(std::size_t count, Term&& term) {
-  constexpr std::size_t block = 4096;
+  constexpr std::size_t block = sum_block_size;
   const auto blocks = static_cast<std::ptrdiff_t>((count + block - 1) / block);
   std::vector<double> partial(static_cast<std::size_t>(blocks), 0.0);
 #pragma omp parallel for schedule(static)

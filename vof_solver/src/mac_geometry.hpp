@@ -16,7 +16,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -93,6 +95,20 @@ void for_each_open_face(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                         Visit&& visit, bool in_parallel = true) {
   for_each_face(
       grid, mac, e, std::forward<Visit>(visit), [](std::size_t) {}, in_parallel);
+}
+
+/// max_f |v_f| over all three components (e.g. the largest face speed), in parallel; a max, so the
+/// same with any thread count.
+inline double max_abs(const FaceArray& v) {
+  double largest = 0.0;
+  for (const std::vector<double>& component : v) {
+    const auto count = static_cast<std::ptrdiff_t>(component.size());
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (std::ptrdiff_t f = 0; f < count; ++f) {
+      largest = std::max(largest, std::abs(component[static_cast<std::size_t>(f)]));
+    }
+  }
+  return largest;
 }
 
 /// Centre of face (d, i, j, k), m.

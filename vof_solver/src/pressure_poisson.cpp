@@ -71,7 +71,7 @@ struct PressurePoissonSolver::Impl {
 
 template <class Value>
 std::vector<double> PressurePoissonSolver::Impl::region_sums(Value&& value, bool& finite) const {
-  constexpr std::size_t block = 4096;
+  constexpr std::size_t block = detail::sum_block_size;
   const std::size_t regions = region_open_volume.size();
   const std::size_t cell_count = padded_of_cell.size();
   const auto blocks = static_cast<std::ptrdiff_t>((cell_count + block - 1) / block);

@@ -143,14 +143,8 @@ KineticSummary kinetic_summary(const FaceArray& face_mass, const FaceArray& velo
     const std::vector<double>& m = face_mass[e];
     summary.kinetic_energy +=
         blocked_sum(u.size(), [&](std::size_t f) { return 0.5 * m[f] * u[f] * u[f]; });
-    double largest = summary.max_velocity;
-    const auto count = static_cast<std::ptrdiff_t>(u.size());
-#pragma omp parallel for schedule(static) reduction(max : largest)
-    for (std::ptrdiff_t f = 0; f < count; ++f) {
-      largest = std::max(largest, std::abs(u[static_cast<std::size_t>(f)]));
-    }
-    summary.max_velocity = largest;
   }
+  summary.max_velocity = max_abs(velocity);
   return summary;
 }
 

@@ -51,15 +51,7 @@ void choose_time_step(const mesher::CutCellGrid& grid, const SweepMerging& mergi
       static_cast<std::size_t>(std::min_element(limit.begin(), limit.end()) - limit.begin());
   report.active_limit = static_cast<TimeStepLimit>(active);
   report.dt = limit[active];
-  double max_u = 0.0; // a max: the same with any thread count
-  for (const std::vector<double>& u : velocity) {
-    const auto count = static_cast<std::ptrdiff_t>(u.size());
-#pragma omp parallel for schedule(static) reduction(max : max_u)
-    for (std::ptrdiff_t f = 0; f < count; ++f) {
-      max_u = std::max(max_u, std::abs(u[static_cast<std::size_t>(f)]));
-    }
-  }
-  report.cfl = max_u * report.dt / h;
+  report.cfl = max_abs(velocity) * report.dt / h;
 }
 
 } // namespace sloshkit::vof::detail
