@@ -15,6 +15,7 @@
 
 #include "sloshkit/vof_solver/plic.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -22,72 +23,86 @@
 namespace sloshkit::vof {
 namespace {
 
-double at(const Stencil27& c, const Eigen::Vector3i& offset) {
-  return c[static_cast<std::size_t>((offset.x() + 1) + 3 * (offset.y() + 1) +
-                                    9 * (offset.z() + 1))];
+// Stencil offsets are compile-time constants (D is a template parameter, the loops have fixed
+// bounds), so every index below folds to a constant: the normal of an interfacial cell is the cost
+// of the plane reconstruction in each VOF sweep. The sums are taken in the same order as written,
+// so the result does not depend on how the compiler schedules them.
+
+/// Index in the 3x3x3 block of the offset (ox, oy, oz), each in {-1, 0, 1}.
+constexpr std::size_t stencil_index(int ox, int oy, int oz) {
+  return static_cast<std::size_t>((ox + 1) + 3 * (oy + 1) + 9 * (oz + 1));
 }
+
+/// Index of the offset `along` in direction D and (o1, o2) in the directions D + 1, D + 2.
+template <int D> constexpr std::size_t oriented_index(int along, int o1, int o2) {
+  int o[3] = {0, 0, 0};
+  o[D] = along;
+  o[(D + 1) % 3] = o1;
+  o[(D + 2) % 3] = o2;
+  return stencil_index(o[0], o[1], o[2]);
+}
+
+/// Youngs' weight of block entry n in direction d: o_d w1 w2 (0 where o_d = 0).
+struct YoungsWeights {
+  double weight[3][27] = {};
+  constexpr YoungsWeights() {
+    for (int n = 0; n < 27; ++n) {
+      const int o[3] = {n % 3 - 1, (n / 3) % 3 - 1, n / 9 - 1};
+      for (int d = 0; d < 3; ++d) {
+        const int o1 = o[(d + 1) % 3];
+        const int o2 = o[(d + 2) % 3];
+        weight[d][n] = o[d] * (2 - (o1 < 0 ? -o1 : o1)) * (2 - (o2 < 0 ? -o2 : o2));
+      }
+    }
+  }
+};
+constexpr YoungsWeights youngs_weights;
 
 Eigen::Vector3d l1_normalised(const Eigen::Vector3d& m) {
   const double norm = m.lpNorm<1>();
   return norm > 1e-30 ? Eigen::Vector3d(m / norm) : Eigen::Vector3d::Zero();
 }
 
-/// Centred-column candidate for heights along d, unit L1 norm.
-Eigen::Vector3d centred_candidate(const Stencil27& c, int d) {
-  const int t1 = (d + 1) % 3;
-  const int t2 = (d + 2) % 3;
-  auto offset = [&](int along, int o1, int o2) {
-    Eigen::Vector3i o = Eigen::Vector3i::Zero();
-    o[d] = along;
-    o[t1] = o1;
-    o[t2] = o2;
-    return o;
-  };
-  // Which side is liquid: the five-cell crosses of the planes a_d = -1 and a_d = +1.
+/// Centred-column candidate for heights along D, unit L1 norm.
+template <int D> Eigen::Vector3d centred_candidate(const Stencil27& c) {
+  // Which side is liquid: the five-cell crosses of the planes a_D = -1 and a_D = +1.
   double low = 0.0, high = 0.0;
-  const int cross[5][2] = {{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  constexpr int cross[5][2] = {{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}};
   for (const auto& o : cross) {
-    low += at(c, offset(-1, o[0], o[1]));
-    high += at(c, offset(1, o[0], o[1]));
+    low += c[oriented_index<D>(-1, o[0], o[1])];
+    high += c[oriented_index<D>(1, o[0], o[1])];
   }
-  auto height = [&](int o1, int o2) {
-    return at(c, offset(-1, o1, o2)) + at(c, offset(0, o1, o2)) + at(c, offset(1, o1, o2));
+  auto height = [&c](int o1, int o2) {
+    return c[oriented_index<D>(-1, o1, o2)] + c[oriented_index<D>(0, o1, o2)] +
+           c[oriented_index<D>(1, o1, o2)];
   };
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  m[d] = low > high ? 1.0 : -1.0;
-  m[t1] = 0.5 * (height(-1, 0) - height(1, 0));
-  m[t2] = 0.5 * (height(0, -1) - height(0, 1));
+  m[D] = low > high ? 1.0 : -1.0;
+  m[(D + 1) % 3] = 0.5 * (height(-1, 0) - height(1, 0));
+  m[(D + 2) % 3] = 0.5 * (height(0, -1) - height(0, 1));
   return l1_normalised(m);
 }
 
 } // namespace
 
 Eigen::Vector3d youngs_normal(const Stencil27& c) {
-  Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  for (int e = -1; e <= 1; ++e) {
-    for (int b = -1; b <= 1; ++b) {
-      for (int a = -1; a <= 1; ++a) {
-        const Eigen::Vector3i o(a, b, e);
-        const double value = at(c, o);
-        for (int d = 0; d < 3; ++d) {
-          if (o[d] == 0) {
-            continue;
-          }
-          const int w1 = 2 - std::abs(o[(d + 1) % 3]);
-          const int w2 = 2 - std::abs(o[(d + 2) % 3]);
-          m[d] -= o[d] * w1 * w2 * value; // -dc/dx_d: positive where c decreases
-        }
-      }
+  // -dc/dx_d: positive where c decreases. Entries with o_d = 0 have weight 0 and subtract +0, which
+  // leaves the sum's bits unchanged (c >= 0).
+  double m[3] = {0.0, 0.0, 0.0};
+  for (std::size_t n = 0; n < 27; ++n) {
+    for (int d = 0; d < 3; ++d) {
+      m[d] -= youngs_weights.weight[d][n] * c[n];
     }
   }
-  return l1_normalised(m);
+  return l1_normalised(Eigen::Vector3d(m[0], m[1], m[2]));
 }
 
 Eigen::Vector3d mixed_youngs_centred_normal(const Stencil27& c) {
+  const std::array<Eigen::Vector3d, 3> candidate = {centred_candidate<0>(c),
+                                                     centred_candidate<1>(c),
+                                                     centred_candidate<2>(c)};
   int chosen = 0;
-  std::array<Eigen::Vector3d, 3> candidate;
-  for (int d = 0; d < 3; ++d) {
-    candidate[static_cast<std::size_t>(d)] = centred_candidate(c, d);
+  for (int d = 1; d < 3; ++d) {
     if (std::abs(candidate[static_cast<std::size_t>(d)][d]) >
         std::abs(candidate[static_cast<std::size_t>(chosen)][chosen])) {
       chosen = d;
