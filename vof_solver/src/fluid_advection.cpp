@@ -5,8 +5,7 @@
 // (from c^{s+1}) and the momentum fluxes close the same mass balance (Arrufat et al. 2021, sec. 3).
 
 #include "fluid_advection.hpp"
-
-#include "sloshkit/vof_solver/vof_advection.hpp"
+#include "vof_sweep.hpp"
 
 #include <chrono>
 
@@ -30,7 +29,9 @@ AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry&
   for (int d : order) {
     const auto ud = static_cast<std::size_t>(d);
     const Clock::time_point vof_start = Clock::now();
-    advect_sweep(grid, d, velocity_step_start[ud], dt, indicator, c, work.liquid_flux, &merging);
+    // dt came from max_sweep_courant_number of velocity_step_start (choose_time_step).
+    advect_sweep_within_courant_limit(grid, d, velocity_step_start[ud], dt, indicator, c,
+                                      work.liquid_flux, &merging);
     result.vof_seconds += seconds_since(vof_start);
 
     const Clock::time_point transport_start = Clock::now();

@@ -98,9 +98,8 @@ Eigen::Vector3d youngs_normal(const Stencil27& c) {
 }
 
 Eigen::Vector3d mixed_youngs_centred_normal(const Stencil27& c) {
-  const std::array<Eigen::Vector3d, 3> candidate = {centred_candidate<0>(c),
-                                                     centred_candidate<1>(c),
-                                                     centred_candidate<2>(c)};
+  const std::array<Eigen::Vector3d, 3> candidate = {
+      centred_candidate<0>(c), centred_candidate<1>(c), centred_candidate<2>(c)};
   int chosen = 0;
   for (int d = 1; d < 3; ++d) {
     if (std::abs(candidate[static_cast<std::size_t>(d)][d]) >

@@ -36,6 +36,7 @@
 #include "sloshkit/vof_solver/vof_advection.hpp"
 
 #include "deterministic_sum.hpp"
+#include "vof_sweep.hpp"
 
 #include "sloshkit/vof_solver/plic.hpp"
 
@@ -514,10 +515,13 @@ double max_sweep_courant_number(const mesher::CutCellGrid& grid,
   return worst;
 }
 
-void advect_sweep(const mesher::CutCellGrid& grid, int direction,
-                  const std::vector<double>& face_velocity_d, double dt,
-                  const std::vector<double>& c_cell_centred_indicator, std::vector<double>& c,
-                  std::vector<double>& liquid_volume_flux_d, const SweepMerging* merging) {
+namespace {
+
+/// The argument checks of a sweep (sizes, direction, dt, the merging's grid).
+void check_sweep_arguments(const mesher::CutCellGrid& grid, int direction,
+                           const std::vector<double>& face_velocity_d, double dt,
+                           const std::vector<double>& c_cell_centred_indicator,
+                           const std::vector<double>& c, const SweepMerging* merging) {
   check_sizes(grid, direction, face_velocity_d, c, "advect_sweep");
   if (c_cell_centred_indicator.size() != c.size()) {
     throw std::invalid_argument(
@@ -526,25 +530,49 @@ void advect_sweep(const mesher::CutCellGrid& grid, int direction,
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     throw std::invalid_argument("advect_sweep: dt must be positive and finite");
   }
+  if (merging != nullptr && !merging->group_of_cell[static_cast<std::size_t>(direction)].empty() &&
+      merging->group_of_cell[static_cast<std::size_t>(direction)].size() != grid.cell_count()) {
+    throw std::invalid_argument("advect_sweep: the merging was made for another grid");
+  }
+}
+
+} // namespace
+
+void advect_sweep(const mesher::CutCellGrid& grid, int direction,
+                  const std::vector<double>& face_velocity_d, double dt,
+                  const std::vector<double>& c_cell_centred_indicator, std::vector<double>& c,
+                  std::vector<double>& liquid_volume_flux_d, const SweepMerging* merging) {
+  check_sweep_arguments(grid, direction, face_velocity_d, dt, c_cell_centred_indicator, c, merging);
+  const double courant = sweep_courant_number(grid, direction, face_velocity_d,
+                                              grid.spacing * grid.spacing * dt, merging);
+  if (courant > courant_limit * (1.0 + 1e-12)) {
+    std::ostringstream message;
+    message << "advect_sweep: the per-sweep Courant number along direction " << direction << " is "
+            << courant << " (max(volume in, volume out) / open volume); at most 0.5 is "
+            << "allowed, reduce dt";
+    throw std::invalid_argument(message.str());
+  }
+  detail::advect_sweep_within_courant_limit(grid, direction, face_velocity_d, dt,
+                                            c_cell_centred_indicator, c, liquid_volume_flux_d,
+                                            merging);
+}
+
+namespace detail {
+
+void advect_sweep_within_courant_limit(const mesher::CutCellGrid& grid, int direction,
+                                       const std::vector<double>& face_velocity_d, double dt,
+                                       const std::vector<double>& c_cell_centred_indicator,
+                                       std::vector<double>& c,
+                                       std::vector<double>& liquid_volume_flux_d,
+                                       const SweepMerging* merging) {
+  check_sweep_arguments(grid, direction, face_velocity_d, dt, c_cell_centred_indicator, c, merging);
   const int d = direction;
   SweepContext s{
       grid, d,       face_velocity_d, dt, c, face_volume_flux(grid, d, face_velocity_d, dt),
       {},   nullptr, nullptr,         {}};
   if (merging != nullptr && !merging->group_of_cell[static_cast<std::size_t>(d)].empty()) {
-    if (merging->group_of_cell[static_cast<std::size_t>(d)].size() != grid.cell_count()) {
-      throw std::invalid_argument("advect_sweep: the merging was made for another grid");
-    }
     s.groups = &merging->groups[static_cast<std::size_t>(d)];
     s.group_of_cell = &merging->group_of_cell[static_cast<std::size_t>(d)];
-  }
-  const double courant =
-      sweep_courant_number(grid, d, face_velocity_d, grid.spacing * grid.spacing * dt, merging);
-  if (courant > courant_limit * (1.0 + 1e-12)) {
-    std::ostringstream message;
-    message << "advect_sweep: the per-sweep Courant number along direction " << d << " is "
-            << courant << " (max(volume in, volume out) / open volume); at most 0.5 is allowed, "
-            << "reduce dt";
-    throw std::invalid_argument(message.str());
   }
 
   // One parallel region, three work-shared loops (planes, face fluxes, cell update): few barriers,
@@ -635,6 +663,8 @@ void advect_sweep(const mesher::CutCellGrid& grid, int direction,
     }
   }
 }
+
+} // namespace detail
 
 std::array<int, 3> sweep_order(int step_index) {
   if (step_index < 0) {
