@@ -105,11 +105,10 @@ void coarsen_conductances(const MultigridLevel<Scalar>& fine, MultigridLevel<Sca
 template <class Scalar>
 void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Scalar>& b,
                        const std::vector<Scalar>& x, const MultigridLevel<Scalar>& coarse,
-                       std::vector<Scalar>& bc) {
+                       std::vector<Scalar>& bc, RowRange coarse_rows) {
   const Eigen::Vector3i n = fine.cells;
   const int nxc = coarse.cells.x();
   const int nyc = coarse.cells.y();
-  const int rows = coarse.row_count();
   const std::ptrdiff_t sy = fine.stride_y;
   const std::ptrdiff_t sz = fine.stride_z;
   const Scalar* wx = fine.lower_conductance[0].data();
@@ -117,8 +116,7 @@ void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Sca
   const Scalar* wz = fine.lower_conductance[2].data();
   const Scalar* xp = x.data();
   const Scalar* bp = b.data();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
+  for (int row = coarse_rows.begin; row < coarse_rows.end; ++row) {
     const int j = row % nyc;
     const int k = row / nyc;
     Scalar* out = bc.data() + coarse.index(0, j, k);
@@ -141,14 +139,12 @@ void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Sca
   }
 }
 
-/// x[c] += scale * e[parent(c)] on the active fine cells.
+/// x[c] += scale * e[parent(c)] on the active fine cells of the rows `fine_rows`.
 template <class Scalar>
 void prolong_add(const MultigridLevel<Scalar>& coarse, const std::vector<Scalar>& e, Scalar scale,
-                 const MultigridLevel<Scalar>& fine, std::vector<Scalar>& x) {
+                 const MultigridLevel<Scalar>& fine, std::vector<Scalar>& x, RowRange fine_rows) {
   const int ny = fine.cells.y();
-  const int rows = fine.row_count();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
+  for (int row = fine_rows.begin; row < fine_rows.end; ++row) {
     const int j = row % ny;
     const int k = row / ny;
     const std::size_t start = fine.index(0, j, k);
@@ -306,45 +302,56 @@ void Multigrid<Scalar>::solve_coarsest(const std::vector<Scalar>& b, std::vector
   }
 }
 
-template <class Scalar> void Multigrid<Scalar>::cycle(std::size_t l) {
+template <class Scalar> void Multigrid<Scalar>::cycle(std::size_t l, const Team& team) {
   const MultigridLevel<Scalar>& level = levels_[l];
+  const bool last = l + 1 == levels_.size();
+  if (team.threads > 1 && (last || level.row_count() < parallel_min_rows)) {
+    // The small levels below: one thread, no barriers (the team waits once).
+    if (team.thread == 0) {
+      cycle(l, Team::alone());
+    }
+    team.barrier();
+    return;
+  }
   std::vector<Scalar>& b = rhs_[l];
   std::vector<Scalar>& x = solution_[l];
-  if (l + 1 == levels_.size()) {
+  if (last) {
     solve_coarsest(b, x);
     return;
   }
-  const auto size = static_cast<std::ptrdiff_t>(x.size());
-#pragma omp parallel for schedule(static) if (size >= 16384)
-  for (std::ptrdiff_t c = 0; c < size; ++c) {
-    x[static_cast<std::size_t>(c)] = Scalar(0);
-  }
+  const RowRange padded = team.share(static_cast<int>(x.size()));
+  std::fill(x.begin() + padded.begin, x.begin() + padded.end, Scalar(0));
+  team.barrier();
   for (int sweep = 0; sweep < smoothing_sweeps_; ++sweep) {
-    gauss_seidel_sweep(level, b, x, 0);
+    gauss_seidel_sweep(level, b, x, 0, team);
   }
-  restrict_residual(level, b, x, levels_[l + 1], rhs_[l + 1]);
-  cycle(l + 1);
-  prolong_add(levels_[l + 1], solution_[l + 1], static_cast<Scalar>(coarse_correction_scale_),
-              level, x);
+  const MultigridLevel<Scalar>& coarse = levels_[l + 1];
+  restrict_residual(level, b, x, coarse, rhs_[l + 1], team.share(coarse.row_count()));
+  team.barrier();
+  cycle(l + 1, team);
+  prolong_add(coarse, solution_[l + 1], static_cast<Scalar>(coarse_correction_scale_), level, x,
+              team.share(level.row_count()));
+  team.barrier();
   for (int sweep = 0; sweep < smoothing_sweeps_; ++sweep) {
-    gauss_seidel_sweep(level, b, x, 1);
+    gauss_seidel_sweep(level, b, x, 1, team);
   }
 }
 
 template <class Scalar>
-void Multigrid<Scalar>::precondition(const std::vector<double>& r, std::vector<double>& z) {
+void Multigrid<Scalar>::precondition(const std::vector<double>& r, std::vector<double>& z,
+                                     const Team& team) {
   std::vector<Scalar>& b = rhs_.front();
-  const std::size_t size = b.size();
-#pragma omp parallel for schedule(static) if (size >= 16384)
-  for (std::size_t c = 0; c < size; ++c) {
-    b[c] = static_cast<Scalar>(r[c]);
+  const RowRange padded = team.share(static_cast<int>(b.size()));
+  for (int c = padded.begin; c < padded.end; ++c) {
+    b[static_cast<std::size_t>(c)] = static_cast<Scalar>(r[static_cast<std::size_t>(c)]);
   }
-  cycle(0);
+  team.barrier();
+  cycle(0, team);
   const std::vector<Scalar>& x = solution_.front();
-#pragma omp parallel for schedule(static) if (size >= 16384)
-  for (std::size_t c = 0; c < size; ++c) {
-    z[c] = static_cast<double>(x[c]);
+  for (int c = padded.begin; c < padded.end; ++c) {
+    z[static_cast<std::size_t>(c)] = static_cast<double>(x[static_cast<std::size_t>(c)]);
   }
+  team.barrier();
 }
 
 template class Multigrid<float>;

@@ -21,13 +21,14 @@ template <class Scalar> class Multigrid {
   /// Recomputes every coarse conductance from the finest level and refactorises the coarsest level.
   void update(const MultigridLevel<double>& finest);
 
-  /// z = B r, one symmetric V-cycle with zero initial guess (B is SPD, so CG stays valid).
-  void precondition(const std::vector<double>& r, std::vector<double>& z);
+  /// z = B r, one symmetric V-cycle with zero initial guess (B is SPD, so CG stays valid). A
+  /// collective call: every thread of `team` calls it, and z is complete for all of them on return.
+  void precondition(const std::vector<double>& r, std::vector<double>& z, const Team& team);
 
   int level_count() const { return static_cast<int>(levels_.size()); }
 
  private:
-  void cycle(std::size_t level);
+  void cycle(std::size_t level, const Team& team);
   void solve_coarsest(const std::vector<Scalar>& b, std::vector<Scalar>& x) const;
 
   std::vector<MultigridLevel<Scalar>> levels_;      ///< levels_[0] is the finest (converted copy)

@@ -80,9 +80,49 @@ template <class Scalar> void MultigridLevel<Scalar>::update_diagonal() {
   }
 }
 
+Team Team::current() {
+  return {omp_get_thread_num(), omp_get_num_threads()};
+}
+
+void Team::barrier() const {
+  if (threads > 1) {
+#pragma omp barrier
+  }
+}
+
+double sum_in_row_order(const std::vector<double>& partials) {
+  double total = 0.0;
+  for (const double partial : partials) {
+    total += partial;
+  }
+  return total;
+}
+
+namespace {
+
+/// Calls kernel(c) for every cell of the rows' spans of unknowns, row by row; kernel(c) returns the
+/// cell's contribution to the row's partial sum (0.0 when none is wanted).
+template <class Scalar, class Kernel>
+void for_each_row_cell(const MultigridLevel<Scalar>& level, RowRange rows,
+                       std::vector<double>* partials, Kernel&& kernel) {
+  for (int row = rows.begin; row < rows.end; ++row) {
+    const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
+    const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
+    double sum = 0.0;
+    for (std::ptrdiff_t c = start + level.row_first[static_cast<std::size_t>(row)]; c < end; ++c) {
+      sum += kernel(c);
+    }
+    if (partials != nullptr) {
+      (*partials)[static_cast<std::size_t>(row)] = sum;
+    }
+  }
+}
+
+} // namespace
+
 template <class Scalar>
 void apply(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
-           std::vector<Scalar>& y) {
+           std::vector<Scalar>& y, RowRange rows) {
   const std::ptrdiff_t sy = level.stride_y;
   const std::ptrdiff_t sz = level.stride_z;
   const Scalar* wx = level.lower_conductance[0].data();
@@ -90,20 +130,32 @@ void apply(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
   const Scalar* wz = level.lower_conductance[2].data();
   const Scalar* xp = x.data();
   Scalar* __restrict yp = y.data();
-  const int rows = level.row_count();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
-    const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
-    const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
-    for (std::ptrdiff_t c = start + level.row_first[static_cast<std::size_t>(row)]; c < end; ++c) {
-      yp[c] = flux_sum(wx, wy, wz, xp, c, sy, sz);
-    }
-  }
+  for_each_row_cell(level, rows, nullptr, [&](std::ptrdiff_t c) {
+    yp[c] = flux_sum(wx, wy, wz, xp, c, sy, sz);
+    return 0.0;
+  });
 }
 
 template <class Scalar>
-void residual(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
-              const std::vector<Scalar>& x, std::vector<Scalar>& r) {
+void apply_and_dot(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
+                   std::vector<Scalar>& y, std::vector<double>& partials, RowRange rows) {
+  const std::ptrdiff_t sy = level.stride_y;
+  const std::ptrdiff_t sz = level.stride_z;
+  const Scalar* wx = level.lower_conductance[0].data();
+  const Scalar* wy = level.lower_conductance[1].data();
+  const Scalar* wz = level.lower_conductance[2].data();
+  const Scalar* xp = x.data();
+  Scalar* __restrict yp = y.data();
+  for_each_row_cell(level, rows, &partials, [&](std::ptrdiff_t c) {
+    yp[c] = flux_sum(wx, wy, wz, xp, c, sy, sz);
+    return static_cast<double>(xp[c]) * static_cast<double>(yp[c]);
+  });
+}
+
+template <class Scalar>
+void residual_and_norm(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
+                       const std::vector<Scalar>& x, std::vector<Scalar>& r,
+                       std::vector<double>& partials, RowRange rows) {
   const std::ptrdiff_t sy = level.stride_y;
   const std::ptrdiff_t sz = level.stride_z;
   const Scalar* wx = level.lower_conductance[0].data();
@@ -112,15 +164,10 @@ void residual(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
   const Scalar* xp = x.data();
   const Scalar* __restrict bp = b.data();
   Scalar* __restrict rp = r.data();
-  const int rows = level.row_count();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
-    const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
-    const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
-    for (std::ptrdiff_t c = start + level.row_first[static_cast<std::size_t>(row)]; c < end; ++c) {
-      rp[c] = bp[c] - flux_sum(wx, wy, wz, xp, c, sy, sz);
-    }
-  }
+  for_each_row_cell(level, rows, &partials, [&](std::ptrdiff_t c) {
+    rp[c] = bp[c] - flux_sum(wx, wy, wz, xp, c, sy, sz);
+    return static_cast<double>(rp[c]) * static_cast<double>(rp[c]);
+  });
 }
 
 namespace {
@@ -154,9 +201,8 @@ void gauss_seidel_plane(const MultigridLevel<Scalar>& level, const Scalar* __res
 
 template <class Scalar>
 void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
-                        std::vector<Scalar>& x, int first_colour) {
+                        std::vector<Scalar>& x, int first_colour, const Team& team) {
   const int second_colour = 1 - first_colour;
-  const int planes = level.cells.z();
   const Scalar* bp = b.data();
   Scalar* xp = x.data();
   // Wavefront over the planes k of each thread's block [begin, end): the second colour of plane
@@ -165,65 +211,35 @@ void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<S
   // first colour of the neighbouring blocks, so it waits for the barrier; the first colour of a
   // block's edge planes reads the neighbours' second colour before that barrier, i.e. old values.
   // Every update thus reads the same operands as two separate half sweeps, for any block split.
-#pragma omp parallel if (level.row_count() >= parallel_min_rows)
-  {
-    const int threads = omp_get_num_threads();
-    const int thread = omp_get_thread_num();
-    const int begin = planes * thread / threads;
-    const int end = planes * (thread + 1) / threads;
-    for (int k = begin; k < end; ++k) {
-      gauss_seidel_plane(level, bp, xp, k, first_colour);
-      if (k - 1 > begin) {
-        gauss_seidel_plane(level, bp, xp, k - 1, second_colour);
-      }
-    }
-#pragma omp barrier
-    if (begin < end) {
-      gauss_seidel_plane(level, bp, xp, begin, second_colour);
-    }
-    if (end - 1 > begin) {
-      gauss_seidel_plane(level, bp, xp, end - 1, second_colour);
+  const RowRange planes = team.share(level.cells.z());
+  for (int k = planes.begin; k < planes.end; ++k) {
+    gauss_seidel_plane(level, bp, xp, k, first_colour);
+    if (k - 1 > planes.begin) {
+      gauss_seidel_plane(level, bp, xp, k - 1, second_colour);
     }
   }
-}
-
-template <class Scalar>
-double dot(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& a,
-           const std::vector<Scalar>& b, std::vector<double>& row_partials) {
-  const int rows = level.row_count();
-  row_partials.resize(static_cast<std::size_t>(rows));
-  const Scalar* __restrict ap = a.data();
-  const Scalar* __restrict bp = b.data();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
-    const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
-    const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
-    double sum = 0.0;
-    for (std::ptrdiff_t c = start + level.row_first[static_cast<std::size_t>(row)]; c < end; ++c) {
-      sum += static_cast<double>(ap[c]) * static_cast<double>(bp[c]);
-    }
-    row_partials[static_cast<std::size_t>(row)] = sum;
+  team.barrier();
+  if (planes.begin < planes.end) {
+    gauss_seidel_plane(level, bp, xp, planes.begin, second_colour);
   }
-  double total = 0.0;
-  for (const double partial : row_partials) {
-    total += partial;
+  if (planes.end - 1 > planes.begin) {
+    gauss_seidel_plane(level, bp, xp, planes.end - 1, second_colour);
   }
-  return total;
+  team.barrier();
 }
 
 template struct MultigridLevel<double>;
 template struct MultigridLevel<float>;
-template void apply(const MultigridLevel<double>&, const std::vector<double>&,
-                    std::vector<double>&);
-template void residual(const MultigridLevel<double>&, const std::vector<double>&,
-                       const std::vector<double>&, std::vector<double>&);
-template void residual(const MultigridLevel<float>&, const std::vector<float>&,
-                       const std::vector<float>&, std::vector<float>&);
+template void apply(const MultigridLevel<double>&, const std::vector<double>&, std::vector<double>&,
+                    RowRange);
+template void apply_and_dot(const MultigridLevel<double>&, const std::vector<double>&,
+                            std::vector<double>&, std::vector<double>&, RowRange);
+template void residual_and_norm(const MultigridLevel<double>&, const std::vector<double>&,
+                                const std::vector<double>&, std::vector<double>&,
+                                std::vector<double>&, RowRange);
 template void gauss_seidel_sweep(const MultigridLevel<float>&, const std::vector<float>&,
-                                 std::vector<float>&, int);
+                                 std::vector<float>&, int, const Team&);
 template void gauss_seidel_sweep(const MultigridLevel<double>&, const std::vector<double>&,
-                                 std::vector<double>&, int);
-template double dot(const MultigridLevel<double>&, const std::vector<double>&,
-                    const std::vector<double>&, std::vector<double>&);
+                                 std::vector<double>&, int, const Team&);
 
 } // namespace sloshkit::vof::detail

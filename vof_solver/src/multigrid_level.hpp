@@ -15,9 +15,14 @@
 //
 // Arrays are padded with one ghost layer on every side, so the 7-point stencil needs no bounds
 // checks; ghost cells and cells that are not unknowns have zero conductances, zero diagonal and
-// hold 0. Loops run over each x-line's span of unknowns only. Every parallel loop writes each entry
-// from one thread only and every reduction sums per-row partials in row order, so results are
-// bit-identical for any OpenMP thread count.
+// hold 0. Loops run over each x-line's span of unknowns only.
+//
+// Threads: the whole CG solve, V-cycles included, is one OpenMP parallel region (a fork per kernel
+// cost more than the kernels on the 3 mm tank: about 400 forks per step). The kernels below are
+// therefore serial over a range of rows; the callers give each thread of the team its static share
+// (Team::share) and meet at explicit barriers. Every entry is written by one thread only and every
+// reduction leaves per-row partials that are summed in row order, so results are bit-identical
+// for any OpenMP thread count.
 
 #include <Eigen/Core>
 
@@ -27,9 +32,33 @@
 
 namespace sloshkit::vof::detail {
 
-/// Loops over fewer x-lines run serially: the fork/join would cost more than the loop (and on a
-/// shared machine every barrier risks waiting for a descheduled thread).
+/// Levels with fewer x-lines run on one thread: the barriers would cost more than the loop (and on
+/// a shared machine every barrier risks waiting for a descheduled thread).
 constexpr int parallel_min_rows = 256;
+
+/// Rows [begin, end) of a level.
+struct RowRange {
+  int begin = 0;
+  int end = 0;
+};
+
+/// The threads that run a collective kernel together: the current OpenMP team, or one thread
+/// alone (which then runs everything and skips the barriers).
+struct Team {
+  int thread = 0;
+  int threads = 1;
+
+  /// The team of the enclosing parallel region (one thread outside any).
+  static Team current();
+  static Team alone() { return {}; }
+  /// This thread's share [begin, end) of `count` items under a static split.
+  RowRange share(int count) const {
+    return {static_cast<int>(static_cast<long long>(count) * thread / threads),
+            static_cast<int>(static_cast<long long>(count) * (thread + 1) / threads)};
+  }
+  /// Waits for the whole team (nothing to wait for alone).
+  void barrier() const;
+};
 
 template <class Scalar> struct MultigridLevel {
   Eigen::Vector3i cells = Eigen::Vector3i::Zero(); ///< interior cells along x, y, z
@@ -64,23 +93,27 @@ template <class Scalar> struct MultigridLevel {
   template <class Other> void assign_from(const MultigridLevel<Other>& other);
 };
 
-/// y = A x.
+/// y = A x on the rows of `rows`.
 template <class Scalar>
 void apply(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
-           std::vector<Scalar>& y);
-/// r = b - A x.
+           std::vector<Scalar>& y, RowRange rows);
+/// y = A x and partials[row] = sum over the row of x_c y_c (in double), on the rows of `rows`.
 template <class Scalar>
-void residual(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
-              const std::vector<Scalar>& x, std::vector<Scalar>& r);
-/// One red-black Gauss-Seidel sweep: the cells with (i + j + k) % 2 == first_colour, then the
-/// others.
+void apply_and_dot(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
+                   std::vector<Scalar>& y, std::vector<double>& partials, RowRange rows);
+/// r = b - A x and partials[row] = sum over the row of r_c^2 (in double), on the rows of `rows`.
+template <class Scalar>
+void residual_and_norm(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
+                       const std::vector<Scalar>& x, std::vector<Scalar>& r,
+                       std::vector<double>& partials, RowRange rows);
+/// One red-black Gauss-Seidel sweep, the cells with (i + j + k) % 2 == first_colour, then the
+/// others, by the whole team (a collective call: every thread of `team` calls it; x is complete
+/// for every thread on return).
 template <class Scalar>
 void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
-                        std::vector<Scalar>& x, int first_colour);
-/// Sum of a_c b_c over the unknowns in double, per-row partials summed in row order.
-template <class Scalar>
-double dot(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& a,
-           const std::vector<Scalar>& b, std::vector<double>& row_partials);
+                        std::vector<Scalar>& x, int first_colour, const Team& team);
+/// Sum of per-row partials in row order (the same bits for any split of the rows).
+double sum_in_row_order(const std::vector<double>& partials);
 
 template <class Scalar>
 template <class Other>

@@ -193,15 +193,17 @@ PressurePoissonSolver::Impl::Impl(const mesher::CutCellGrid& grid, const Poisson
     multigrid_single = std::make_unique<detail::Multigrid<float>>(
         finest, options.coarsest_max_unknowns, options.smoothing_sweeps,
         options.coarse_correction_scale);
-    precondition = [this](const std::vector<double>& in, std::vector<double>& out) {
-      multigrid_single->precondition(in, out);
+    precondition = [this](const std::vector<double>& in, std::vector<double>& out,
+                          const detail::Team& team) {
+      multigrid_single->precondition(in, out, team);
     };
   } else if (options.method == PoissonMethod::multigrid_cg) {
     multigrid_double = std::make_unique<detail::Multigrid<double>>(
         finest, options.coarsest_max_unknowns, options.smoothing_sweeps,
         options.coarse_correction_scale);
-    precondition = [this](const std::vector<double>& in, std::vector<double>& out) {
-      multigrid_double->precondition(in, out);
+    precondition = [this](const std::vector<double>& in, std::vector<double>& out,
+                          const detail::Team& team) {
+      multigrid_double->precondition(in, out, team);
     };
   } else {
     sparse = detail::make_sparse_poisson_solver(options, finest, grounded);
@@ -253,8 +255,11 @@ void PressurePoissonSolver::Impl::find_regions() {
 }
 
 double PressurePoissonSolver::Impl::residual_norm() {
-  detail::residual(finest, b, x, r);
-  return std::sqrt(detail::dot(finest, r, r, row_partials));
+  const int rows = finest.row_count();
+  row_partials.resize(static_cast<std::size_t>(rows));
+#pragma omp parallel if (rows >= detail::parallel_min_rows)
+  detail::residual_and_norm(finest, b, x, r, row_partials, detail::Team::current().share(rows));
+  return std::sqrt(detail::sum_in_row_order(row_partials));
 }
 
 PressurePoissonSolver::PressurePoissonSolver(const mesher::CutCellGrid& grid,
@@ -471,17 +476,21 @@ void PressurePoissonSolver::apply_operator(const std::vector<double>& pressure,
   product.resize(s.finest.padded_size, 0.0);
   result.resize(cell_count);
   const auto cells_signed = static_cast<std::ptrdiff_t>(cell_count);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t m = 0; m < cells_signed; ++m) {
-    const auto cell = static_cast<std::size_t>(m);
-    const std::size_t c = s.padded_of_cell[cell];
-    padded[c] = s.finest.active[c] != 0 ? pressure[cell] : 0.0;
-  }
-  detail::apply(s.finest, padded, product);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t m = 0; m < cells_signed; ++m) {
-    const auto cell = static_cast<std::size_t>(m);
-    result[cell] = -product[s.padded_of_cell[cell]];
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t m = 0; m < cells_signed; ++m) {
+      const auto cell = static_cast<std::size_t>(m);
+      const std::size_t c = s.padded_of_cell[cell];
+      padded[c] = s.finest.active[c] != 0 ? pressure[cell] : 0.0;
+    }
+    detail::apply(s.finest, padded, product, detail::Team::current().share(s.finest.row_count()));
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t m = 0; m < cells_signed; ++m) {
+      const auto cell = static_cast<std::size_t>(m);
+      result[cell] = -product[s.padded_of_cell[cell]];
+    }
   }
 }
 

@@ -24,17 +24,14 @@ namespace {
 
 constexpr int max_restarts = 3;
 
-/// x += alpha p, r -= alpha q, returns r . r (per-row partials summed in row order).
-double update_solution(const MultigridLevel<double>& level, double alpha,
-                       ConjugateGradientWorkspace& w, std::vector<double>& x) {
-  const int rows = level.row_count();
-  w.row_partials.resize(static_cast<std::size_t>(rows));
+/// x += alpha p, r -= alpha q on the rows `rows`; partials[row] = the row's sum of r_c^2.
+void update_solution(const MultigridLevel<double>& level, double alpha,
+                     ConjugateGradientWorkspace& w, std::vector<double>& x, RowRange rows) {
   double* xp = x.data();
   double* rp = w.r.data();
   const double* pp = w.p.data();
   const double* qp = w.q.data();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
+  for (int row = rows.begin; row < rows.end; ++row) {
     const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
     const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
     double sum = 0.0;
@@ -43,41 +40,32 @@ double update_solution(const MultigridLevel<double>& level, double alpha,
       rp[c] -= alpha * qp[c];
       sum += rp[c] * rp[c];
     }
-    w.row_partials[static_cast<std::size_t>(row)] = sum;
+    w.residual_partials[static_cast<std::size_t>(row)] = sum;
   }
-  double total = 0.0;
-  for (const double partial : w.row_partials) {
-    total += partial;
-  }
-  return total;
 }
 
-/// p = z + beta p.
-void update_direction(const MultigridLevel<double>& level, double beta,
-                      ConjugateGradientWorkspace& w) {
-  const int rows = level.row_count();
+/// p = z + beta p on the rows `rows` (p = z for the first direction: beta = 0 would keep a
+/// non-finite p).
+void update_direction(const MultigridLevel<double>& level, bool first, double beta,
+                      ConjugateGradientWorkspace& w, RowRange rows) {
   double* pp = w.p.data();
   const double* zp = w.z.data();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
+  for (int row = rows.begin; row < rows.end; ++row) {
     const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
     const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
     for (std::ptrdiff_t c = start + level.row_first[static_cast<std::size_t>(row)]; c < end; ++c) {
-      pp[c] = zp[c] + beta * pp[c];
+      pp[c] = first ? zp[c] : zp[c] + beta * pp[c];
     }
   }
 }
 
-/// r . z and z . r_previous in one pass; then r_previous = r (per-row partials in row order).
+/// Partials of r . z and z . r_previous in one pass on the rows `rows`; then r_previous = r.
 void products_with_preconditioned(const MultigridLevel<double>& level,
-                                  ConjugateGradientWorkspace& w, double& rz, double& rz_previous) {
-  const int rows = level.row_count();
-  w.row_partials.resize(2 * static_cast<std::size_t>(rows));
+                                  ConjugateGradientWorkspace& w, RowRange rows) {
   const double* rp = w.r.data();
   const double* zp = w.z.data();
   double* yp = w.r_previous.data();
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_rows)
-  for (int row = 0; row < rows; ++row) {
+  for (int row = rows.begin; row < rows.end; ++row) {
     const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
     const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
     double current = 0.0;
@@ -87,15 +75,64 @@ void products_with_preconditioned(const MultigridLevel<double>& level,
       previous += zp[c] * yp[c];
       yp[c] = rp[c];
     }
-    w.row_partials[2 * static_cast<std::size_t>(row)] = current;
-    w.row_partials[2 * static_cast<std::size_t>(row) + 1] = previous;
+    w.preconditioned_partials[2 * static_cast<std::size_t>(row)] = current;
+    w.preconditioned_partials[2 * static_cast<std::size_t>(row) + 1] = previous;
   }
-  rz = 0.0;
-  rz_previous = 0.0;
-  for (std::size_t row = 0; row < static_cast<std::size_t>(rows); ++row) {
-    rz += w.row_partials[2 * row];
-    rz_previous += w.row_partials[2 * row + 1];
+}
+
+/// The CG iteration as run by every thread of `team` on its share of the rows; every thread
+/// computes the same scalars (the same partials summed in the same order), so all take the same
+/// branches.
+ConjugateGradientResult iterate(const MultigridLevel<double>& level,
+                                const Preconditioner& precondition, const std::vector<double>& b,
+                                std::vector<double>& x, double target, int max_iterations,
+                                ConjugateGradientWorkspace& work, const Team& team) {
+  const RowRange rows = team.share(level.row_count());
+  ConjugateGradientResult result;
+  for (int restart = 0; restart <= max_restarts; ++restart) {
+    residual_and_norm(level, b, x, work.r, work.restart_partials, rows);
+    team.barrier();
+    double residual_squared = sum_in_row_order(work.restart_partials);
+    if (restart == 0) {
+      result.initial_residual = std::sqrt(residual_squared);
+    }
+    if (std::sqrt(residual_squared) <= target || result.iterations >= max_iterations) {
+      return result;
+    }
+    double rz_old = 0.0;
+    bool first = true;
+    while (std::sqrt(residual_squared) > target && result.iterations < max_iterations) {
+      precondition(work.r, work.z, team);
+      products_with_preconditioned(level, work, rows);
+      team.barrier();
+      double rz = 0.0;
+      double rz_cross = 0.0; // z_{k+1} . r_k
+      for (std::size_t row = 0; row < static_cast<std::size_t>(level.row_count()); ++row) {
+        rz += work.preconditioned_partials[2 * row];
+        rz_cross += work.preconditioned_partials[2 * row + 1];
+      }
+      if (!(rz > 0.0) || !std::isfinite(rz)) {
+        result.breakdown = true;
+        return result;
+      }
+      update_direction(level, first, first ? 0.0 : (rz - rz_cross) / rz_old, work, rows);
+      first = false;
+      team.barrier();
+      apply_and_dot(level, work.p, work.q, work.curvature_partials, rows);
+      team.barrier();
+      const double curvature = sum_in_row_order(work.curvature_partials);
+      if (!(curvature > 0.0) || !std::isfinite(curvature)) {
+        result.breakdown = true;
+        return result;
+      }
+      update_solution(level, rz / curvature, work, x, rows);
+      team.barrier();
+      residual_squared = sum_in_row_order(work.residual_partials);
+      rz_old = rz;
+      ++result.iterations;
+    }
   }
+  return result;
 }
 
 } // namespace
@@ -112,42 +149,19 @@ ConjugateGradientResult preconditioned_conjugate_gradient(const MultigridLevel<d
       v->assign(level.padded_size, 0.0);
     }
   }
+  const auto rows = static_cast<std::size_t>(level.row_count());
+  work.restart_partials.resize(rows);
+  work.preconditioned_partials.resize(2 * rows);
+  work.curvature_partials.resize(rows);
+  work.residual_partials.resize(rows);
   ConjugateGradientResult result;
-  for (int restart = 0; restart <= max_restarts; ++restart) {
-    residual(level, b, x, work.r);
-    double residual_squared = dot(level, work.r, work.r, work.row_partials);
-    if (restart == 0) {
-      result.initial_residual = std::sqrt(residual_squared);
-    }
-    if (std::sqrt(residual_squared) <= target || result.iterations >= max_iterations) {
-      return result;
-    }
-    double rz_old = 0.0;
-    bool first = true;
-    while (std::sqrt(residual_squared) > target && result.iterations < max_iterations) {
-      precondition(work.r, work.z);
-      double rz = 0.0;
-      double rz_cross = 0.0; // z_{k+1} . r_k
-      products_with_preconditioned(level, work, rz, rz_cross);
-      if (!(rz > 0.0) || !std::isfinite(rz)) {
-        result.breakdown = true;
-        return result;
-      }
-      if (first) {
-        work.p = work.z;
-        first = false;
-      } else {
-        update_direction(level, (rz - rz_cross) / rz_old, work);
-      }
-      apply(level, work.p, work.q);
-      const double curvature = dot(level, work.p, work.q, work.row_partials);
-      if (!(curvature > 0.0) || !std::isfinite(curvature)) {
-        result.breakdown = true;
-        return result;
-      }
-      residual_squared = update_solution(level, rz / curvature, work, x);
-      rz_old = rz;
-      ++result.iterations;
+#pragma omp parallel if (level.row_count() >= parallel_min_rows)
+  {
+    const Team team = Team::current();
+    const ConjugateGradientResult mine =
+        iterate(level, precondition, b, x, target, max_iterations, work, team);
+    if (team.thread == 0) {
+      result = mine;
     }
   }
   return result;

@@ -9,11 +9,17 @@
 namespace sloshkit::vof::detail {
 
 struct ConjugateGradientWorkspace {
-  std::vector<double> r, r_previous, z, p, q, row_partials;
+  std::vector<double> r, r_previous, z, p, q;
+  /// Per-row partial sums, one array per reduction of the iteration, so that no thread overwrites
+  /// partials that another is still adding up.
+  std::vector<double> restart_partials, preconditioned_partials, curvature_partials,
+      residual_partials;
 };
 
-/// z = B r, B symmetric positive definite.
-using Preconditioner = std::function<void(const std::vector<double>& r, std::vector<double>& z)>;
+/// z = B r, B symmetric positive definite; a collective call by every thread of `team`, z complete
+/// for all of them on return.
+using Preconditioner =
+    std::function<void(const std::vector<double>& r, std::vector<double>& z, const Team& team)>;
 
 struct ConjugateGradientResult {
   int iterations = 0;
@@ -24,7 +30,8 @@ struct ConjugateGradientResult {
 };
 
 /// Iterates on A x = b from the given x until ||b - A x||_2 <= target (checked on the recomputed
-/// residual) or max_iterations.
+/// residual) or max_iterations. The whole iteration is one OpenMP parallel region (on one thread
+/// below parallel_min_rows rows).
 ConjugateGradientResult preconditioned_conjugate_gradient(const MultigridLevel<double>& level,
                                                           const Preconditioner& precondition,
                                                           const std::vector<double>& b,
