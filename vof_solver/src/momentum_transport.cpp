@@ -82,6 +82,132 @@ struct StaggeredMass {
   }
 };
 
+/// The buffers and inputs of one sweep, shared by its three components.
+struct SweepData {
+  const mesher::CutCellGrid& grid;
+  const MacGeometry& mac;
+  const std::vector<double>& mass_flux;
+  const FaceArray& mass_before;
+  const FaceArray& mass_after;
+  const FaceArray& velocity_step_start;
+  const FaceArray& velocity;
+  FaceArray& out;
+  double* plus_flux;      ///< momentum flux through each e face's upper staggered face along d
+  double* plus_mass_flux; ///< the staggered mass flux through it
+};
+
+/// The sweep along D of the E-face momentum; the momentum handed to the walls is added to `total`.
+/// D and E are template parameters so that the
+/// direction logic (which index is the coordinate along D, whether the staggered faces lie along
+/// E) folds at compile time: this is the hottest loop of the step.
+template <int D, int E> void transport_component(SweepData& data, WallExchange& total) {
+  const mesher::CutCellGrid& grid = data.grid;
+  const double h = grid.spacing;
+  const Eigen::Vector3i flux_extent = grid.face_extent(D);
+  const Index flux_stride[3] = {1, flux_extent.x(),
+                                static_cast<Index>(flux_extent.x()) * flux_extent.y()};
+  const Eigen::Vector3i n = grid.face_extent(E);
+  const Index stride[3] = {1, n.x(), static_cast<Index>(n.x()) * n.y()};
+  const Line line{data.velocity[E].data(), data.mac.open[E].data(), stride[D], n[D]};
+  const StaggeredMass staggered_masses{
+      data.mass_flux.data(), stride[D],      flux_stride[1], flux_stride[2],
+      flux_stride[D],        flux_stride[E], D == E};
+  const unsigned char* const open = data.mac.open[E].data();
+  data.out[E].resize(data.velocity[E].size());
+  double* const out = data.out[E].data();
+  double* const plus_flux = data.plus_flux;
+  double* const plus_mass_flux = data.plus_mass_flux;
+  std::vector<WallExchange> slab(static_cast<std::size_t>(n.z()));
+  const double* const u = data.velocity[E].data();
+  const double* const u0 = data.velocity_step_start[E].data();
+  const double* const before = data.mass_before[E].data();
+  const double* const after = data.mass_after[E].data();
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (int k = 0; k < n.z(); ++k) {
+      for (int j = 0; j < n.y(); ++j) {
+        const Index row = stride[1] * j + stride[2] * k;
+        for (int i = 0; i < n.x(); ++i) {
+          const Index f = row + i;
+          if (!open[f]) {
+            continue;
+          }
+          const int c[3] = {i, j, k};
+          double minus_mass = 0.0;
+          double plus_mass = 0.0;
+          staggered_masses(i, j, k, f, minus_mass, plus_mass);
+          plus_flux[f] = line.momentum_flux(f, c[D], plus_mass);
+          plus_mass_flux[f] = plus_mass;
+        }
+      }
+    }
+#pragma omp for schedule(static)
+    for (int k = 0; k < n.z(); ++k) {
+      WallExchange& wall = slab[static_cast<std::size_t>(k)];
+      for (int j = 0; j < n.y(); ++j) {
+        const Index row = stride[1] * j + stride[2] * k;
+        for (int i = 0; i < n.x(); ++i) {
+          const Index f = row + i;
+          if (!open[f]) {
+            out[f] = 0.0;
+            continue;
+          }
+          const int c[3] = {i, j, k};
+          const int cd = c[D];
+          // The lower staggered face of f is the upper one of the e face below along d: if that
+          // face is open, its mass and momentum fluxes are already known (same operands).
+          const double plus_mass = plus_mass_flux[f];
+          const double plus = plus_flux[f];
+          const bool below_open = line.is_open(f - stride[D], cd - 1);
+          double minus_mass = 0.0;
+          double minus = 0.0;
+          if (below_open) {
+            minus_mass = plus_mass_flux[f - stride[D]];
+            minus = plus_flux[f - stride[D]];
+          } else {
+            double unused_plus_mass = 0.0;
+            staggered_masses(i, j, k, f, minus_mass, unused_plus_mass);
+            minus = line.momentum_flux(f - stride[D], cd - 1, minus_mass);
+          }
+          const double source = after[f] - before[f] - (minus_mass - plus_mass);
+          const double momentum = before[f] * u[f] - (plus - minus) + source * u0[f];
+          out[f] = momentum / after[f];
+          // Momentum crossing into wall half cells leaves the fluid's unknowns.
+          const bool plus_wall = plus != 0.0 && !line.is_open(f + stride[D], cd + 1);
+          const bool minus_wall = minus != 0.0 && !below_open;
+          if (plus_wall || minus_wall) {
+            const Eigen::Vector3d x = face_centre(grid, E, i, j, k);
+            const Eigen::Vector3d half = 0.5 * h * Eigen::Vector3d::Unit(D);
+            const Eigen::Vector3d unit = Eigen::Vector3d::Unit(E);
+            if (plus_wall) {
+              wall.momentum[E] += plus;
+              wall.angular_momentum += (x + half).cross(plus * unit);
+            }
+            if (minus_wall) {
+              wall.momentum[E] -= minus;
+              wall.angular_momentum -= (x - half).cross(minus * unit);
+            }
+          }
+        }
+      }
+    }
+  }
+  for (const WallExchange& part : slab) {
+    total.momentum += part.momentum;
+    total.angular_momentum += part.angular_momentum;
+  }
+}
+
+/// The three components of the sweep along D, in the order E = 0, 1, 2.
+template <int D> WallExchange transport_sweep(SweepData& data) {
+  WallExchange total;
+  transport_component<D, 0>(data, total);
+  transport_component<D, 1>(data, total);
+  transport_component<D, 2>(data, total);
+  return total;
+}
+
 } // namespace
 
 WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const MacGeometry& mac,
@@ -89,116 +215,30 @@ WallExchange transport_momentum_sweep(const mesher::CutCellGrid& grid, const Mac
                                       const FaceArray& mass_before, const FaceArray& mass_after,
                                       const FaceArray& velocity_step_start, FaceArray& velocity,
                                       FaceArray& scratch) {
-  const int d = sweep_direction;
-  const double h = grid.spacing;
-  const Eigen::Vector3i flux_extent = grid.face_extent(d);
-  const Index flux_stride[3] = {1, flux_extent.x(),
-                                static_cast<Index>(flux_extent.x()) * flux_extent.y()};
-  WallExchange total;
-  // Momentum flux through the upper staggered face (along d) of each open e face. The lower flux
-  // of the next face along d is the same expression with the same operands, so it is taken from
-  // here instead of being evaluated a second time (same bits). Left uninitialised (only open
-  // faces are written and read), so no fill per sweep.
+  // The momentum flux through the upper staggered face (along d) of each open e face, and its
+  // mass flux: the lower flux of the next face along d is the same expression with the same
+  // operands, so it is taken from here instead of being evaluated a second time (same bits). Left
+  // uninitialised (only open faces are written and read), so no fill per sweep.
   std::size_t largest_face_count = 0;
   for (int e = 0; e < 3; ++e) {
     largest_face_count = std::max(largest_face_count, grid.face_count(e));
   }
-  const std::unique_ptr<double[]> plus_flux_storage(new double[largest_face_count]);
-  // The staggered mass flux through that upper face, kept for the same reason.
-  const std::unique_ptr<double[]> plus_mass_storage(new double[largest_face_count]);
-  double* const plus_flux = plus_flux_storage.get();
-  double* const plus_mass_flux = plus_mass_storage.get();
-  for (int e = 0; e < 3; ++e) {
-    const auto ue = static_cast<std::size_t>(e);
-    const Eigen::Vector3i n = grid.face_extent(e);
-    const Index stride[3] = {1, n.x(), static_cast<Index>(n.x()) * n.y()};
-    const Line line{velocity[ue].data(), mac.open[ue].data(), stride[d], n[d]};
-    const StaggeredMass staggered_masses{
-        mass_flux.data(), stride[d],      flux_stride[1], flux_stride[2],
-        flux_stride[d],   flux_stride[e], d == e};
-    const unsigned char* const open = mac.open[ue].data();
-    scratch[ue].resize(velocity[ue].size());
-    double* const out = scratch[ue].data();
-    std::vector<WallExchange> slab(static_cast<std::size_t>(n.z()));
-    const double* const u = velocity[ue].data();
-    const double* const u0 = velocity_step_start[ue].data();
-    const double* const before = mass_before[ue].data();
-    const double* const after = mass_after[ue].data();
-#pragma omp parallel
-    {
-#pragma omp for schedule(static)
-      for (int k = 0; k < n.z(); ++k) {
-        for (int j = 0; j < n.y(); ++j) {
-          const Index row = stride[1] * j + stride[2] * k;
-          for (int i = 0; i < n.x(); ++i) {
-            const Index f = row + i;
-            if (!open[f]) {
-              continue;
-            }
-            const int c[3] = {i, j, k};
-            double minus_mass = 0.0;
-            double plus_mass = 0.0;
-            staggered_masses(i, j, k, f, minus_mass, plus_mass);
-            plus_flux[f] = line.momentum_flux(f, c[d], plus_mass);
-            plus_mass_flux[f] = plus_mass;
-          }
-        }
-      }
-#pragma omp for schedule(static)
-      for (int k = 0; k < n.z(); ++k) {
-        WallExchange& wall = slab[static_cast<std::size_t>(k)];
-        for (int j = 0; j < n.y(); ++j) {
-          const Index row = stride[1] * j + stride[2] * k;
-          for (int i = 0; i < n.x(); ++i) {
-            const Index f = row + i;
-            if (!open[f]) {
-              out[f] = 0.0;
-              continue;
-            }
-            const int c[3] = {i, j, k};
-            const int cd = c[d];
-            // The lower staggered face of f is the upper one of the e face below along d: if that
-            // face is open, its mass and momentum fluxes are already known (same operands).
-            const double plus_mass = plus_mass_flux[f];
-            const double plus = plus_flux[f];
-            const bool below_open = line.is_open(f - stride[d], cd - 1);
-            double minus_mass = 0.0;
-            double minus = 0.0;
-            if (below_open) {
-              minus_mass = plus_mass_flux[f - stride[d]];
-              minus = plus_flux[f - stride[d]];
-            } else {
-              double unused_plus_mass = 0.0;
-              staggered_masses(i, j, k, f, minus_mass, unused_plus_mass);
-              minus = line.momentum_flux(f - stride[d], cd - 1, minus_mass);
-            }
-            const double source = after[f] - before[f] - (minus_mass - plus_mass);
-            const double momentum = before[f] * u[f] - (plus - minus) + source * u0[f];
-            out[f] = momentum / after[f];
-            // Momentum crossing into wall half cells leaves the fluid's unknowns.
-            const bool plus_wall = plus != 0.0 && !line.is_open(f + stride[d], cd + 1);
-            const bool minus_wall = minus != 0.0 && !below_open;
-            if (plus_wall || minus_wall) {
-              const Eigen::Vector3d x = face_centre(grid, e, i, j, k);
-              const Eigen::Vector3d half = 0.5 * h * Eigen::Vector3d::Unit(d);
-              const Eigen::Vector3d unit = Eigen::Vector3d::Unit(e);
-              if (plus_wall) {
-                wall.momentum[e] += plus;
-                wall.angular_momentum += (x + half).cross(plus * unit);
-              }
-              if (minus_wall) {
-                wall.momentum[e] -= minus;
-                wall.angular_momentum -= (x - half).cross(minus * unit);
-              }
-            }
-          }
-        }
-      }
-    }
-    for (const WallExchange& part : slab) {
-      total.momentum += part.momentum;
-      total.angular_momentum += part.angular_momentum;
-    }
+  const std::unique_ptr<double[]> plus_flux(new double[largest_face_count]);
+  const std::unique_ptr<double[]> plus_mass_flux(new double[largest_face_count]);
+  SweepData data{
+      grid,     mac,     mass_flux,       mass_before,         mass_after, velocity_step_start,
+      velocity, scratch, plus_flux.get(), plus_mass_flux.get()};
+  WallExchange total;
+  switch (sweep_direction) {
+  case 0:
+    total = transport_sweep<0>(data);
+    break;
+  case 1:
+    total = transport_sweep<1>(data);
+    break;
+  default:
+    total = transport_sweep<2>(data);
+    break;
   }
   for (int e = 0; e < 3; ++e) {
     velocity[static_cast<std::size_t>(e)].swap(scratch[static_cast<std::size_t>(e)]);
