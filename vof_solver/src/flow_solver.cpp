@@ -68,6 +68,7 @@ struct FlowSolver::Impl {
   Fluids fluids;
   SolverOptions options;
   detail::MacGeometry mac;
+  detail::WallCells walls;
   SweepMerging merging;
   PressurePoissonSolver poisson;
 
@@ -88,6 +89,7 @@ struct FlowSolver::Impl {
 
   Impl(mesher::CutCellGrid g, Fluids f, SolverOptions o)
       : grid(std::move(g)), fluids(f), options(o), mac(detail::make_mac_geometry(grid)),
+        walls(detail::find_wall_cells(grid)),
         merging(make_sweep_merging(grid, o.small_cell_merge_fraction)), poisson(grid, o.poisson) {}
 
   void check_state(const FluidState& state) const {
@@ -304,7 +306,7 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
       detail::total_body_force(grid, s.mac, frame, cell_mass, s.face_mass, s.acceleration);
   report.momentum_balance_force =
       report.body_force - (report.fluid_momentum - momentum_before) / dt;
-  report.wall_loads = detail::compute_wall_loads(grid, s.mac, s.pressure, cell_mass, frame,
+  report.wall_loads = detail::compute_wall_loads(grid, s.mac, s.walls, s.pressure, cell_mass, frame,
                                                  s.viscous_force, advection.wall_exchange, dt);
   report.liquid_volume = vof::liquid_volume(grid, s.c);
   report.liquid_volume_step_change =

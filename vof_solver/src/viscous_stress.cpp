@@ -36,12 +36,59 @@ std::size_t edge_index(const Eigen::Vector3i& extent, const int (&node)[3]) {
 
 } // namespace
 
-void compute_edge_viscosity(const mesher::CutCellGrid& grid,
-                            const std::vector<double>& cell_viscosity, FaceArray& edge_viscosity) {
+namespace {
+
+/// Harmonic mean of the viscosities of the (up to four) open cells around each edge along A; the
+/// axis is a template parameter so that the neighbour offsets and bounds fold at compile time.
+template <int A>
+void edge_viscosity_along(const mesher::CutCellGrid& grid, const std::vector<double>& fluidity,
+                          std::vector<double>& out) {
+  constexpr int b = (A + 1) % 3;
+  constexpr int c = (A + 2) % 3;
   const Eigen::Vector3i& cells = grid.cells;
   const std::size_t cell_stride[3] = {1, static_cast<std::size_t>(cells.x()),
                                       static_cast<std::size_t>(cells.x()) *
                                           static_cast<std::size_t>(cells.y())};
+  const Eigen::Vector3i extent = edge_extent(grid, A);
+  out.resize(static_cast<std::size_t>(extent.prod()));
+  const std::size_t sb = cell_stride[b];
+  const std::size_t sc = cell_stride[c];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < extent.z(); ++k) {
+    for (int j = 0; j < extent.y(); ++j) {
+      for (int i = 0; i < extent.x(); ++i) {
+        const int node[3] = {i, j, k};
+        // Cell (i, j, k) as a linear index; the four cells of the edge are it minus 0 or 1
+        // along b and c, in the order (-1, -1), (-1, 0), (0, -1), (0, 0).
+        const std::size_t corner = static_cast<std::size_t>(i) +
+                                   cell_stride[1] * static_cast<std::size_t>(j) +
+                                   cell_stride[2] * static_cast<std::size_t>(k);
+        const bool b_ok[2] = {node[b] - 1 >= 0, node[b] < cells[b]};
+        const bool c_ok[2] = {node[c] - 1 >= 0, node[c] < cells[c]};
+        double inverse_sum = 0.0;
+        int count = 0;
+        for (int db = 0; db < 2; ++db) {
+          for (int dc = 0; dc < 2; ++dc) {
+            if (!b_ok[db] || !c_ok[dc]) {
+              continue;
+            }
+            const std::size_t n = corner - (db == 0 ? sb : 0) - (dc == 0 ? sc : 0);
+            if (fluidity[n] > 0.0) {
+              inverse_sum += fluidity[n];
+              ++count;
+            }
+          }
+        }
+        out[edge_index(extent, node)] = count > 0 ? count / inverse_sum : 0.0;
+      }
+    }
+  }
+}
+
+} // namespace
+
+void compute_edge_viscosity(const mesher::CutCellGrid& grid,
+                            const std::vector<double>& cell_viscosity, FaceArray& edge_viscosity) {
   const std::vector<double>& open_volume = grid.open_volume_fraction;
   // 1 / mu of the open cells with mu > 0, else 0 (not counted): one division per cell instead of
   // four per edge, the same values.
@@ -52,45 +99,9 @@ void compute_edge_viscosity(const mesher::CutCellGrid& grid,
     const auto n = static_cast<std::size_t>(m);
     fluidity[n] = open_volume[n] > 0.0 && cell_viscosity[n] > 0.0 ? 1.0 / cell_viscosity[n] : 0.0;
   }
-  for (int a = 0; a < 3; ++a) {
-    const int b = (a + 1) % 3;
-    const int c = (a + 2) % 3;
-    const Eigen::Vector3i extent = edge_extent(grid, a);
-    std::vector<double>& out = edge_viscosity[static_cast<std::size_t>(a)];
-    out.resize(static_cast<std::size_t>(extent.prod()));
-    const std::size_t sb = cell_stride[b];
-    const std::size_t sc = cell_stride[c];
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < extent.z(); ++k) {
-      for (int j = 0; j < extent.y(); ++j) {
-        for (int i = 0; i < extent.x(); ++i) {
-          const int node[3] = {i, j, k};
-          // Cell (i, j, k) as a linear index; the four cells of the edge are it minus 0 or 1
-          // along b and c, in the order (-1, -1), (-1, 0), (0, -1), (0, 0).
-          const std::size_t corner = static_cast<std::size_t>(i) +
-                                     cell_stride[1] * static_cast<std::size_t>(j) +
-                                     cell_stride[2] * static_cast<std::size_t>(k);
-          const bool b_ok[2] = {node[b] - 1 >= 0, node[b] < cells[b]};
-          const bool c_ok[2] = {node[c] - 1 >= 0, node[c] < cells[c]};
-          double inverse_sum = 0.0;
-          int count = 0;
-          for (int db = 0; db < 2; ++db) {
-            for (int dc = 0; dc < 2; ++dc) {
-              if (!b_ok[db] || !c_ok[dc]) {
-                continue;
-              }
-              const std::size_t n = corner - (db == 0 ? sb : 0) - (dc == 0 ? sc : 0);
-              if (fluidity[n] > 0.0) {
-                inverse_sum += fluidity[n];
-                ++count;
-              }
-            }
-          }
-          out[edge_index(extent, node)] = count > 0 ? count / inverse_sum : 0.0;
-        }
-      }
-    }
-  }
+  edge_viscosity_along<0>(grid, fluidity, edge_viscosity[0]);
+  edge_viscosity_along<1>(grid, fluidity, edge_viscosity[1]);
+  edge_viscosity_along<2>(grid, fluidity, edge_viscosity[2]);
 }
 
 namespace {

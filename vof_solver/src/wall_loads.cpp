@@ -16,23 +16,17 @@ struct Partial {
 
 } // namespace
 
-WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                             const std::vector<double>& pressure,
-                             const std::vector<double>& cell_mass, const FrameMotion& frame,
-                             const FaceArray& viscous_force, const WallExchange& wall_exchange,
-                             double dt) {
+WallCells find_wall_cells(const mesher::CutCellGrid& grid) {
   const double h = grid.spacing;
   const double cell_volume = grid.cell_volume();
   const Eigen::Vector3i& cells = grid.cells;
-  std::vector<Partial> slab(static_cast<std::size_t>(cells.z() + 1));
   // Index distance from a cell's lower to its upper face normal to d.
   const std::size_t face_step[3] = {1, static_cast<std::size_t>(cells.x()),
                                     static_cast<std::size_t>(cells.x()) *
                                         static_cast<std::size_t>(cells.y())};
-
-#pragma omp parallel for schedule(static)
+  WallCells walls;
+  walls.slab_begin.push_back(0);
   for (int k = 0; k < cells.z(); ++k) {
-    Partial& part = slab[static_cast<std::size_t>(k)];
     for (int j = 0; j < cells.y(); ++j) {
       for (int i = 0; i < cells.x(); ++i) {
         const std::size_t c = grid.cell_index(i, j, k);
@@ -42,46 +36,75 @@ WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry&
         }
         // Area vector of the cell's wall (closure of its open faces) and, per axis, the part of
         // the open volume that the wall carries: V - (h^3/2)(a_- + a_+).
-        Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();
-        Eigen::Vector3d carried_volume = Eigen::Vector3d::Zero();
+        WallCell wall;
+        wall.cell = c;
         for (int d = 0; d < 3; ++d) {
           const auto ud = static_cast<std::size_t>(d);
           const std::size_t lower_face = grid.face_index(d, i, j, k);
           const double lower = grid.open_area_fraction[ud][lower_face];
           const double upper = grid.open_area_fraction[ud][lower_face + face_step[ud]];
-          area_vector[d] = -h * h * (upper - lower);
-          carried_volume[d] = open_volume * cell_volume - 0.5 * h * h * h * (lower + upper);
+          wall.area_vector[d] = -h * h * (upper - lower);
+          wall.carried_volume[d] = open_volume * cell_volume - 0.5 * h * h * h * (lower + upper);
         }
-        if (area_vector.isZero(0.0) && carried_volume.isZero(0.0)) {
+        if (wall.area_vector.isZero(0.0) && wall.carried_volume.isZero(0.0)) {
           continue; // interior cell (most of them): nothing on a wall
         }
-        const Eigen::Vector3d xc = grid.cell_centre(i, j, k);
-        const double density = cell_mass[c] / (open_volume * cell_volume);
-        const Eigen::Vector3d gradient = density * position_acceleration(frame, xc);
-        const Eigen::Vector3d f = pressure[c] * area_vector + gradient.cwiseProduct(carried_volume);
-        part.pressure_force += f;
-        if (grid.wall_area[c] > 0.0) {
-          part.pressure_moment += grid.wall_centroid[c].cross(f);
-        } else {
-          // Walls on grid faces (box grids): component d acts on the face it closes.
-          for (int d = 0; d < 3; ++d) {
-            Eigen::Vector3d arm = xc;
-            arm[d] += area_vector[d] > 0.0 ? 0.5 * h : (area_vector[d] < 0.0 ? -0.5 * h : 0.0);
-            part.pressure_moment += arm.cross(f[d] * Eigen::Vector3d::Unit(d));
-          }
+        wall.centre = grid.cell_centre(i, j, k);
+        walls.cells.push_back(wall);
+      }
+    }
+    walls.slab_begin.push_back(walls.cells.size());
+  }
+  return walls;
+}
+
+WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                             const WallCells& walls, const std::vector<double>& pressure,
+                             const std::vector<double>& cell_mass, const FrameMotion& frame,
+                             const FaceArray& viscous_force, const WallExchange& wall_exchange,
+                             double dt) {
+  const double h = grid.spacing;
+  const double cell_volume = grid.cell_volume();
+  const auto slabs = static_cast<int>(walls.slab_begin.size()) - 1;
+  std::vector<Partial> slab(static_cast<std::size_t>(slabs + 1));
+
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < slabs; ++k) {
+    Partial& part = slab[static_cast<std::size_t>(k)];
+    for (std::size_t m = walls.slab_begin[static_cast<std::size_t>(k)];
+         m < walls.slab_begin[static_cast<std::size_t>(k) + 1]; ++m) {
+      const WallCell& wall = walls.cells[m];
+      const std::size_t c = wall.cell;
+      const Eigen::Vector3d& xc = wall.centre;
+      const double density = cell_mass[c] / (grid.open_volume_fraction[c] * cell_volume);
+      const Eigen::Vector3d gradient = density * position_acceleration(frame, xc);
+      const Eigen::Vector3d f =
+          pressure[c] * wall.area_vector + gradient.cwiseProduct(wall.carried_volume);
+      part.pressure_force += f;
+      if (grid.wall_area[c] > 0.0) {
+        part.pressure_moment += grid.wall_centroid[c].cross(f);
+      } else {
+        // Walls on grid faces (box grids): component d acts on the face it closes.
+        for (int d = 0; d < 3; ++d) {
+          Eigen::Vector3d arm = xc;
+          arm[d] +=
+              wall.area_vector[d] > 0.0 ? 0.5 * h : (wall.area_vector[d] < 0.0 ? -0.5 * h : 0.0);
+          part.pressure_moment += arm.cross(f[d] * Eigen::Vector3d::Unit(d));
         }
       }
     }
   }
 
   // Viscous part: the force on the wall from face f is -F_f e_e at the face centre x_f, so per
-  // axis e only sum F_f and sum F_f x_f are needed (moment = -(sum F_f x_f) x e_e).
+  // axis e only sum F_f and sum F_f x_f are needed (moment = -(sum F_f x_f) x e_e). x_f is affine
+  // in the face's indices, x_f = origin + h (i, j, k) + (h/2)(1, 1, 1) - (h/2) e_e, so the sums
+  // run over F_f and F_f (i, j, k) and x_f enters once per axis.
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
     const Eigen::Vector3i n = grid.face_extent(e);
     struct FaceSums {
       double force = 0.0;
-      Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+      Eigen::Vector3d index_moment = Eigen::Vector3d::Zero(); ///< sum F_f (i, j, k)
     };
     std::vector<FaceSums> face_slab(static_cast<std::size_t>(n.z()));
     const std::vector<double>& force = viscous_force[ue];
@@ -89,13 +112,19 @@ WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry&
       FaceSums& part = face_slab[static_cast<std::size_t>(face.k)];
       const double f = force[face.index];
       part.force += f;
-      part.first_moment += f * face_centre(grid, e, face.i, face.j, face.k);
+      part.index_moment += f * Eigen::Vector3d(face.i, face.j, face.k);
     });
-    const Eigen::Vector3d unit = Eigen::Vector3d::Unit(e);
+    FaceSums sums; // slabs in order: the same bits with any thread count
     for (const FaceSums& part : face_slab) {
-      slab.back().viscous_force -= part.force * unit;
-      slab.back().viscous_moment -= part.first_moment.cross(unit);
+      sums.force += part.force;
+      sums.index_moment += part.index_moment;
     }
+    const Eigen::Vector3d offset =
+        grid.origin + 0.5 * h * (Eigen::Vector3d::Ones() - Eigen::Vector3d::Unit(e));
+    const Eigen::Vector3d first_moment = sums.force * offset + h * sums.index_moment;
+    const Eigen::Vector3d unit = Eigen::Vector3d::Unit(e);
+    slab.back().viscous_force -= sums.force * unit;
+    slab.back().viscous_moment -= first_moment.cross(unit);
   }
 
   WallLoads loads;

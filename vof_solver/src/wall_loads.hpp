@@ -24,8 +24,25 @@
 
 namespace sloshkit::vof::detail {
 
+/// An open cell with a wall part: its A_c and W_c (above), m^2 and m^3, and its centre, m.
+struct WallCell {
+  std::size_t cell = 0;
+  Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();
+  Eigen::Vector3d carried_volume = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+};
+
+/// The wall cells of a grid in (k, j, i) order; slab k holds cells [slab_begin[k],
+/// slab_begin[k + 1]). Geometry only, so found once per grid (most cells have no wall part).
+struct WallCells {
+  std::vector<WallCell> cells;
+  std::vector<std::size_t> slab_begin;
+};
+
+WallCells find_wall_cells(const mesher::CutCellGrid& grid);
+
 WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                             const std::vector<double>& pressure,
+                             const WallCells& walls, const std::vector<double>& pressure,
                              const std::vector<double>& cell_mass, const FrameMotion& frame,
                              const FaceArray& viscous_force, const WallExchange& wall_exchange,
                              double dt);
