@@ -32,6 +32,32 @@ MacGeometry make_mac_geometry(const mesher::CutCellGrid& grid) {
       }
     }
   }
+  for (int e = 0; e < 3; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    const Eigen::Vector3i n = grid.face_extent(e);
+    const std::size_t stride[3] = {1, static_cast<std::size_t>(n.x()),
+                                   static_cast<std::size_t>(n.x()) *
+                                       static_cast<std::size_t>(n.y())};
+    mac.open_neighbours[ue].assign(grid.face_count(e), 0);
+    for (int k = 0; k < n.z(); ++k) {
+      for (int j = 0; j < n.y(); ++j) {
+        for (int i = 0; i < n.x(); ++i) {
+          const int coordinate[3] = {i, j, k};
+          const std::size_t f = grid.face_index(e, i, j, k);
+          unsigned char bits = 0;
+          for (int d = 0; d < 3; ++d) {
+            if (coordinate[d] > 0 && mac.open[ue][f - stride[d]] != 0) {
+              bits |= static_cast<unsigned char>(1U << (2 * d));
+            }
+            if (coordinate[d] + 1 < n[d] && mac.open[ue][f + stride[d]] != 0) {
+              bits |= static_cast<unsigned char>(1U << (2 * d + 1));
+            }
+          }
+          mac.open_neighbours[ue][f] = bits;
+        }
+      }
+    }
+  }
   return mac;
 }
 

@@ -30,6 +30,9 @@ using FaceArray = std::array<std::vector<double>, 3>;
 struct MacGeometry {
   std::array<std::vector<unsigned char>, 3> open; ///< 1 where the face carries a velocity unknown
   FaceArray face_volume;                          ///< V_f, m^3 (0 on wall faces)
+  /// Per face normal to e: bit 2d (2d + 1) is set where the next face normal to e along -d (+d)
+  /// lies inside the array and is open; the bounds and open tests of a face stencil in one load.
+  std::array<std::vector<unsigned char>, 3> open_neighbours;
 };
 
 MacGeometry make_mac_geometry(const mesher::CutCellGrid& grid);

@@ -22,36 +22,40 @@ double van_leer_slope(double backward, double forward) {
 
 using Index = std::ptrdiff_t;
 
-// The e faces of one sweep along d, as raw arrays: the velocity, the open flags, the index step
-// along d and the number of e faces along d. `coordinate` is a face's index along d; faces outside
-// the array count as closed, and closed faces carry u = 0.
+// The e faces of one sweep along d, as raw arrays: the velocity, the open flags of each face's
+// neighbours along d (MacGeometry::open_neighbours) and the index step along d. Faces outside the
+// array count as closed, and closed faces carry u = 0.
 struct Line {
   const double* velocity;
-  const unsigned char* open;
+  const unsigned char* neighbours;
   Index stride;
-  int extent;
+  unsigned char lower_bit; ///< the neighbour along -d is open
+  unsigned char upper_bit; ///< the neighbour along +d is open
 
-  bool is_open(Index index, int coordinate) const {
-    return coordinate >= 0 && coordinate < extent && open[index] != 0;
-  }
-  double u(Index index, int coordinate) const {
-    return is_open(index, coordinate) ? velocity[index] : 0.0;
-  }
-  // Momentum flux through the staggered face between e-faces lo and lo + 1 (along d) for the
-  // mass flux `mass`: van Leer limited upwind value; a wall half cell upwind carries nothing.
-  double momentum_flux(Index lo, int lo_coordinate, double mass) const {
-    const bool forward = mass >= 0.0;
-    const Index upwind = forward ? lo : lo + stride;
-    const int upwind_coordinate = forward ? lo_coordinate : lo_coordinate + 1;
-    if (!is_open(upwind, upwind_coordinate)) {
-      return 0.0;
-    }
-    const Index step = forward ? stride : -stride;
-    const int coordinate_step = forward ? 1 : -1;
+  bool lower_open(Index f) const { return (neighbours[f] & lower_bit) != 0; }
+  bool upper_open(Index f) const { return (neighbours[f] & upper_bit) != 0; }
+  // Momentum flux for the mass flux `mass` through the staggered face on the downwind side of the
+  // open face `upwind` (along +d when `forward`): van Leer limited upwind value.
+  double upwind_flux(Index upwind, bool forward, double mass) const {
     const double uc = velocity[upwind];
-    const double ud = u(upwind + step, upwind_coordinate + coordinate_step);
-    const double uu = u(upwind - step, upwind_coordinate - coordinate_step);
+    const double above = upper_open(upwind) ? velocity[upwind + stride] : 0.0;
+    const double below = lower_open(upwind) ? velocity[upwind - stride] : 0.0;
+    const double ud = forward ? above : below;
+    const double uu = forward ? below : above;
     return mass * (uc + 0.5 * van_leer_slope(uc - uu, ud - uc));
+  }
+  // Momentum flux through the upper staggered face (along d) of the open face f; a wall half cell
+  // upwind carries nothing.
+  double plus_flux(Index f, double mass) const {
+    if (mass >= 0.0) {
+      return upwind_flux(f, true, mass);
+    }
+    return upper_open(f) ? upwind_flux(f + stride, false, mass) : 0.0;
+  }
+  // The same through the lower staggered face of the open face f whose neighbour along -d is
+  // closed (or outside the grid).
+  double minus_flux_from_wall(Index f, double mass) const {
+    return mass >= 0.0 ? 0.0 : upwind_flux(f, false, mass);
   }
 };
 
@@ -108,7 +112,9 @@ template <int D, int E> void transport_component(SweepData& data, WallExchange& 
                                 static_cast<Index>(flux_extent.x()) * flux_extent.y()};
   const Eigen::Vector3i n = grid.face_extent(E);
   const Index stride[3] = {1, n.x(), static_cast<Index>(n.x()) * n.y()};
-  const Line line{data.velocity[E].data(), data.mac.open[E].data(), stride[D], n[D]};
+  const Line line{data.velocity[E].data(), data.mac.open_neighbours[E].data(), stride[D],
+                  static_cast<unsigned char>(1U << (2 * D)),
+                  static_cast<unsigned char>(1U << (2 * D + 1))};
   const StaggeredMass staggered_masses{
       data.mass_flux.data(), stride[D],      flux_stride[1], flux_stride[2],
       flux_stride[D],        flux_stride[E], D == E};
@@ -133,11 +139,10 @@ template <int D, int E> void transport_component(SweepData& data, WallExchange& 
           if (!open[f]) {
             continue;
           }
-          const int c[3] = {i, j, k};
           double minus_mass = 0.0;
           double plus_mass = 0.0;
           staggered_masses(i, j, k, f, minus_mass, plus_mass);
-          plus_flux[f] = line.momentum_flux(f, c[D], plus_mass);
+          plus_flux[f] = line.plus_flux(f, plus_mass);
           plus_mass_flux[f] = plus_mass;
         }
       }
@@ -153,13 +158,11 @@ template <int D, int E> void transport_component(SweepData& data, WallExchange& 
             out[f] = 0.0;
             continue;
           }
-          const int c[3] = {i, j, k};
-          const int cd = c[D];
           // The lower staggered face of f is the upper one of the e face below along d: if that
           // face is open, its mass and momentum fluxes are already known (same operands).
           const double plus_mass = plus_mass_flux[f];
           const double plus = plus_flux[f];
-          const bool below_open = line.is_open(f - stride[D], cd - 1);
+          const bool below_open = line.lower_open(f);
           double minus_mass = 0.0;
           double minus = 0.0;
           if (below_open) {
@@ -168,13 +171,13 @@ template <int D, int E> void transport_component(SweepData& data, WallExchange& 
           } else {
             double unused_plus_mass = 0.0;
             staggered_masses(i, j, k, f, minus_mass, unused_plus_mass);
-            minus = line.momentum_flux(f - stride[D], cd - 1, minus_mass);
+            minus = line.minus_flux_from_wall(f, minus_mass);
           }
           const double source = after[f] - before[f] - (minus_mass - plus_mass);
           const double momentum = before[f] * u[f] - (plus - minus) + source * u0[f];
           out[f] = momentum / after[f];
           // Momentum crossing into wall half cells leaves the fluid's unknowns.
-          const bool plus_wall = plus != 0.0 && !line.is_open(f + stride[D], cd + 1);
+          const bool plus_wall = plus != 0.0 && !line.upper_open(f);
           const bool minus_wall = minus != 0.0 && !below_open;
           if (plus_wall || minus_wall) {
             const Eigen::Vector3d x = face_centre(grid, E, i, j, k);

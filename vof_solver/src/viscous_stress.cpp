@@ -107,20 +107,17 @@ void compute_edge_viscosity(const mesher::CutCellGrid& grid,
 namespace {
 
 // One shear term mu_edge (du_e/dx_d + du_d/dx_e) of the e-face momentum at the edge between the
-// e faces lo and hi = lo + e_d (linear indices, with whether each lies inside the grid), with the
-// d faces at hi of the cells hi - e_e and hi and the edge viscosity at hi.
+// e faces lo and hi = lo + e_d (linear indices, with whether each is open), with the d faces at hi
+// of the cells hi - e_e and hi and the edge viscosity at hi.
 struct ShearTerm {
   const std::vector<double>& u;
-  const std::vector<unsigned char>& open;
   const std::vector<double>& v;
   const std::vector<double>& edge;
   double h;
   bool no_slip;
 
-  double operator()(std::size_t lo, bool lo_inside, std::size_t hi, bool hi_inside,
+  double operator()(std::size_t lo, bool lo_open, std::size_t hi, bool hi_open,
                     std::size_t d_face_hi, std::size_t d_face_hi_left, std::size_t edge_hi) const {
-    const bool lo_open = lo_inside && open[lo] != 0;
-    const bool hi_open = hi_inside && open[hi] != 0;
     double due_dxd = 0.0;
     if (lo_open && hi_open) {
       due_dxd = (u[hi] - u[lo]) / h;
@@ -148,9 +145,9 @@ double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry&
                              const FaceArray& edge_viscosity, WallCondition wall,
                              const FaceArray& velocity, const FaceArray& face_mass,
                              FaceArray& force) {
-  // The stresses of viscous_stress.hpp with linear strides and bounds checks only along the axis
-  // that can leave the grid (this is a hot loop of the step). An open e face has both cells inside
-  // the grid, so only the tangential neighbours along d need a check.
+  // The stresses of viscous_stress.hpp with linear strides (this is a hot loop of the step). An
+  // open e face has both cells inside the grid; whether its tangential neighbours along d are
+  // inside and open is read from MacGeometry::open_neighbours.
   const double h = grid.spacing;
   const double area = h * h;
   const bool no_slip = wall == WallCondition::no_slip;
@@ -177,13 +174,14 @@ double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry&
     const Eigen::Vector3i n = grid.face_extent(e);
     const std::vector<double>& u = velocity[ue];
     const std::vector<unsigned char>& open = mac.open[ue];
+    const std::vector<unsigned char>& neighbours = mac.open_neighbours[ue];
     const std::array<std::size_t, 3>& se = face_stride[ue];
     // The two tangential directions in increasing order, their shear terms and strides.
     const int tangent[2] = {e == 0 ? 1 : 0, e == 2 ? 1 : 2};
     const ShearTerm shear[2] = {
-        {u, open, velocity[static_cast<std::size_t>(tangent[0])],
+        {u, velocity[static_cast<std::size_t>(tangent[0])],
          edge_viscosity[static_cast<std::size_t>(3 - e - tangent[0])], h, no_slip},
-        {u, open, velocity[static_cast<std::size_t>(tangent[1])],
+        {u, velocity[static_cast<std::size_t>(tangent[1])],
          edge_viscosity[static_cast<std::size_t>(3 - e - tangent[1])], h, no_slip}};
 #pragma omp parallel for schedule(static) reduction(max : largest_rate)
     for (int k = 0; k < n.z(); ++k) {
@@ -204,7 +202,6 @@ double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry&
           double total = 2.0 * cell_mu(right) * (u[f + se[ue]] - uf) / h -
                          2.0 * cell_mu(left) * (uf - u[f - se[ue]]) / h;
           double diagonal = 2.0 * cell_mu(right) + 2.0 * cell_mu(left);
-          const int coordinate[3] = {i, j, k};
           for (int t = 0; t < 2; ++t) {
             const int d = tangent[t];
             const auto ud = static_cast<std::size_t>(d);
@@ -212,16 +209,15 @@ double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry&
             const std::array<std::size_t, 3>& sa = edge_stride[static_cast<std::size_t>(3 - e - d)];
             const std::size_t d_face = ui + sd[1] * uj + sd[2] * uk;
             const std::size_t edge = ui + sa[1] * uj + sa[2] * uk;
-            const int cd = coordinate[d];
+            const bool below_open = (neighbours[f] & (1U << (2 * d))) != 0;
+            const bool above_open = (neighbours[f] & (1U << (2 * d + 1))) != 0;
             // Edge at the upper side along d (lo = this face) and at the lower side (hi = this
             // face).
-            const double upper = shear[t](f, true, f + se[ud], cd + 1 < n[d], d_face + sd[ud],
+            const double upper = shear[t](f, true, f + se[ud], above_open, d_face + sd[ud],
                                           d_face + sd[ud] - sd[ue], edge + sa[ud]);
             const double lower =
-                shear[t](f - se[ud], cd - 1 >= 0, f, true, d_face, d_face - sd[ue], edge);
+                shear[t](f - se[ud], below_open, f, true, d_face, d_face - sd[ue], edge);
             total += upper - lower;
-            const bool below_open = cd - 1 >= 0 && open[f - se[ud]] != 0;
-            const bool above_open = cd + 1 < n[d] && open[f + se[ud]] != 0;
             diagonal += shear[t].edge[edge] * (below_open ? 1.0 : wall_factor);
             diagonal += shear[t].edge[edge + sa[ud]] * (above_open ? 1.0 : wall_factor);
           }
