@@ -319,11 +319,9 @@ template <class Scalar> void Multigrid<Scalar>::cycle(std::size_t l, const Team&
     solve_coarsest(b, x);
     return;
   }
-  const RowRange padded = team.share(static_cast<int>(x.size()));
-  std::fill(x.begin() + padded.begin, x.begin() + padded.end, Scalar(0));
-  team.barrier();
+  // Zero initial guess: the first sweep starts from x = 0 without reading it.
   for (int sweep = 0; sweep < smoothing_sweeps_; ++sweep) {
-    gauss_seidel_sweep(level, b, x, 0, team);
+    gauss_seidel_sweep(level, b, x, 0, sweep == 0, team);
   }
   const MultigridLevel<Scalar>& coarse = levels_[l + 1];
   restrict_residual(level, b, x, coarse, rhs_[l + 1], team.share(coarse.row_count()));
@@ -333,7 +331,7 @@ template <class Scalar> void Multigrid<Scalar>::cycle(std::size_t l, const Team&
               team.share(level.row_count()));
   team.barrier();
   for (int sweep = 0; sweep < smoothing_sweeps_; ++sweep) {
-    gauss_seidel_sweep(level, b, x, 1, team);
+    gauss_seidel_sweep(level, b, x, 1, false, team);
   }
 }
 

@@ -197,11 +197,31 @@ void gauss_seidel_plane(const MultigridLevel<Scalar>& level, const Scalar* __res
   }
 }
 
+/// x_c = b_c / D_c on the cells of one colour in the x-lines of plane k: the update above when all
+/// neighbours hold 0 (the sum b_c + 0 is b_c, except that -0 becomes +0).
+template <class Scalar>
+void gauss_seidel_plane_from_zero(const MultigridLevel<Scalar>& level, const Scalar* __restrict bp,
+                                  Scalar* __restrict xp, int k, int colour) {
+  const Scalar* __restrict inv = level.inverse_diagonal.data();
+  const int ny = level.cells.y();
+  for (int j = 0; j < ny; ++j) {
+    const int row = j + ny * k;
+    const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
+    const int first_i = level.row_first[static_cast<std::size_t>(row)];
+    const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
+    const int first = first_i + ((j + k + colour + first_i) & 1);
+    for (std::ptrdiff_t c = start + first; c < end; c += 2) {
+      xp[c] = bp[c] * inv[c];
+    }
+  }
+}
+
 } // namespace
 
 template <class Scalar>
 void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
-                        std::vector<Scalar>& x, int first_colour, const Team& team) {
+                        std::vector<Scalar>& x, int first_colour, bool from_zero,
+                        const Team& team) {
   const int second_colour = 1 - first_colour;
   const Scalar* bp = b.data();
   Scalar* xp = x.data();
@@ -213,7 +233,11 @@ void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<S
   // Every update thus reads the same operands as two separate half sweeps, for any block split.
   const RowRange planes = team.share(level.cells.z());
   for (int k = planes.begin; k < planes.end; ++k) {
-    gauss_seidel_plane(level, bp, xp, k, first_colour);
+    if (from_zero) {
+      gauss_seidel_plane_from_zero(level, bp, xp, k, first_colour);
+    } else {
+      gauss_seidel_plane(level, bp, xp, k, first_colour);
+    }
     if (k - 1 > planes.begin) {
       gauss_seidel_plane(level, bp, xp, k - 1, second_colour);
     }
@@ -238,8 +262,8 @@ template void residual_and_norm(const MultigridLevel<double>&, const std::vector
                                 const std::vector<double>&, std::vector<double>&,
                                 std::vector<double>&, RowRange);
 template void gauss_seidel_sweep(const MultigridLevel<float>&, const std::vector<float>&,
-                                 std::vector<float>&, int, const Team&);
+                                 std::vector<float>&, int, bool, const Team&);
 template void gauss_seidel_sweep(const MultigridLevel<double>&, const std::vector<double>&,
-                                 std::vector<double>&, int, const Team&);
+                                 std::vector<double>&, int, bool, const Team&);
 
 } // namespace sloshkit::vof::detail

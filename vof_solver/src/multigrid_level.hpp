@@ -108,10 +108,12 @@ void residual_and_norm(const MultigridLevel<Scalar>& level, const std::vector<Sc
                        std::vector<double>& partials, RowRange rows);
 /// One red-black Gauss-Seidel sweep, the cells with (i + j + k) % 2 == first_colour, then the
 /// others, by the whole team (a collective call: every thread of `team` calls it; x is complete
-/// for every thread on return).
+/// for every thread on return). With `from_zero` the sweep starts from x = 0 without reading x:
+/// the first colour is b / D, so x needs no zero fill (its spans are all written; entries outside
+/// them must hold 0, as they do from allocation).
 template <class Scalar>
 void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
-                        std::vector<Scalar>& x, int first_colour, const Team& team);
+                        std::vector<Scalar>& x, int first_colour, bool from_zero, const Team& team);
 /// Sum of per-row partials in row order (the same bits for any split of the rows).
 double sum_in_row_order(const std::vector<double>& partials);
 
