@@ -139,7 +139,9 @@ void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Sca
   }
 }
 
-/// x[c] += scale * e[parent(c)] on the active fine cells of the rows `fine_rows`.
+/// x[c] += scale * e[parent(c)] on the fine cells of the rows' spans `fine_rows`. Cells of a span
+/// that are not unknowns get a value too (no test per cell): the post-smoothing sweep that always
+/// follows writes them back to exactly 0, since their inverse diagonal is 0.
 template <class Scalar>
 void prolong_add(const MultigridLevel<Scalar>& coarse, const std::vector<Scalar>& e, Scalar scale,
                  const MultigridLevel<Scalar>& fine, std::vector<Scalar>& x, RowRange fine_rows) {
