@@ -91,7 +91,34 @@ struct CompletedCells {
   std::vector<std::array<double, 3>> neighbour_fill;
 };
 
-using Polygon = std::vector<Eigen::Vector3d>;
+/// A fixed-capacity list on the stack. The polygons and face sets below are built for every cut
+/// cell next to the interface in every step (and clipped in every Newton iteration of its plane),
+/// so they must not allocate.
+template <class T, std::size_t Capacity> class FixedList {
+ public:
+  void push_back(const T& value) {
+    if (count_ == Capacity) {
+      throw std::logic_error("height_function: a cut-cell polygon exceeded its vertex bound");
+    }
+    item_[count_++] = value;
+  }
+  std::size_t size() const { return count_; }
+  const T& operator[](std::size_t m) const { return item_[m]; }
+  T* begin() { return item_.data(); }
+  T* end() { return item_.data() + count_; }
+  const T* begin() const { return item_.data(); }
+  const T* end() const { return item_.data() + count_; }
+
+ private:
+  std::array<T, Capacity> item_{};
+  std::size_t count_ = 0;
+};
+
+/// A convex polygon: a cube face (4 vertices) or a plane section of the cube (at most 6), clipped
+/// by at most two planes, has at most 8 vertices.
+using Polygon = FixedList<Eigen::Vector3d, 8>;
+/// The boundary of the open part of a cut cube: at most its 6 clipped faces and the wall.
+using Faces = FixedList<Polygon, 7>;
 
 /// Sutherland-Hodgman: the part of `polygon` with m . x <= b (orientation kept).
 Polygon clipped(const Polygon& polygon, const Eigen::Vector3d& m, double b) {
@@ -119,8 +146,8 @@ Eigen::Vector3d area_vector(const Polygon& polygon) {
 }
 
 /// The boundary of the open part of the unit cube, {n_w . xi <= beta}, as outward polygons.
-std::vector<Polygon> open_part_faces(const Eigen::Vector3d& wall_normal, double beta) {
-  std::vector<Polygon> faces;
+Faces open_part_faces(const Eigen::Vector3d& wall_normal, double beta) {
+  Faces faces;
   for (int d = 0; d < 3; ++d) {
     const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
     for (const int side : {0, 1}) {
@@ -142,7 +169,10 @@ std::vector<Polygon> open_part_faces(const Eigen::Vector3d& wall_normal, double 
       }
     }
   }
-  Polygon wall = plane_polygon({wall_normal, beta});
+  Polygon wall;
+  for (const Eigen::Vector3d& x : plane_polygon({wall_normal, beta})) {
+    wall.push_back(x);
+  }
   if (area_vector(wall).dot(wall_normal) < 0.0) {
     std::reverse(wall.begin(), wall.end());
   }
@@ -160,8 +190,7 @@ struct VolumeBelow {
 /// Volume of the polyhedron bounded by `faces` (outward) cut by n . xi <= alpha: the divergence
 /// theorem V = (1/3) sum_f x_f . A_f, the cap on the plane closing the surface (its area vector
 /// is minus the sum of the others).
-VolumeBelow volume_below(const std::vector<Polygon>& faces, const Eigen::Vector3d& n,
-                         double alpha) {
+VolumeBelow volume_below(const Faces& faces, const Eigen::Vector3d& n, double alpha) {
   double sum = 0.0;
   Eigen::Vector3d cap = Eigen::Vector3d::Zero();
   for (const Polygon& face : faces) {
@@ -179,8 +208,7 @@ VolumeBelow volume_below(const std::vector<Polygon>& faces, const Eigen::Vector3
 
 /// The plane of normal n holding the fraction c of the open part of a cut cell: Newton on alpha
 /// from the whole-cube plane, kept inside a bisection bracket (the volume is monotone in alpha).
-InterfacePlane plane_in_open_part(const Eigen::Vector3d& n, double c,
-                                  const std::vector<Polygon>& faces) {
+InterfacePlane plane_in_open_part(const Eigen::Vector3d& n, double c, const Faces& faces) {
   double lo = 0.0, hi = 0.0;
   for (int d = 0; d < 3; ++d) {
     lo += std::min(n[d], 0.0);
@@ -209,7 +237,7 @@ std::array<double, 3> neighbour_fill(const mesher::CutCellGrid& grid, const std:
   const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
   const double open_fraction = grid.open_volume_fraction[n];
   const Eigen::Vector3d solid_normal = -grid.wall_normal[n] / grid.wall_normal[n].lpNorm<1>();
-  const std::vector<Polygon> closed_faces =
+  const Faces closed_faces =
       open_part_faces(solid_normal, plane_alpha(solid_normal, 1.0 - open_fraction));
   std::array<double, 3> out;
   out.fill(std::numeric_limits<double>::quiet_NaN());
@@ -266,7 +294,7 @@ CompletedCells complete_cut_cells(const mesher::CutCellGrid& grid, const std::ve
     const std::size_t n = grid.cell_index(p.x(), p.y(), p.z());
     const Eigen::Vector3d wall_normal =
         grid.wall_normal[n] / grid.wall_normal[n].lpNorm<1>(); // out of the fluid
-    const std::vector<Polygon> faces =
+    const Faces faces =
         open_part_faces(wall_normal, plane_alpha(wall_normal, grid.open_volume_fraction[n]));
     const InterfacePlane* plane = contact.plane(n);
     const Eigen::Vector3d normal =
