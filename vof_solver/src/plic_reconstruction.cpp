@@ -122,13 +122,15 @@ Stencil27 gather_stencil(const mesher::CutCellGrid& grid, const std::vector<doub
                          int j, int k) {
   Stencil27 s{};
   const double centre = c[grid.cell_index(i, j, k)];
+  const bool interior = i > 0 && j > 0 && k > 0 && i + 1 < grid.cells.x() &&
+                        j + 1 < grid.cells.y() && k + 1 < grid.cells.z();
   for (int e = -1; e <= 1; ++e) {
     for (int b = -1; b <= 1; ++b) {
       for (int a = -1; a <= 1; ++a) {
         const int ii = i + a, jj = j + b, kk = k + e;
         double value = centre;
-        if (ii >= 0 && jj >= 0 && kk >= 0 && ii < grid.cells.x() && jj < grid.cells.y() &&
-            kk < grid.cells.z()) {
+        if (interior || (ii >= 0 && jj >= 0 && kk >= 0 && ii < grid.cells.x() &&
+                         jj < grid.cells.y() && kk < grid.cells.z())) {
           const std::size_t n = grid.cell_index(ii, jj, kk);
           if (grid.open_volume_fraction[n] > 0.0) {
             value = c[n];
