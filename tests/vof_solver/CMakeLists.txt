@@ -13,6 +13,10 @@ sloshkit_add_test(NAME ns_hydrostatic_test SOURCES ns_hydrostatic_test.cpp LIBS 
   LABELS validation)
 sloshkit_add_test(NAME ns_time_step_test SOURCES ns_time_step_test.cpp LIBS sloshkit::vof_solver
   LABELS unit)
+sloshkit_add_test(NAME mac_geometry_test SOURCES mac_geometry_test.cpp LIBS sloshkit::vof_solver
+  LABELS unit)
+target_include_directories(mac_geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
+target_link_libraries(mac_geometry_test PRIVATE OpenMP::OpenMP_CXX)
 sloshkit_add_test(NAME ns_slosh_test SOURCES ns_slosh_test.cpp LIBS sloshkit::vof_solver
   LABELS validation)
 sloshkit_add_test(NAME ns_conservation_test SOURCES ns_conservation_test.cpp
