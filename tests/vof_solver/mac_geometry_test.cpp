@@ -76,8 +76,8 @@ TEST(MacGeometry, WallCellsAreTheOpenCellsWithAWallPart) {
           const double lower = grid.open_area_fraction[ud][grid.face_index(d, i, j, k)];
           const double upper =
               grid.open_area_fraction[ud][grid.face_index(d, up.x(), up.y(), up.z())];
-          has_wall =
-              has_wall || upper != lower || open * h * h * h != 0.5 * h * h * h * (lower + upper);
+          has_wall = has_wall || upper != lower ||
+                     open * grid.cell_volume() - 0.5 * h * h * h * (lower + upper) != 0.0;
         }
         if (!has_wall) {
           continue;
