@@ -1,6 +1,7 @@
 // Validations 4 and 5 of issue 3.
-// 4. Liquid volume under sloshing driven by a lateral acceleration: the split VOF sweeps conserve
-//    the liquid to round-off when the face velocity is discretely divergence free.
+// 4. Liquid volume under sloshing driven by a lateral acceleration, in an upright cylinder and in
+//    the SPICEsat tank: the split VOF sweeps conserve the liquid to round-off when the face
+//    velocity is discretely divergence free.
 // 5. Density-ratio stress (830): a water blob thrown through air in a closed box under gravity
 //    stays bounded, and the fluid's total momentum obeys
 //      P(t) - P(0) = sum over steps of (F_body - F_wall) dt
@@ -9,7 +10,9 @@
 
 #include "ns_test_grids.hpp"
 
+#include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/cut_cell_grid.hpp"
+#include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -20,14 +23,16 @@
 namespace sloshkit::vof {
 namespace {
 
-TEST(NsConservation, LiquidVolumeUnderLateralSlosh) {
-  const mesher::CutCellGrid grid = test::make_upright_cylinder_grid(0.045, 0.07, 6);
+/// Liquid below z = level, gravity -z and the tank accelerating at 2 m/s^2 along `lateral`, 2000
+/// steps; prints and checks the largest relative change of the liquid volume.
+void expect_volume_kept_under_lateral_slosh(const mesher::CutCellGrid& grid, double level,
+                                            const Eigen::Vector3d& lateral, const char* label) {
   FlowSolver solver(grid, Fluids{}, test::test_options());
   FluidState state = solver.make_state(
-      test::liquid_from_level_set(grid, [](const Eigen::Vector3d& x) { return x.z() - 0.04; }));
+      test::liquid_from_level_set(grid, [&](const Eigen::Vector3d& x) { return x.z() - level; }));
   FrameMotion frame;
   frame.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
-  frame.origin_acceleration = Eigen::Vector3d(2.0, 0.0, 0.0); // the tank accelerates along +x
+  frame.origin_acceleration = 2.0 * lateral; // the tank accelerates along `lateral`
   const double initial = solver.liquid_volume(state);
   double drift = 0.0;
   double max_velocity = 0.0;
@@ -37,11 +42,29 @@ TEST(NsConservation, LiquidVolumeUnderLateralSlosh) {
     drift = std::max(drift, std::abs(report.liquid_volume / initial - 1.0));
     max_velocity = std::max(max_velocity, report.max_velocity);
   }
-  std::printf("lateral slosh, %d steps to t = %.2f s (max |u| %.3f m/s): liquid volume drift "
+  std::printf("%s: lateral slosh, %d steps to t = %.2f s (max |u| %.3f m/s): liquid volume drift "
               "measured %.3e relative, tolerance 1e-12\n",
-              steps, state.time, max_velocity, drift);
+              label, steps, state.time, max_velocity, drift);
   EXPECT_GT(max_velocity, 0.01); // it really sloshed
   EXPECT_LT(drift, 1e-12);
+}
+
+TEST(NsConservation, LiquidVolumeUnderLateralSlosh) {
+  expect_volume_kept_under_lateral_slosh(test::make_upright_cylinder_grid(0.045, 0.07, 6), 0.04,
+                                         Eigen::Vector3d::UnitX(), "cylinder, 6 cells/R");
+}
+
+TEST(NsConservation, LiquidVolumeUnderLateralSloshInTheSpicesatTank) {
+  // The SPICEsat tank (axis x) at 6 mm cells, liquid below z = 14.4 mm (70 % of the cylinder's
+  // cross-section), driven across its axis.
+  mesher::TankSpec spec;
+  spec.inside_diameter = 0.09;
+  spec.straight_length = 0.1295;
+  spec.axis = mesher::TankAxis::x;
+  mesher::CutCellGrid grid = mesher::build_cut_cell_grid(mesher::Tank(spec), 0.006);
+  mesher::close_small_cells(grid, 0.1);
+  expect_volume_kept_under_lateral_slosh(grid, 0.0144, Eigen::Vector3d::UnitY(),
+                                         "SPICEsat tank, 6 mm");
 }
 
 TEST(NsConservation, DenseBlobThroughAirKeepsMomentumBalance) {
