@@ -10,9 +10,7 @@
 
 #include "ns_test_grids.hpp"
 
-#include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/cut_cell_grid.hpp"
-#include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -57,14 +55,8 @@ TEST(NsConservation, LiquidVolumeUnderLateralSlosh) {
 TEST(NsConservation, LiquidVolumeUnderLateralSloshInTheSpicesatTank) {
   // The SPICEsat tank (axis x) at 6 mm cells, liquid below z = 14.4 mm (70 % of the cylinder's
   // cross-section), driven across its axis.
-  mesher::TankSpec spec;
-  spec.inside_diameter = 0.09;
-  spec.straight_length = 0.1295;
-  spec.axis = mesher::TankAxis::x;
-  mesher::CutCellGrid grid = mesher::build_cut_cell_grid(mesher::Tank(spec), 0.006);
-  mesher::close_small_cells(grid, 0.1);
-  expect_volume_kept_under_lateral_slosh(grid, 0.0144, Eigen::Vector3d::UnitY(),
-                                         "SPICEsat tank, 6 mm");
+  expect_volume_kept_under_lateral_slosh(test::make_spicesat_flow_grid(0.006), 0.0144,
+                                         Eigen::Vector3d::UnitY(), "SPICEsat tank, 6 mm");
 }
 
 TEST(NsConservation, DenseBlobThroughAirKeepsMomentumBalance) {

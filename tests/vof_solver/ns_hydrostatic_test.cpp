@@ -5,9 +5,7 @@
 
 #include "ns_test_grids.hpp"
 
-#include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/cut_cell_grid.hpp"
-#include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -72,13 +70,8 @@ TEST(NsHydrostatic, SpicesatTankStaysAtRestAndCarriesTheWeight) {
   // % full). On a grid plane c is exactly 0 or 1 in every cell; an interface crossing curved cut
   // cells has c = liquid / open volume different from its interior neighbours at the same height,
   // and that layer has no exact discrete equilibrium (see docs/vof_solver.md).
-  mesher::TankSpec spec;
-  spec.inside_diameter = 0.09;
-  spec.straight_length = 0.1295;
-  spec.axis = mesher::TankAxis::x;
-  mesher::CutCellGrid grid = mesher::build_cut_cell_grid(mesher::Tank(spec), 0.006);
-  mesher::close_small_cells(grid, 0.1);
-  expect_rest(run_at_rest(grid, 0.012, 1000), "SPICEsat tank, 6 mm");
+  expect_rest(run_at_rest(test::make_spicesat_flow_grid(0.006), 0.012, 1000),
+              "SPICEsat tank, 6 mm");
 }
 
 } // namespace

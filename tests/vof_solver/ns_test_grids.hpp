@@ -3,7 +3,9 @@
 // built by hand as a FAVOR cut-cell grid (vertical walls, so every cut cell is a vertical prism and
 // its z-face apertures equal its open-volume fraction), and level-set initial volume fractions.
 
+#include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/cut_cell_grid.hpp"
+#include "sloshkit/mesher/tank.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 
 #include <Eigen/Core>
@@ -13,6 +15,18 @@
 #include <functional>
 
 namespace sloshkit::vof::test {
+
+/// The SPICEsat tank (D = 90 mm, straight 129.5 mm, ASME F&D heads, axis x) on the mesher's
+/// cut-cell grid with cells of edge `spacing`, cells below 10 % open closed (as in the cases).
+inline mesher::CutCellGrid make_spicesat_flow_grid(double spacing) {
+  mesher::TankSpec spec;
+  spec.inside_diameter = 0.09;
+  spec.straight_length = 0.1295;
+  spec.axis = mesher::TankAxis::x;
+  mesher::CutCellGrid grid = mesher::build_cut_cell_grid(mesher::Tank(spec), spacing);
+  mesher::close_small_cells(grid, 0.1);
+  return grid;
+}
 
 // Length of [lo, hi] inside [-half, half].
 inline double overlap(double lo, double hi, double half) {

@@ -15,15 +15,24 @@ namespace sloshkit::vof::detail {
 
 namespace {
 
-/// (A x)_c in flux form.
-template <class Scalar>
-inline Scalar flux_sum(const Scalar* __restrict wx, const Scalar* __restrict wy,
-                       const Scalar* __restrict wz, const Scalar* __restrict x, std::ptrdiff_t c,
-                       std::ptrdiff_t sy, std::ptrdiff_t sz) {
-  const Scalar xc = x[c];
-  return wx[c] * (xc - x[c - 1]) + wx[c + 1] * (xc - x[c + 1]) + wy[c] * (xc - x[c - sy]) +
-         wy[c + sy] * (xc - x[c + sy]) + wz[c] * (xc - x[c - sz]) + wz[c + sz] * (xc - x[c + sz]);
-}
+/// (A x)_c in flux form on a level's raw arrays.
+template <class Scalar> struct FluxSum {
+  const Scalar* wx;
+  const Scalar* wy;
+  const Scalar* wz;
+  std::ptrdiff_t sy;
+  std::ptrdiff_t sz;
+
+  explicit FluxSum(const MultigridLevel<Scalar>& level)
+      : wx(level.lower_conductance[0].data()), wy(level.lower_conductance[1].data()),
+        wz(level.lower_conductance[2].data()), sy(level.stride_y), sz(level.stride_z) {}
+
+  Scalar operator()(const Scalar* __restrict x, std::ptrdiff_t c) const {
+    const Scalar xc = x[c];
+    return wx[c] * (xc - x[c - 1]) + wx[c + 1] * (xc - x[c + 1]) + wy[c] * (xc - x[c - sy]) +
+           wy[c + sy] * (xc - x[c + sy]) + wz[c] * (xc - x[c - sz]) + wz[c + sz] * (xc - x[c + sz]);
+  }
+};
 
 } // namespace
 
@@ -101,7 +110,7 @@ double sum_in_row_order(const std::vector<double>& partials) {
 namespace {
 
 /// Calls kernel(c) for every cell of the rows' spans of unknowns, row by row; kernel(c) returns the
-/// cell's contribution to the row's partial sum (0.0 when none is wanted).
+/// cell's contribution to the row's partial sum, which is stored when `partials` is not null.
 template <class Scalar, class Kernel>
 void for_each_row_cell(const MultigridLevel<Scalar>& level, RowRange rows,
                        std::vector<double>* partials, Kernel&& kernel) {
@@ -122,32 +131,12 @@ void for_each_row_cell(const MultigridLevel<Scalar>& level, RowRange rows,
 
 template <class Scalar>
 void apply(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
-           std::vector<Scalar>& y, RowRange rows) {
-  const std::ptrdiff_t sy = level.stride_y;
-  const std::ptrdiff_t sz = level.stride_z;
-  const Scalar* wx = level.lower_conductance[0].data();
-  const Scalar* wy = level.lower_conductance[1].data();
-  const Scalar* wz = level.lower_conductance[2].data();
+           std::vector<Scalar>& y, RowRange rows, std::vector<double>* partials) {
+  const FluxSum<Scalar> flux_sum(level);
   const Scalar* xp = x.data();
   Scalar* __restrict yp = y.data();
-  for_each_row_cell(level, rows, nullptr, [&](std::ptrdiff_t c) {
-    yp[c] = flux_sum(wx, wy, wz, xp, c, sy, sz);
-    return 0.0;
-  });
-}
-
-template <class Scalar>
-void apply_and_dot(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
-                   std::vector<Scalar>& y, std::vector<double>& partials, RowRange rows) {
-  const std::ptrdiff_t sy = level.stride_y;
-  const std::ptrdiff_t sz = level.stride_z;
-  const Scalar* wx = level.lower_conductance[0].data();
-  const Scalar* wy = level.lower_conductance[1].data();
-  const Scalar* wz = level.lower_conductance[2].data();
-  const Scalar* xp = x.data();
-  Scalar* __restrict yp = y.data();
-  for_each_row_cell(level, rows, &partials, [&](std::ptrdiff_t c) {
-    yp[c] = flux_sum(wx, wy, wz, xp, c, sy, sz);
+  for_each_row_cell(level, rows, partials, [&](std::ptrdiff_t c) {
+    yp[c] = flux_sum(xp, c);
     return static_cast<double>(xp[c]) * static_cast<double>(yp[c]);
   });
 }
@@ -156,24 +145,22 @@ template <class Scalar>
 void residual_and_norm(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,
                        const std::vector<Scalar>& x, std::vector<Scalar>& r,
                        std::vector<double>& partials, RowRange rows) {
-  const std::ptrdiff_t sy = level.stride_y;
-  const std::ptrdiff_t sz = level.stride_z;
-  const Scalar* wx = level.lower_conductance[0].data();
-  const Scalar* wy = level.lower_conductance[1].data();
-  const Scalar* wz = level.lower_conductance[2].data();
+  const FluxSum<Scalar> flux_sum(level);
   const Scalar* xp = x.data();
   const Scalar* __restrict bp = b.data();
   Scalar* __restrict rp = r.data();
   for_each_row_cell(level, rows, &partials, [&](std::ptrdiff_t c) {
-    rp[c] = bp[c] - flux_sum(wx, wy, wz, xp, c, sy, sz);
+    rp[c] = bp[c] - flux_sum(xp, c);
     return static_cast<double>(rp[c]) * static_cast<double>(rp[c]);
   });
 }
 
 namespace {
 
-/// x_c = (b_c + sum_f w_f x_nb) / D_c on the cells of one colour in the x-lines of plane k.
-template <class Scalar>
+/// x_c = (b_c + sum_f w_f x_nb) / D_c on the cells of one colour in the x-lines of plane k. With
+/// FromZero all neighbours hold 0, so x_c = b_c / D_c without reading x (the sum b_c + 0 is b_c,
+/// except that -0 becomes +0).
+template <bool FromZero, class Scalar>
 void gauss_seidel_plane(const MultigridLevel<Scalar>& level, const Scalar* __restrict bp,
                         Scalar* __restrict xp, int k, int colour) {
   const std::ptrdiff_t sy = level.stride_y;
@@ -190,28 +177,13 @@ void gauss_seidel_plane(const MultigridLevel<Scalar>& level, const Scalar* __res
     const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
     const int first = first_i + ((j + k + colour + first_i) & 1);
     for (std::ptrdiff_t c = start + first; c < end; c += 2) {
-      xp[c] = (bp[c] + wx[c] * xp[c - 1] + wx[c + 1] * xp[c + 1] + wy[c] * xp[c - sy] +
-               wy[c + sy] * xp[c + sy] + wz[c] * xp[c - sz] + wz[c + sz] * xp[c + sz]) *
-              inv[c];
-    }
-  }
-}
-
-/// x_c = b_c / D_c on the cells of one colour in the x-lines of plane k: the update above when all
-/// neighbours hold 0 (the sum b_c + 0 is b_c, except that -0 becomes +0).
-template <class Scalar>
-void gauss_seidel_plane_from_zero(const MultigridLevel<Scalar>& level, const Scalar* __restrict bp,
-                                  Scalar* __restrict xp, int k, int colour) {
-  const Scalar* __restrict inv = level.inverse_diagonal.data();
-  const int ny = level.cells.y();
-  for (int j = 0; j < ny; ++j) {
-    const int row = j + ny * k;
-    const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(level.row_start(row));
-    const int first_i = level.row_first[static_cast<std::size_t>(row)];
-    const std::ptrdiff_t end = start + level.row_end[static_cast<std::size_t>(row)];
-    const int first = first_i + ((j + k + colour + first_i) & 1);
-    for (std::ptrdiff_t c = start + first; c < end; c += 2) {
-      xp[c] = bp[c] * inv[c];
+      if constexpr (FromZero) {
+        xp[c] = bp[c] * inv[c];
+      } else {
+        xp[c] = (bp[c] + wx[c] * xp[c - 1] + wx[c + 1] * xp[c + 1] + wy[c] * xp[c - sy] +
+                 wy[c + sy] * xp[c + sy] + wz[c] * xp[c - sz] + wz[c + sz] * xp[c + sz]) *
+                inv[c];
+      }
     }
   }
 }
@@ -234,20 +206,20 @@ void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<S
   const RowRange planes = team.share(level.cells.z());
   for (int k = planes.begin; k < planes.end; ++k) {
     if (from_zero) {
-      gauss_seidel_plane_from_zero(level, bp, xp, k, first_colour);
+      gauss_seidel_plane<true>(level, bp, xp, k, first_colour);
     } else {
-      gauss_seidel_plane(level, bp, xp, k, first_colour);
+      gauss_seidel_plane<false>(level, bp, xp, k, first_colour);
     }
     if (k - 1 > planes.begin) {
-      gauss_seidel_plane(level, bp, xp, k - 1, second_colour);
+      gauss_seidel_plane<false>(level, bp, xp, k - 1, second_colour);
     }
   }
   team.barrier();
   if (planes.begin < planes.end) {
-    gauss_seidel_plane(level, bp, xp, planes.begin, second_colour);
+    gauss_seidel_plane<false>(level, bp, xp, planes.begin, second_colour);
   }
   if (planes.end - 1 > planes.begin) {
-    gauss_seidel_plane(level, bp, xp, planes.end - 1, second_colour);
+    gauss_seidel_plane<false>(level, bp, xp, planes.end - 1, second_colour);
   }
   team.barrier();
 }
@@ -255,9 +227,7 @@ void gauss_seidel_sweep(const MultigridLevel<Scalar>& level, const std::vector<S
 template struct MultigridLevel<double>;
 template struct MultigridLevel<float>;
 template void apply(const MultigridLevel<double>&, const std::vector<double>&, std::vector<double>&,
-                    RowRange);
-template void apply_and_dot(const MultigridLevel<double>&, const std::vector<double>&,
-                            std::vector<double>&, std::vector<double>&, RowRange);
+                    RowRange, std::vector<double>*);
 template void residual_and_norm(const MultigridLevel<double>&, const std::vector<double>&,
                                 const std::vector<double>&, std::vector<double>&,
                                 std::vector<double>&, RowRange);

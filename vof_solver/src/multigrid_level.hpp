@@ -93,14 +93,11 @@ template <class Scalar> struct MultigridLevel {
   template <class Other> void assign_from(const MultigridLevel<Other>& other);
 };
 
-/// y = A x on the rows of `rows`.
+/// y = A x on the rows of `rows`; with `partials`, also partials[row] = sum over the row of
+/// x_c y_c (in double).
 template <class Scalar>
 void apply(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
-           std::vector<Scalar>& y, RowRange rows);
-/// y = A x and partials[row] = sum over the row of x_c y_c (in double), on the rows of `rows`.
-template <class Scalar>
-void apply_and_dot(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& x,
-                   std::vector<Scalar>& y, std::vector<double>& partials, RowRange rows);
+           std::vector<Scalar>& y, RowRange rows, std::vector<double>* partials = nullptr);
 /// r = b - A x and partials[row] = sum over the row of r_c^2 (in double), on the rows of `rows`.
 template <class Scalar>
 void residual_and_norm(const MultigridLevel<Scalar>& level, const std::vector<Scalar>& b,

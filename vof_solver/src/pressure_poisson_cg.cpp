@@ -118,7 +118,7 @@ ConjugateGradientResult iterate(const MultigridLevel<double>& level,
       update_direction(level, first, first ? 0.0 : (rz - rz_cross) / rz_old, work, rows);
       first = false;
       team.barrier();
-      apply_and_dot(level, work.p, work.q, work.curvature_partials, rows);
+      apply(level, work.p, work.q, rows, &work.curvature_partials);
       team.barrier();
       const double curvature = sum_in_row_order(work.curvature_partials);
       if (!(curvature > 0.0) || !std::isfinite(curvature)) {
