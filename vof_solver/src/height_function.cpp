@@ -420,29 +420,35 @@ std::optional<double> column_height(const Field& field, const Eigen::Vector3i& b
                                     int liquid_side) {
   // Walk "down" (towards -liquid_side... i.e. into the liquid) and "up" in local coordinate a,
   // position base + liquid_side * a e_d, a > 0 towards the gas.
-  auto at = [&](int a) {
+  // Each entry is read once and kept for the sum: a read past a wall can reconstruct a plane for
+  // its ghost value.
+  std::array<double, 2 * reach + 1> entry{}; // entry[a + reach] is the column entry at a
+  auto read = [&](int a) {
     Eigen::Vector3i p = base;
     p[d] += liquid_side * a;
-    return field.column_entry(base, p, d);
+    entry[static_cast<std::size_t>(a + reach)] = field.column_entry(base, p, d);
+    return entry[static_cast<std::size_t>(a + reach)];
   };
   int top = 0;
-  while (at(top) > pure_tolerance) {
+  while (read(top) > pure_tolerance) {
     if (++top > reach) {
       return std::nullopt;
     }
   }
   int bottom = 0;
-  while (at(bottom) < 1.0 - pure_tolerance) {
+  double below = entry[static_cast<std::size_t>(reach)];
+  while (below < 1.0 - pure_tolerance) {
     if (--bottom < -reach) {
       return std::nullopt;
     }
+    below = read(bottom);
   }
   if (bottom >= top) {
     return std::nullopt; // gas below liquid: not a single crossing
   }
   double height = bottom - 0.5;
   for (int a = bottom; a <= top; ++a) {
-    height += at(a);
+    height += entry[static_cast<std::size_t>(a + reach)];
   }
   return liquid_side * height;
 }
