@@ -31,6 +31,7 @@
 #include "face_accelerations.hpp"
 #include "fluid_advection.hpp"
 #include "mac_geometry.hpp"
+#include "parallel_copy.hpp"
 #include "projection.hpp"
 #include "step_diagnostics.hpp"
 #include "time_step_control.hpp"
@@ -76,6 +77,7 @@ struct FlowSolver::Impl {
   std::vector<double> c;
   std::vector<double> indicator;
   std::vector<double> viscosity;
+  std::vector<double> fluidity;
   std::vector<double> pressure;
   FaceArray velocity;
   FaceArray face_mass;
@@ -223,12 +225,12 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
                               fluids.gas_density, cell_mass);
   detail::compute_face_masses(grid, s.mac, cell_mass, s.face_mass);
   detail::compute_cell_viscosity(state.volume_fraction, fluids, s.viscosity);
-  detail::compute_edge_viscosity(grid, s.viscosity, s.edge_viscosity);
+  detail::compute_edge_viscosity(grid, s.viscosity, s.fluidity, s.edge_viscosity);
   const Eigen::Vector3d momentum_before =
       detail::total_momentum(grid, s.face_mass, state.face_velocity);
   const double volume_before = vof::liquid_volume(grid, state.volume_fraction);
   // c_c of Weymouth & Yue, fixed from c^n over the three sweeps, and this step's small-cell groups.
-  s.indicator = cell_centred_indicator(state.volume_fraction);
+  cell_centred_indicator(state.volume_fraction, s.indicator);
   update_sweep_merging(grid, s.indicator, s.merging);
 
   // 1. Explicit viscous force from the step-start velocity u^n; the same pass gives the
@@ -250,8 +252,11 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   momentum_seconds += seconds_since(momentum_start);
 
   // 3. Reconstruct and advect c with the consistent momentum transport: c^{n+1}, M^{n+1}, u~.
-  s.c = state.volume_fraction;
-  s.velocity = state.face_velocity;
+  detail::parallel_copy(state.volume_fraction, s.c);
+  for (int e = 0; e < 3; ++e) {
+    detail::parallel_copy(state.face_velocity[static_cast<std::size_t>(e)],
+                          s.velocity[static_cast<std::size_t>(e)]);
+  }
   detail::AdvectionResult advection;
   try {
     advection =

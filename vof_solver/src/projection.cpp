@@ -12,6 +12,7 @@
 #include "projection.hpp"
 
 #include "deterministic_sum.hpp"
+#include "parallel_copy.hpp"
 
 #include <cmath>
 
@@ -44,7 +45,7 @@ ProjectionResult project_velocity(const mesher::CutCellGrid& grid, const MacGeom
 
   // Right-hand side: the open-area weighted outflow of u* from every open cell.
   std::vector<double>& rhs = work.rhs;
-  rhs.assign(grid.cell_count(), 0.0);
+  rhs.resize(grid.cell_count());
   const Eigen::Vector3i& cells = grid.cells;
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < cells.z(); ++k) {
@@ -52,6 +53,7 @@ ProjectionResult project_velocity(const mesher::CutCellGrid& grid, const MacGeom
       for (int i = 0; i < cells.x(); ++i) {
         const std::size_t c = grid.cell_index(i, j, k);
         if (!(grid.open_volume_fraction[c] > 0.0)) {
+          rhs[c] = 0.0;
           continue;
         }
         double outflow = 0.0;
@@ -77,7 +79,9 @@ ProjectionResult project_velocity(const mesher::CutCellGrid& grid, const MacGeom
   }
 
   ProjectionResult result;
-  work.increment.clear();
+  // The increment starts from 0 (filled here, not cleared: an empty guess would be regrown and
+  // zero-filled on one thread every step).
+  parallel_fill(work.increment, grid.cell_count(), 0.0);
   result.poisson = poisson.solve(rhs, work.increment);
   pressure.resize(grid.cell_count());
 #pragma omp parallel for schedule(static)

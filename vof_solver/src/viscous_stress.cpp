@@ -88,11 +88,12 @@ void edge_viscosity_along(const mesher::CutCellGrid& grid, const std::vector<dou
 } // namespace
 
 void compute_edge_viscosity(const mesher::CutCellGrid& grid,
-                            const std::vector<double>& cell_viscosity, FaceArray& edge_viscosity) {
+                            const std::vector<double>& cell_viscosity,
+                            std::vector<double>& fluidity, FaceArray& edge_viscosity) {
   const std::vector<double>& open_volume = grid.open_volume_fraction;
   // 1 / mu of the open cells with mu > 0, else 0 (not counted): one division per cell instead of
   // four per edge, the same values.
-  std::vector<double> fluidity(cell_viscosity.size());
+  fluidity.resize(cell_viscosity.size());
   const auto cell_count = static_cast<std::ptrdiff_t>(cell_viscosity.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t m = 0; m < cell_count; ++m) {

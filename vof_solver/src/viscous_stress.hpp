@@ -23,9 +23,11 @@ void compute_cell_viscosity(const std::vector<double>& c, const Fluids& fluids,
                             std::vector<double>& viscosity);
 
 /// Edge viscosities: edge_viscosity[a] on the cell edges parallel to axis a (extent cells + 1
-/// across a, cells along a), harmonic mean of the open cells around each edge.
+/// across a, cells along a), harmonic mean of the open cells around each edge. `fluidity` is
+/// work space (1 / mu per cell), kept by the caller so that it is not allocated every step.
 void compute_edge_viscosity(const mesher::CutCellGrid& grid,
-                            const std::vector<double>& cell_viscosity, FaceArray& edge_viscosity);
+                            const std::vector<double>& cell_viscosity,
+                            std::vector<double>& fluidity, FaceArray& edge_viscosity);
 
 /// F_f (N) on every open face from `velocity`; 0 on wall faces. Returns the largest diagonal of
 /// the explicit operator, max_f D_f (1/s; D_f = the velocity coefficient of F_f / M_f for the face

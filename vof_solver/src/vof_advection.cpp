@@ -492,11 +492,19 @@ void update_sweep_merging(const mesher::CutCellGrid& grid,
 }
 
 std::vector<double> cell_centred_indicator(const std::vector<double>& c) {
-  std::vector<double> indicator(c.size());
-  for (std::size_t n = 0; n < c.size(); ++n) {
+  std::vector<double> indicator;
+  cell_centred_indicator(c, indicator);
+  return indicator;
+}
+
+void cell_centred_indicator(const std::vector<double>& c, std::vector<double>& indicator) {
+  indicator.resize(c.size());
+  const auto count = static_cast<std::ptrdiff_t>(c.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t m = 0; m < count; ++m) {
+    const auto n = static_cast<std::size_t>(m);
     indicator[n] = c[n] > 0.5 ? 1.0 : 0.0;
   }
-  return indicator;
 }
 
 double max_sweep_courant_number(const mesher::CutCellGrid& grid,

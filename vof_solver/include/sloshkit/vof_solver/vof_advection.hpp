@@ -83,6 +83,8 @@ void update_sweep_merging(const mesher::CutCellGrid& grid,
 /// The cell-centred indicator c_c of Weymouth & Yue: 1 where c > 1/2, else 0. Compute it once from
 /// c at the start of a step and pass it unchanged to the three sweeps.
 std::vector<double> cell_centred_indicator(const std::vector<double>& c);
+/// The same into `indicator`, in parallel, keeping its allocation (the flow step's form).
+void cell_centred_indicator(const std::vector<double>& c, std::vector<double>& indicator);
 
 /// Largest per-sweep Courant number max(Q_in, Q_out) / V_open over all open cells and directions
 /// (see the CFL limit above) for the given face velocities and dt. The advection needs it <= 0.5.
