@@ -2,6 +2,8 @@
 
 #include "mac_geometry.hpp"
 
+#include <algorithm>
+
 namespace sloshkit::vof::detail {
 
 MacGeometry make_mac_geometry(const mesher::CutCellGrid& grid) {
@@ -76,16 +78,54 @@ void compute_cell_masses(const mesher::CutCellGrid& grid, const std::vector<doub
 
 void compute_face_masses(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                          const std::vector<double>& cell_mass, FaceArray& face_mass) {
+  // This runs four times a step: one parallel region for the three directions, and rows of faces
+  // without a branch per face, which vectorise: open is 0 or 1 and the cell masses are finite and
+  // >= 0, so open * mean is the mean or +0. Faces on the box boundary are never open; the others
+  // have both cells inside the grid.
+  const Eigen::Vector3i& cells = grid.cells;
+  const auto cell_row = static_cast<std::size_t>(cells.x());
+  const std::size_t cell_slab = cell_row * static_cast<std::size_t>(cells.y());
   for (int d = 0; d < 3; ++d) {
-    // One pass that also zeroes the closed faces (no separate fill: this runs four times a step).
-    std::vector<double>& out = face_mass[static_cast<std::size_t>(d)];
-    out.resize(grid.face_count(d));
-    for_each_face(
-        grid, mac, d,
-        [&](const OpenFace& face) {
-          out[face.index] = 0.5 * (cell_mass[face.left] + cell_mass[face.right]);
-        },
-        [&](std::size_t f) { out[f] = 0.0; });
+    face_mass[static_cast<std::size_t>(d)].resize(grid.face_count(d));
+  }
+#pragma omp parallel
+  for (int d = 0; d < 3; ++d) {
+    const auto ud = static_cast<std::size_t>(d);
+    const Eigen::Vector3i n = grid.face_extent(d);
+    const auto face_row = static_cast<std::size_t>(n.x());
+    const std::size_t face_slab = face_row * static_cast<std::size_t>(n.y());
+    const std::size_t step = d == 0 ? 1 : d == 1 ? cell_row : cell_slab;
+    const unsigned char* __restrict open = mac.open[ud].data();
+    const double* __restrict mass = cell_mass.data();
+    double* __restrict out = face_mass[ud].data();
+#pragma omp for schedule(static) nowait
+    for (int k = 0; k < n.z(); ++k) {
+      for (int j = 0; j < n.y(); ++j) {
+        const std::size_t face_start =
+            face_row * static_cast<std::size_t>(j) + face_slab * static_cast<std::size_t>(k);
+        const bool boundary_row =
+            (d == 1 && (j == 0 || j == cells.y())) || (d == 2 && (k == 0 || k == cells.z()));
+        if (boundary_row) {
+          std::fill(out + face_start, out + face_start + face_row, 0.0);
+          continue;
+        }
+        // Normal to x, the first and last faces of a row are on the box boundary.
+        const int first = d == 0 ? 1 : 0;
+        const int end = d == 0 ? cells.x() : n.x();
+        if (d == 0) {
+          out[face_start] = 0.0;
+          out[face_start + face_row - 1] = 0.0;
+        }
+        const std::size_t cell_start =
+            cell_row * static_cast<std::size_t>(j) + cell_slab * static_cast<std::size_t>(k);
+        for (int i = first; i < end; ++i) {
+          const std::size_t f = face_start + static_cast<std::size_t>(i);
+          const std::size_t right = cell_start + static_cast<std::size_t>(i);
+          const double mean = 0.5 * (mass[right - step] + mass[right]);
+          out[f] = static_cast<double>(open[f]) * mean;
+        }
+      }
+    }
   }
 }
 
