@@ -27,13 +27,6 @@ Eigen::Vector3i edge_extent(const mesher::CutCellGrid& grid, int axis) {
   return grid.cells + Eigen::Vector3i::Ones() - Eigen::Vector3i::Unit(axis);
 }
 
-std::size_t edge_index(const Eigen::Vector3i& extent, const int (&node)[3]) {
-  return static_cast<std::size_t>(node[0]) +
-         static_cast<std::size_t>(extent.x()) *
-             (static_cast<std::size_t>(node[1]) +
-              static_cast<std::size_t>(extent.y()) * static_cast<std::size_t>(node[2]));
-}
-
 } // namespace
 
 namespace {
@@ -53,33 +46,71 @@ void edge_viscosity_along(const mesher::CutCellGrid& grid, const std::vector<dou
   out.resize(static_cast<std::size_t>(extent.prod()));
   const std::size_t sb = cell_stride[b];
   const std::size_t sc = cell_stride[c];
+  const double* mu_inverse = fluidity.data();
+  double* edge = out.data();
+  // Cell (i, j, k) as a linear index `corner`; the four cells of the edge are it minus 0 or 1
+  // along b and c, added in the order (-1, -1), (-1, 0), (0, -1), (0, 0). A cell that is closed,
+  // outside the grid or has mu = 0 is not counted.
+  auto harmonic_mean_at_boundary = [&](const int(&node)[3], std::size_t corner) {
+    const bool b_ok[2] = {node[b] - 1 >= 0, node[b] < cells[b]};
+    const bool c_ok[2] = {node[c] - 1 >= 0, node[c] < cells[c]};
+    double inverse_sum = 0.0;
+    int count = 0;
+    for (int db = 0; db < 2; ++db) {
+      for (int dc = 0; dc < 2; ++dc) {
+        if (!b_ok[db] || !c_ok[dc]) {
+          continue;
+        }
+        const std::size_t n = corner - (db == 0 ? sb : 0) - (dc == 0 ? sc : 0);
+        if (mu_inverse[n] > 0.0) {
+          inverse_sum += mu_inverse[n];
+          ++count;
+        }
+      }
+    }
+    return count > 0 ? count / inverse_sum : 0.0;
+  };
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < extent.z(); ++k) {
     for (int j = 0; j < extent.y(); ++j) {
-      for (int i = 0; i < extent.x(); ++i) {
+      const int row_node[3] = {0, j, k};
+      const std::size_t row_corner = cell_stride[1] * static_cast<std::size_t>(j) +
+                                     cell_stride[2] * static_cast<std::size_t>(k);
+      const std::size_t row_edge =
+          static_cast<std::size_t>(extent.x()) *
+          (static_cast<std::size_t>(j) +
+           static_cast<std::size_t>(extent.y()) * static_cast<std::size_t>(k));
+      // Edges whose four cells are all inside the grid: the interior of the x range when b or c
+      // is x, and rows away from the box faces normal to y and z.
+      const bool row_inside = (b == 0 || (row_node[b] >= 1 && row_node[b] < cells[b])) &&
+                              (c == 0 || (row_node[c] >= 1 && row_node[c] < cells[c]));
+      const int first = row_inside ? (A == 0 ? 0 : 1) : extent.x();
+      const int end = row_inside ? (A == 0 ? extent.x() : cells.x()) : extent.x();
+      auto at_boundary = [&](int i) {
         const int node[3] = {i, j, k};
-        // Cell (i, j, k) as a linear index; the four cells of the edge are it minus 0 or 1
-        // along b and c, in the order (-1, -1), (-1, 0), (0, -1), (0, 0).
-        const std::size_t corner = static_cast<std::size_t>(i) +
-                                   cell_stride[1] * static_cast<std::size_t>(j) +
-                                   cell_stride[2] * static_cast<std::size_t>(k);
-        const bool b_ok[2] = {node[b] - 1 >= 0, node[b] < cells[b]};
-        const bool c_ok[2] = {node[c] - 1 >= 0, node[c] < cells[c]};
-        double inverse_sum = 0.0;
-        int count = 0;
-        for (int db = 0; db < 2; ++db) {
-          for (int dc = 0; dc < 2; ++dc) {
-            if (!b_ok[db] || !c_ok[dc]) {
-              continue;
-            }
-            const std::size_t n = corner - (db == 0 ? sb : 0) - (dc == 0 ? sc : 0);
-            if (fluidity[n] > 0.0) {
-              inverse_sum += fluidity[n];
-              ++count;
-            }
-          }
-        }
-        out[edge_index(extent, node)] = count > 0 ? count / inverse_sum : 0.0;
+        edge[row_edge + static_cast<std::size_t>(i)] =
+            harmonic_mean_at_boundary(node, row_corner + static_cast<std::size_t>(i));
+      };
+      for (int i = 0; i < first; ++i) {
+        at_boundary(i);
+      }
+      for (int i = end; i < extent.x(); ++i) {
+        at_boundary(i);
+      }
+      // Inside: the excluded cells hold 1/mu = 0, so adding all four gives the same sum, and with
+      // no cell counted the sum is 0 and 0 / (0 + 1) = 0 (no branch per edge: the loop
+      // vectorises).
+      for (int i = first; i < end; ++i) {
+        const std::size_t corner = row_corner + static_cast<std::size_t>(i);
+        const double f00 = mu_inverse[corner - sb - sc];
+        const double f01 = mu_inverse[corner - sb];
+        const double f10 = mu_inverse[corner - sc];
+        const double f11 = mu_inverse[corner];
+        const double inverse_sum = ((f00 + f01) + f10) + f11;
+        const double count = static_cast<double>(f00 > 0.0) + static_cast<double>(f01 > 0.0) +
+                             static_cast<double>(f10 > 0.0) + static_cast<double>(f11 > 0.0);
+        edge[row_edge + static_cast<std::size_t>(i)] =
+            count / (inverse_sum + static_cast<double>(count == 0.0));
       }
     }
   }
