@@ -12,7 +12,9 @@
 #include <omp.h>
 
 #include <cstdio>
+#include <limits>
 #include <sstream>
+#include <string>
 
 namespace sloshkit::vof {
 namespace {
@@ -126,6 +128,41 @@ TEST(NsRestartThreads, BadInputIsRejected) {
   Fluids bad;
   bad.gas_density = 0.0;
   EXPECT_THROW(FlowSolver(setup.grid, bad), std::invalid_argument);
+}
+
+// A blow-up is a SolverError naming the first bad value, at the step that produced it.
+TEST(NsRestartThreads, BlowUpStopsTheStepWithTheFirstBadValue) {
+  const Case setup;
+  SolverOptions options = test::test_options();
+  options.max_velocity = 1e-3; // the frame's 3 m/s^2 exceeds it within one step
+  FlowSolver solver(setup.grid, Fluids{}, options);
+  FluidState state = setup.initial(solver);
+  try {
+    solver.step(state, setup.frame, 0.005);
+    ADD_FAILURE() << "a face velocity above max_velocity was accepted";
+  } catch (const SolverError& error) {
+    std::printf("runaway velocity: %s\n", error.what());
+    EXPECT_NE(std::string(error.what()).find("face velocity"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("limit 0.001 m/s"), std::string::npos);
+    EXPECT_EQ(error.step_index(), 0);
+  }
+  EXPECT_EQ(state.step_index, 0) << "the state must stay at the last good step";
+
+  FlowSolver nan_solver(setup.grid, Fluids{}, test::test_options());
+  FluidState nan_state = setup.initial(nan_solver);
+  nan_solver.step(nan_state, setup.frame, 0.005);
+  const std::size_t cell = nan_state.volume_fraction.size() / 2;
+  nan_state.volume_fraction[cell] = std::numeric_limits<double>::quiet_NaN();
+  try {
+    nan_solver.step(nan_state, setup.frame, 0.005);
+    ADD_FAILURE() << "a NaN volume fraction was accepted";
+  } catch (const SolverError& error) {
+    std::printf("NaN volume fraction: %s\n", error.what());
+    EXPECT_NE(std::string(error.what()).find("volume fraction nan in cell " + std::to_string(cell)),
+              std::string::npos);
+    EXPECT_EQ(error.step_index(), 1);
+  }
+  EXPECT_EQ(nan_state.step_index, 1);
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sloshkit::vof::detail {
@@ -35,12 +36,19 @@ Eigen::Vector3d total_momentum(const mesher::CutCellGrid& grid, const FaceArray&
 
 namespace {
 
-bool is_bad_velocity(double u, double max_velocity) {
-  return !std::isfinite(u) || std::abs(u) > max_velocity;
+// 1.0 where a value is bad (not finite, or out of range), else 0.0: the scans add these up, which
+// vectorises (NaN fails every comparison, |x| < infinity is std::isfinite, and the counts are
+// exact).
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+double bad_velocity(double u, double max_velocity) {
+  const double speed = std::abs(u);
+  return speed <= max_velocity && speed < infinity ? 0.0 : 1.0;
 }
 
-bool is_bad_cell(double c, double p) {
-  return !std::isfinite(c) || c < -1e-9 || c > 1.0 + 1e-9 || !std::isfinite(p);
+double bad_cell(double c, double p) {
+  const bool good = (c >= -1e-9) & (c <= 1.0 + 1e-9) & (std::abs(p) < infinity);
+  return good ? 0.0 : 1.0;
 }
 
 } // namespace
@@ -50,28 +58,30 @@ std::string find_bad_value(const mesher::CutCellGrid& grid, const std::vector<do
                            double max_velocity) {
   // A parallel test first; the ordered search for the first bad value (the message) only on a
   // blow-up.
-  bool any_bad = false;
+  double bad_count = 0.0;
   for (const std::vector<double>& u : velocity) {
+    const double* speed = u.data();
     const auto count = static_cast<std::ptrdiff_t>(u.size());
-#pragma omp parallel for schedule(static) reduction(|| : any_bad)
+#pragma omp parallel for schedule(static) reduction(+ : bad_count)
     for (std::ptrdiff_t f = 0; f < count; ++f) {
-      any_bad = any_bad || is_bad_velocity(u[static_cast<std::size_t>(f)], max_velocity);
+      bad_count += bad_velocity(speed[f], max_velocity);
     }
   }
+  const double* fraction = c.data();
+  const double* p = pressure.data();
   const auto cells = static_cast<std::ptrdiff_t>(grid.cell_count());
-#pragma omp parallel for schedule(static) reduction(|| : any_bad)
+#pragma omp parallel for schedule(static) reduction(+ : bad_count)
   for (std::ptrdiff_t n = 0; n < cells; ++n) {
-    any_bad = any_bad ||
-              is_bad_cell(c[static_cast<std::size_t>(n)], pressure[static_cast<std::size_t>(n)]);
+    bad_count += bad_cell(fraction[n], p[n]);
   }
-  if (!any_bad) {
+  if (bad_count == 0.0) {
     return {};
   }
   std::ostringstream message;
   for (int d = 0; d < 3; ++d) {
     const std::vector<double>& u = velocity[static_cast<std::size_t>(d)];
     for (std::size_t f = 0; f < u.size(); ++f) {
-      if (is_bad_velocity(u[f], max_velocity)) {
+      if (bad_velocity(u[f], max_velocity) != 0.0) {
         message << "face velocity " << u[f] << " m/s on face " << f << " normal to axis " << d
                 << " (limit " << max_velocity << " m/s)";
         return message.str();
@@ -79,7 +89,7 @@ std::string find_bad_value(const mesher::CutCellGrid& grid, const std::vector<do
     }
   }
   for (std::size_t n = 0; n < grid.cell_count(); ++n) {
-    if (!is_bad_cell(c[n], pressure[n])) {
+    if (bad_cell(c[n], pressure[n]) == 0.0) {
       continue;
     }
     if (std::isfinite(pressure[n])) {
