@@ -154,9 +154,7 @@ void prolong_add(const MultigridLevel<Scalar>& coarse, const std::vector<Scalar>
     for (int i = fine.row_first[static_cast<std::size_t>(row)];
          i < fine.row_end[static_cast<std::size_t>(row)]; ++i) {
       const std::size_t c = start + static_cast<std::size_t>(i);
-      if (fine.active[c] != 0) {
-        x[c] += scale * e[parent_row + static_cast<std::size_t>(i / 2)];
-      }
+      x[c] += scale * e[parent_row + static_cast<std::size_t>(i / 2)];
     }
   }
 }
