@@ -98,7 +98,7 @@ void coarsen_conductances(const MultigridLevel<Scalar>& fine, MultigridLevel<Sca
 }
 
 /// b_c[I] = sum over the active children c of I of (b - A x)_c, i.e. R (b - A x): the residual and
-/// its restriction in one pass over the fine level, without storing the fine residual. The loop
+/// its restriction in one pass over the fine level, without a fine residual field. The loop
 /// runs along the fine x-lines' spans of unknowns (cells in a span that are not unknowns have zero
 /// conductances and b = x = 0, so they add exactly 0); per coarse cell the children are summed in
 /// the order (k, j, i), the same for any thread count.
@@ -116,6 +116,11 @@ void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Sca
   const Scalar* wz = fine.lower_conductance[2].data();
   const Scalar* xp = x.data();
   const Scalar* bp = b.data();
+  // The residuals of an x-line, a chunk at a time into a local array, in a loop without a
+  // dependence between cells (it vectorises); then added to their parents in the order of the
+  // cells, as summing them directly.
+  constexpr int chunk = 256;
+  Scalar residual[chunk];
   for (int row = coarse_rows.begin; row < coarse_rows.end; ++row) {
     const int j = row % nyc;
     const int k = row / nyc;
@@ -125,14 +130,31 @@ void restrict_residual(const MultigridLevel<Scalar>& fine, const std::vector<Sca
       for (int jj = 0; jj < child_count(j, n.y()); ++jj) {
         const int fine_row = (2 * j + jj) + n.y() * (2 * k + kk);
         const std::ptrdiff_t start = static_cast<std::ptrdiff_t>(fine.row_start(fine_row));
-        const int first = fine.row_first[static_cast<std::size_t>(fine_row)];
         const int end = fine.row_end[static_cast<std::size_t>(fine_row)];
-        for (int i = first; i < end; ++i) {
-          const std::ptrdiff_t c = start + i;
-          const Scalar xc = xp[c];
-          out[i / 2] += bp[c] - (wx[c] * (xc - xp[c - 1]) + wx[c + 1] * (xc - xp[c + 1]) +
-                                 wy[c] * (xc - xp[c - sy]) + wy[c + sy] * (xc - xp[c + sy]) +
-                                 wz[c] * (xc - xp[c - sz]) + wz[c + sz] * (xc - xp[c + sz]));
+        for (int first = fine.row_first[static_cast<std::size_t>(fine_row)]; first < end;
+             first += chunk) {
+          const int count = std::min(chunk, end - first);
+          const std::ptrdiff_t c0 = start + first;
+          for (int m = 0; m < count; ++m) {
+            const std::ptrdiff_t c = c0 + m;
+            const Scalar xc = xp[c];
+            residual[m] = bp[c] - (wx[c] * (xc - xp[c - 1]) + wx[c + 1] * (xc - xp[c + 1]) +
+                                   wy[c] * (xc - xp[c - sy]) + wy[c + sy] * (xc - xp[c + sy]) +
+                                   wz[c] * (xc - xp[c - sz]) + wz[c + sz] * (xc - xp[c + sz]));
+          }
+          // By parents: a first cell of odd index is its parent's second child.
+          int m = 0;
+          if ((first & 1) != 0) {
+            out[first / 2] += residual[0];
+            m = 1;
+          }
+          Scalar* parent = out + (first + m) / 2;
+          for (; m + 1 < count; m += 2, ++parent) {
+            *parent = (*parent + residual[m]) + residual[m + 1];
+          }
+          if (m < count) {
+            *parent += residual[m];
+          }
         }
       }
     }
