@@ -81,6 +81,9 @@ sloshkit_add_test(NAME st_sessile_drop_test SOURCES st_sessile_drop_test.cpp
 sloshkit_add_test(NAME st_sessile_drop_long_test SOURCES st_sessile_drop_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
 target_compile_definitions(st_sessile_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
+# Wall loads closed by the contact-line pull: a zero-g meniscus at rest.
+sloshkit_add_test(NAME ns_contact_line_load_test SOURCES ns_contact_line_load_test.cpp
+  LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME st_meniscus_test SOURCES st_meniscus_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME st_meniscus_long_test SOURCES st_meniscus_test.cpp

@@ -313,6 +313,10 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
       report.body_force - (report.fluid_momentum - momentum_before) / dt;
   report.wall_loads = detail::compute_wall_loads(grid, s.mac, s.walls, s.pressure, cell_mass, frame,
                                                  s.viscous_force, advection.wall_exchange, dt);
+  if (fluids.surface_tension > 0.0) {
+    detail::add_contact_line_load(detail::face_resultant(grid, s.mac, s.face_mass, s.capillary),
+                                  report.wall_loads);
+  }
   report.liquid_volume = vof::liquid_volume(grid, s.c);
   report.liquid_volume_step_change =
       volume_before > 0.0 ? (report.liquid_volume - volume_before) / volume_before : 0.0;

@@ -146,6 +146,33 @@ Eigen::Vector3d total_body_force(const mesher::CutCellGrid& grid, const MacGeome
   return body_force;
 }
 
+ForceAndMoment face_resultant(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                              const FaceArray& face_mass, const FaceArray& acceleration) {
+  ForceAndMoment total;
+  for (int e = 0; e < 3; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    if (acceleration[ue].size() != face_mass[ue].size()) {
+      continue; // a field not computed this step (e.g. no capillary term)
+    }
+    std::vector<ForceAndMoment> slab(static_cast<std::size_t>(grid.face_extent(e).z()));
+    for_each_open_face(grid, mac, e, [&](const OpenFace& face) {
+      const double f = face_mass[ue][face.index] * acceleration[ue][face.index];
+      if (f == 0.0) {
+        return;
+      }
+      const Eigen::Vector3d force = f * Eigen::Vector3d::Unit(e);
+      ForceAndMoment& part = slab[static_cast<std::size_t>(face.k)];
+      part.force += force;
+      part.moment += face_centre(grid, e, face.i, face.j, face.k).cross(force);
+    });
+    for (const ForceAndMoment& part : slab) {
+      total.force += part.force;
+      total.moment += part.moment;
+    }
+  }
+  return total;
+}
+
 KineticSummary kinetic_summary(const FaceArray& face_mass, const FaceArray& velocity) {
   KineticSummary summary;
   for (std::size_t e = 0; e < 3; ++e) {

@@ -38,6 +38,16 @@ struct KineticSummary {
 /// Sums in fixed blocks (blocked_sum): the same bits with any thread count.
 KineticSummary kinetic_summary(const FaceArray& face_mass, const FaceArray& velocity);
 
+/// Resultant of a face acceleration field on the face masses: F = sum_f M_f a_f e_f, N, and its
+/// moment about the body origin, sum_f x_f x (M_f a_f e_f), N m (x_f the face centre), summed per
+/// slab in slab order (the same bits with any thread count).
+struct ForceAndMoment {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+};
+ForceAndMoment face_resultant(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                              const FaceArray& face_mass, const FaceArray& acceleration);
+
 /// sum_f weight_f force_f velocity_f over all faces (weight: face masses for an acceleration,
 /// empty for a force), summed in fixed blocks: the power of a face force field, W.
 double face_power(const FaceArray* weight, const FaceArray& force, const FaceArray& velocity);

@@ -142,4 +142,11 @@ WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry&
   return loads;
 }
 
+void add_contact_line_load(const ForceAndMoment& capillary_on_fluid, WallLoads& loads) {
+  loads.contact_line_force = -capillary_on_fluid.force;
+  loads.contact_line_moment = -capillary_on_fluid.moment;
+  loads.force += loads.contact_line_force;
+  loads.moment_about_origin += loads.contact_line_moment;
+}
+
 } // namespace sloshkit::vof::detail

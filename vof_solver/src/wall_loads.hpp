@@ -14,10 +14,16 @@
 // not used for the force: on a curved patch it exceeds |int n dA|. Viscous: -(sum over open faces
 // of the viscous force on the fluid); interior stresses cancel pairwise, so this is the wall shear
 // (-tau n A) of the staircase walls, moments about O likewise. Wall layer: momentum handed to the
-// wall half cells by the consistent transport, divided by dt.
+// wall half cells by the consistent transport, divided by dt. Contact line: by the surface
+// divergence theorem the resultant of sigma kappa n over an interface S is sigma times the line
+// integral of S's conormal along its boundary (Brackbill, Kothe & Zemach 1992, sec. II), so the
+// capillary force on the fluid sums to a pull that only the contact line, where S ends on the
+// wall, can exert; the tank receives its opposite. In zero g at rest it cancels the capillary
+// pressure on the walls (2 pi R sigma cos(theta) along the axis of a cylinder with one meniscus).
 
 #include "mac_geometry.hpp"
 #include "momentum_transport.hpp"
+#include "step_diagnostics.hpp"
 
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/frame_motion.hpp"
@@ -46,5 +52,9 @@ WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry&
                              const std::vector<double>& cell_mass, const FrameMotion& frame,
                              const FaceArray& viscous_force, const WallExchange& wall_exchange,
                              double dt);
+
+/// Adds the contact-line pull to `loads` (force, moment and their totals), given the resultant of
+/// the capillary force on the fluid (step_diagnostics.hpp, face_resultant).
+void add_contact_line_load(const ForceAndMoment& capillary_on_fluid, WallLoads& loads);
 
 } // namespace sloshkit::vof::detail

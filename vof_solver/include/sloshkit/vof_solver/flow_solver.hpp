@@ -19,9 +19,14 @@
 namespace sloshkit::vof {
 
 /// Loads of the fluid on the tank walls, in B; moments about the body-frame origin O.
-/// force = pressure_force + viscous_force + wall_layer_force. The wall-layer part is the momentum
-/// the consistent transport hands to the half cells next to walls (no velocity unknown there); it
-/// is O(rho u^2 h^2) and keeps the discrete momentum balance exact.
+/// force = pressure_force + viscous_force + wall_layer_force + contact_line_force. The wall-layer
+/// part is the momentum the consistent transport hands to the half cells next to walls (no
+/// velocity unknown there); it is O(rho u^2 h^2) and keeps the discrete momentum balance exact.
+/// The contact-line part is the pull of the liquid-gas interface where it meets the wall,
+/// sigma times the line integral of the interface's conormal along the contact line: a closed
+/// interface pulls on nothing, so it is minus the resultant of the capillary force on the fluid,
+/// -sum_f M_f a_sigma,f e_f, taken from the solver's own capillary term so that the wall loads
+/// close against the fluid's momentum (docs/vof_solver.md, "Wall loads").
 struct WallLoads {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();               ///< N
   Eigen::Vector3d moment_about_origin = Eigen::Vector3d::Zero(); ///< N m
@@ -31,6 +36,8 @@ struct WallLoads {
   Eigen::Vector3d viscous_moment = Eigen::Vector3d::Zero();      ///< N m
   Eigen::Vector3d wall_layer_force = Eigen::Vector3d::Zero();    ///< N (see above)
   Eigen::Vector3d wall_layer_moment = Eigen::Vector3d::Zero();   ///< N m
+  Eigen::Vector3d contact_line_force = Eigen::Vector3d::Zero();  ///< N (see above)
+  Eigen::Vector3d contact_line_moment = Eigen::Vector3d::Zero(); ///< N m
 };
 
 /// Which bound set the time step.
