@@ -307,6 +307,39 @@ nlohmann::ordered_json vector_json(const Eigen::Vector3d& v) {
   return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}};
 }
 
+/// The flow steps of a CFD run for summary.json: count, dt, the limits that set it, time per step.
+nlohmann::ordered_json flow_statistics_json(const coupling::FlowStepStatistics& s) {
+  nlohmann::ordered_json bound_by;
+  for (std::size_t limit = 0; limit < s.bound_by.size(); ++limit) {
+    bound_by[vof::to_string(static_cast<vof::TimeStepLimit>(limit))] = s.bound_by[limit];
+  }
+  return {{"steps", s.steps},
+          {"computed_steps", s.computed_steps},
+          {"mean_dt_s", s.mean_dt()},
+          {"min_dt_s", s.steps > 0 ? s.min_dt : 0.0},
+          {"steps_bound_by", bound_by},
+          {"seconds_per_computed_step",
+           s.computed_steps > 0 ? s.solver_seconds / static_cast<double>(s.computed_steps) : 0.0}};
+}
+
+/// The same on the terminal: e.g. "flow steps 1600 (3200 computed), dt mean 5.00 ms, min 4.80 ms,
+/// set by: caller maximum 96 %, advective CFL 4 %; 12.1 ms per computed step".
+void print_flow_statistics(const coupling::FlowStepStatistics& s) {
+  std::printf("  flow steps %ld (%ld computed), dt mean %.3g ms, min %.3g ms, set by:", s.steps,
+              s.computed_steps, 1e3 * s.mean_dt(), s.steps > 0 ? 1e3 * s.min_dt : 0.0);
+  const char* separator = " ";
+  for (std::size_t limit = 0; limit < s.bound_by.size(); ++limit) {
+    if (s.bound_by[limit] > 0) {
+      std::printf("%s%s %.0f %%", separator, vof::to_string(static_cast<vof::TimeStepLimit>(limit)),
+                  100.0 * static_cast<double>(s.bound_by[limit]) / static_cast<double>(s.steps));
+      separator = ", ";
+    }
+  }
+  std::printf("; %.3g ms per computed step\n",
+              s.computed_steps > 0 ? 1e3 * s.solver_seconds / static_cast<double>(s.computed_steps)
+                                   : 0.0);
+}
+
 void run_case(const RunOptions& options) {
   const Case the_case = load_case(options.case_directory);
   const ProgramInfo program = prepare_program(the_case);
@@ -547,6 +580,9 @@ void run_case(const RunOptions& options) {
   if (vtk_interval > 0.0) {
     json["vtk_outputs"] = field_index.size();
   }
+  if (cfd != nullptr) {
+    json["flow_solver"] = flow_statistics_json(cfd->flow_statistics());
+  }
   files.stage("summary.json", [&](std::ostream& out) { out << json.dump(2) << "\n"; });
   sensor_files.commit();
   files.commit();
@@ -567,6 +603,9 @@ void run_case(const RunOptions& options) {
                     ? pad_names[static_cast<std::size_t>(summary.peak_pad)].c_str()
                     : "none",
                 summary.peak_pad_time);
+  }
+  if (cfd != nullptr) {
+    print_flow_statistics(cfd->flow_statistics());
   }
   std::printf("  angular momentum drift %.3e (relative)\n", summary.peak_angular_momentum_drift);
   std::printf("  outputs in %s\n", directory.string().c_str());

@@ -18,6 +18,7 @@
 #include "sloshkit/vof_solver/checkpoint.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -187,6 +188,15 @@ FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const std::vector<do
 
 } // namespace
 
+void FlowStepStatistics::add_accepted(const FlowStepStatistics& other) {
+  steps += other.steps;
+  time += other.time;
+  min_dt = std::min(min_dt, other.min_dt);
+  for (std::size_t limit = 0; limit < bound_by.size(); ++limit) {
+    bound_by[limit] += other.bound_by[limit];
+  }
+}
+
 CfdPlant::CfdPlant(vof::FlowSolver solver, std::vector<double> initial_volume_fraction,
                    CfdLoadEstimate estimate)
     : solver_(std::move(solver)), estimate_(estimate) {
@@ -241,12 +251,19 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
   // (their own stability limits may cut either); the last pair halves the remainder and ends
   // at dt, up to a round-off below 1e-12 dt.
   double pair_first_dt = 0.0;
+  trial_statistics_ = FlowStepStatistics{};
   while (dt - t > 1e-12 * dt) {
     const vof::FrameMotion motion = interpolate(start, end, t / dt);
     const bool second_of_pair = substeps % 2 == 1;
     const double dt_max = second_of_pair ? std::min(pair_first_dt, dt - t) : 0.5 * (dt - t);
     const vof::StepReport report = solver_.step(state, motion, dt_max);
     pair_first_dt = report.dt;
+    trial_statistics_.steps += 1;
+    trial_statistics_.time += report.dt;
+    trial_statistics_.min_dt = std::min(trial_statistics_.min_dt, report.dt);
+    trial_statistics_.bound_by[static_cast<std::size_t>(report.active_limit)] += 1;
+    statistics_.computed_steps += 1;
+    statistics_.solver_seconds += report.seconds.total;
     const double w = report.dt / dt;
     const SloshLoads wall = loads_from_total(frozen_, motion, report.wall_loads.force,
                                              report.wall_loads.moment_about_origin);
@@ -314,6 +331,7 @@ void CfdPlant::accept() {
   trial_ = accepted_;
   motion_ = trial_motion_;
   total_substeps_ += trial_substeps_;
+  statistics_.add_accepted(trial_statistics_);
   previous_ = trial_mean_;
   previous_lead_ = 0.5 * trial_dt_;
 }
@@ -347,6 +365,14 @@ void CfdPlant::write_state(std::ostream& out) const {
   checkpoint::put<3>(out, previous_.force);
   checkpoint::put<3>(out, previous_.moment_about_origin);
   checkpoint::put(out, previous_lead_);
+  checkpoint::put(out, statistics_.steps);
+  checkpoint::put(out, statistics_.computed_steps);
+  checkpoint::put(out, statistics_.time);
+  checkpoint::put(out, statistics_.steps > 0 ? statistics_.min_dt : 0.0); // no "inf" in the file
+  for (const long count : statistics_.bound_by) {
+    checkpoint::put(out, count);
+  }
+  checkpoint::put(out, statistics_.solver_seconds);
   checkpoint::put(out, to_hex(fluid.str()));
 }
 
@@ -357,6 +383,17 @@ void CfdPlant::read_state(std::istream& in) {
   previous_.force = checkpoint::get_vector<3>(in);
   previous_.moment_about_origin = checkpoint::get_vector<3>(in);
   previous_lead_ = checkpoint::get_double(in);
+  statistics_.steps = checkpoint::get_long(in);
+  statistics_.computed_steps = checkpoint::get_long(in);
+  statistics_.time = checkpoint::get_double(in);
+  statistics_.min_dt = checkpoint::get_double(in);
+  if (statistics_.steps == 0) {
+    statistics_.min_dt = std::numeric_limits<double>::infinity();
+  }
+  for (long& count : statistics_.bound_by) {
+    count = checkpoint::get_long(in);
+  }
+  statistics_.solver_seconds = checkpoint::get_double(in);
   std::string hex;
   if (!(in >> hex)) {
     throw std::runtime_error("CFD plant checkpoint: the fluid state is missing");

@@ -94,6 +94,54 @@ TEST(CfdPlant, CheckpointRoundTrip) {
   EXPECT_EQ(a.moment_about_origin, b.moment_about_origin);
 }
 
+TEST(CfdPlant, FlowStepStatisticsCountTheAcceptedSteps) {
+  // Water sloshing in a box under a lateral a_O: the advective limit binds once it moves. Three
+  // accepted coupling steps of 0.02 s, each tried twice (as with one coupling iteration).
+  mesher::CutCellGrid grid = mesher::make_box_grid(Eigen::Vector3i(6, 6, 6), 0.01);
+  std::vector<double> c(grid.cell_count(), 0.0);
+  for (std::size_t n = 0; n < c.size() / 2; ++n) {
+    c[n] = 1.0;
+  }
+  CfdPlant plant(vof::FlowSolver(grid, water_air()), c);
+  vof::FrameMotion m;
+  m.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+  m.origin_acceleration = Eigen::Vector3d(3.0, 0.0, 0.0);
+  plant.start(m);
+  long tried = 0;
+  for (int step = 0; step < 3; ++step) {
+    plant.trial_step(m, m, 0.02);
+    tried += plant.last_substeps();
+    plant.trial_step(m, m, 0.02);
+    tried += plant.last_substeps();
+    plant.accept();
+  }
+  const FlowStepStatistics& s = plant.flow_statistics();
+  long bound = 0;
+  for (const long count : s.bound_by) {
+    bound += count;
+  }
+  std::printf("flow steps %ld (%ld computed), simulated %.17g s, mean dt %.4e s, min %.4e s\n",
+              s.steps, s.computed_steps, s.time, s.mean_dt(), s.min_dt);
+  // Counts are exact: the accepted steps are the plant's own count, every computed step is
+  // counted once, each accepted step has one binding limit; the step lengths add up to the
+  // coupling time to round-off (sums of 3 x a few doubles, 1e-15 relative).
+  EXPECT_EQ(s.steps, plant.total_substeps());
+  EXPECT_EQ(s.computed_steps, tried);
+  EXPECT_EQ(bound, s.steps);
+  EXPECT_NEAR(s.time, 0.06, 1e-15);
+  EXPECT_LE(s.min_dt, s.mean_dt());
+  EXPECT_GT(s.solver_seconds, 0.0);
+  // They survive a checkpoint.
+  std::stringstream stream;
+  plant.write_state(stream);
+  CfdPlant restored(vof::FlowSolver(grid, water_air()), c);
+  restored.read_state(stream);
+  EXPECT_EQ(restored.flow_statistics().steps, s.steps);
+  EXPECT_EQ(restored.flow_statistics().computed_steps, s.computed_steps);
+  EXPECT_EQ(restored.flow_statistics().bound_by, s.bound_by);
+  EXPECT_EQ(restored.flow_statistics().min_dt, s.min_dt);
+}
+
 double free_floating_drift(int cells, double dt, int sub_iterations, double end_time,
                            CfdLoadEstimate estimate = CfdLoadEstimate::momentum_balance) {
   // A 6 x 6 x 6 box tank of 2 cm cells, off O, half full of water along z; the spacecraft spins

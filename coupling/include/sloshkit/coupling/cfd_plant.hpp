@@ -23,7 +23,9 @@
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/pad_pressures.hpp"
 
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -34,6 +36,22 @@ namespace sloshkit::coupling {
 enum class CfdLoadEstimate {
   momentum_balance, ///< minus the rate of the fluid's discrete (angular) momentum, inertial
   wall_integral     ///< sum over the walls of (-p n + tau n) A and its moment (vof::WallLoads)
+};
+
+/// What the flow solver did: its steps, their lengths and which stability limit set each one, and
+/// the wall time they took.
+struct FlowStepStatistics {
+  long steps = 0;          ///< flow steps of the accepted coupling steps
+  long computed_steps = 0; ///< every flow step computed, with the coupling iterations' repeats
+  double time = 0.0;       ///< simulated time of the accepted steps, s (the sum of their dt)
+  double min_dt = std::numeric_limits<double>::infinity(); ///< s
+  std::array<long, 5> bound_by{}; ///< accepted steps per vof::TimeStepLimit (its integer value)
+  double solver_seconds = 0.0;    ///< wall time inside FlowSolver::step, every computed step, s
+
+  double mean_dt() const { return steps > 0 ? time / static_cast<double>(steps) : 0.0; }
+  /// Adds the accepted steps of `other` (its computed steps and seconds are counted as they are
+  /// computed, see CfdPlant).
+  void add_accepted(const FlowStepStatistics& other);
 };
 
 class CfdPlant final : public SloshPlant {
@@ -67,6 +85,8 @@ class CfdPlant final : public SloshPlant {
   /// Flow-solver sub-steps of the last trial step and of all accepted steps.
   long last_substeps() const { return trial_substeps_; }
   long total_substeps() const { return total_substeps_; }
+  /// The flow steps of the accepted coupling steps (kept in the checkpoint).
+  const FlowStepStatistics& flow_statistics() const { return statistics_; }
   /// Time means over the last trial step of the wall-integrated loads and of the chosen estimate
   /// (with their slosh parts), for comparing the two; trial_step returns the latter extrapolated to
   /// the end of the step.
@@ -92,6 +112,8 @@ class CfdPlant final : public SloshPlant {
   SloshLoads previous_{};      // mean of the last accepted step (or the start loads)
   double previous_lead_ = 0.0; // time from that sample to the accepted state, s
   long last_advance_substeps_ = 0;
+  FlowStepStatistics statistics_{}; // accepted steps, and every computed one
+  FlowStepStatistics trial_statistics_{};
   double initial_volume_ = 0.0;
   long trial_substeps_ = 0;
   long total_substeps_ = 0;
