@@ -3,6 +3,7 @@
 // loader cannot see.
 #include "sloshkit/cli/mesher_inputs.hpp"
 #include "sloshkit/cli/input_error.hpp"
+#include "sloshkit/mesher/unresolved_geometry.hpp"
 
 #include <cstdio>
 #include <stdexcept>
@@ -73,7 +74,18 @@ mesher::Tank make_tank(const Case& the_case) {
 
 mesher::CutCellGrid build_case_grid(const Case& the_case, const mesher::Tank& tank,
                                     mesher::SmallCellReport* closed) {
-  mesher::CutCellGrid grid = mesher::build_cut_cell_grid(tank, the_case.grid.cell_size);
+  mesher::CutCellGrid grid;
+  try {
+    grid = mesher::build_cut_cell_grid(tank, the_case.grid.cell_size);
+  } catch (const mesher::UnresolvedGeometryError& error) {
+    char size[32];
+    std::snprintf(size, sizeof size, "%g", the_case.grid.cell_size);
+    throw InputError(the_case.file.string() + ": [tank] cannot be meshed with grid.cell_size = " +
+                     size + " m: " + error.what() +
+                     " (a head much shallower than a cell, or a crown so flat that its radius "
+                     "loses the digits the integrals need); allowed: a deeper head "
+                     "(ellipsoidal_depth_ratio, a smaller dish_factor), or head = \"flat\"");
+  }
   const mesher::SmallCellReport report =
       mesher::close_small_cells(grid, the_case.grid.tiny_cell_threshold);
   if (closed != nullptr) {

@@ -13,6 +13,7 @@
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 
 #include "cell_integrals.hpp"
+#include "first_exception.hpp"
 #include "profile_sections.hpp"
 #include "quadrature.hpp"
 #include "section_geometry.hpp"
@@ -157,33 +158,37 @@ void fill_cells(const Tank& tank, CutCellGrid& grid) {
   const int nx = grid.cells.x();
   const int ny = grid.cells.y();
   const int columns = ny * grid.cells.z();
+  detail::FirstException failure;
 #pragma omp parallel
   {
     std::vector<double> radii;
     std::vector<double> breaks;
 #pragma omp for schedule(dynamic, 4)
     for (int column = 0; column < columns; ++column) {
-      const int j = column % ny;
-      const int k = column / ny;
-      for (int i = 0; i < nx; ++i) {
-        const LocalBox box =
-            detail::grid_local_box(tank, grid, Eigen::Vector3i(i, j, k), Eigen::Vector3i::Ones());
-        const std::size_t c = grid.cell_index(i, j, k);
-        const double volume =
-            detail::box_tank_volume(tank, box, relative_tolerance * cell_volume, radii, breaks);
-        grid.open_volume_fraction[c] = snapped_fraction(volume / cell_volume);
-        const WallPatch patch = cell_wall(tank, box, h, radii, breaks);
-        if (patch.area > snap * h * h) {
-          grid.wall_area[c] = patch.area;
-          grid.wall_centroid[c] = tank.to_body(Eigen::Vector3d(patch.moment / patch.area));
-          const double norm = patch.area_vector.norm();
-          if (norm > 0.0) {
-            grid.wall_normal[c] = local_to_body_vector(axis, patch.area_vector / norm);
+      failure.run([&] {
+        const int j = column % ny;
+        const int k = column / ny;
+        for (int i = 0; i < nx; ++i) {
+          const LocalBox box =
+              detail::grid_local_box(tank, grid, Eigen::Vector3i(i, j, k), Eigen::Vector3i::Ones());
+          const std::size_t c = grid.cell_index(i, j, k);
+          const double volume =
+              detail::box_tank_volume(tank, box, relative_tolerance * cell_volume, radii, breaks);
+          grid.open_volume_fraction[c] = snapped_fraction(volume / cell_volume);
+          const WallPatch patch = cell_wall(tank, box, h, radii, breaks);
+          if (patch.area > snap * h * h) {
+            grid.wall_area[c] = patch.area;
+            grid.wall_centroid[c] = tank.to_body(Eigen::Vector3d(patch.moment / patch.area));
+            const double norm = patch.area_vector.norm();
+            if (norm > 0.0) {
+              grid.wall_normal[c] = local_to_body_vector(axis, patch.area_vector / norm);
+            }
           }
         }
-      }
+      });
     }
   }
+  failure.rethrow();
 }
 
 void fill_faces(const Tank& tank, CutCellGrid& grid, int d) {
@@ -196,34 +201,38 @@ void fill_faces(const Tank& tank, CutCellGrid& grid, int d) {
   const Eigen::Vector3i width = Eigen::Vector3i::Ones() - Eigen::Vector3i::Unit(d);
   const int columns = extent.y() * extent.z();
   std::vector<double>& aperture = grid.open_area_fraction[static_cast<std::size_t>(d)];
+  detail::FirstException failure;
 #pragma omp parallel
   {
     std::vector<double> radii;
     std::vector<double> breaks;
 #pragma omp for schedule(dynamic, 4)
     for (int column = 0; column < columns; ++column) {
-      const int j = column % extent.y();
-      const int k = column / extent.y();
-      for (int i = 0; i < extent.x(); ++i) {
-        const Eigen::Vector3i index(i, j, k);
-        double area = 0.0;
-        const bool boundary = index[d] == 0 || index[d] == grid.cells[d];
-        if (!boundary) {
-          const LocalBox box = detail::grid_local_box(tank, grid, index, width);
-          if (d == axis) {
-            area = axial_face_area(tank, box.s0, box.rect);
-          } else if (d == (axis + 1) % 3) {
-            area = side_face_area(tank, box.rect.p0, box.rect.q0, box.rect.q1, box.s0, box.s1,
-                                  face_area, radii, breaks);
-          } else {
-            area = side_face_area(tank, box.rect.q0, box.rect.p0, box.rect.p1, box.s0, box.s1,
-                                  face_area, radii, breaks);
+      failure.run([&] {
+        const int j = column % extent.y();
+        const int k = column / extent.y();
+        for (int i = 0; i < extent.x(); ++i) {
+          const Eigen::Vector3i index(i, j, k);
+          double area = 0.0;
+          const bool boundary = index[d] == 0 || index[d] == grid.cells[d];
+          if (!boundary) {
+            const LocalBox box = detail::grid_local_box(tank, grid, index, width);
+            if (d == axis) {
+              area = axial_face_area(tank, box.s0, box.rect);
+            } else if (d == (axis + 1) % 3) {
+              area = side_face_area(tank, box.rect.p0, box.rect.q0, box.rect.q1, box.s0, box.s1,
+                                    face_area, radii, breaks);
+            } else {
+              area = side_face_area(tank, box.rect.q0, box.rect.p0, box.rect.p1, box.s0, box.s1,
+                                    face_area, radii, breaks);
+            }
           }
+          aperture[grid.face_index(d, i, j, k)] = snapped_fraction(area / face_area);
         }
-        aperture[grid.face_index(d, i, j, k)] = snapped_fraction(area / face_area);
-      }
+      });
     }
   }
+  failure.rethrow();
 }
 
 } // namespace

@@ -14,6 +14,7 @@
 #include "sloshkit/mesher/fill.hpp"
 
 #include "cell_integrals.hpp"
+#include "first_exception.hpp"
 #include "profile_sections.hpp"
 #include "quadrature.hpp"
 #include "section_geometry.hpp"
@@ -588,32 +589,36 @@ std::vector<double> initial_liquid_fraction(const Tank& tank, const CutCellGrid&
   const int nx = grid.cells.x();
   const int ny = grid.cells.y();
   const int columns = ny * grid.cells.z();
+  detail::FirstException failure;
 #pragma omp parallel
   {
     LiquidIntegrator integrator(tank, region);
 #pragma omp for schedule(dynamic, 4)
     for (int column = 0; column < columns; ++column) {
-      const int j = column % ny;
-      const int k = column / ny;
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t c = grid.cell_index(i, j, k);
-        const double open = grid.open_volume_fraction[c];
-        if (!(open > 0.0)) {
-          continue;
+      failure.run([&] {
+        const int j = column % ny;
+        const int k = column / ny;
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t c = grid.cell_index(i, j, k);
+          const double open = grid.open_volume_fraction[c];
+          if (!(open > 0.0)) {
+            continue;
+          }
+          const Eigen::Vector3d lower = grid.origin + grid.spacing * Eigen::Vector3d(i, j, k);
+          const Eigen::Vector3d upper = lower + Eigen::Vector3d::Constant(grid.spacing);
+          const int side = classify(tank, region, lower, upper);
+          if (side != 0) {
+            fraction[c] = side > 0 ? 1.0 : 0.0;
+            continue;
+          }
+          const detail::LocalBox box = detail::body_local_box(tank, lower, upper);
+          const double liquid = integrator.volume(box, 1e-13 * cell_volume);
+          fraction[c] = std::clamp(liquid / (open * cell_volume), 0.0, 1.0);
         }
-        const Eigen::Vector3d lower = grid.origin + grid.spacing * Eigen::Vector3d(i, j, k);
-        const Eigen::Vector3d upper = lower + Eigen::Vector3d::Constant(grid.spacing);
-        const int side = classify(tank, region, lower, upper);
-        if (side != 0) {
-          fraction[c] = side > 0 ? 1.0 : 0.0;
-          continue;
-        }
-        const detail::LocalBox box = detail::body_local_box(tank, lower, upper);
-        const double liquid = integrator.volume(box, 1e-13 * cell_volume);
-        fraction[c] = std::clamp(liquid / (open * cell_volume), 0.0, 1.0);
-      }
+      });
     }
   }
+  failure.rethrow();
   return fraction;
 }
 

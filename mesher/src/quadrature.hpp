@@ -1,12 +1,16 @@
 #pragma once
 // Adaptive Gauss-Kronrod 7-15 quadrature (Piessens et al., QUADPACK 1983, rule qk15): the G7/K15
 // difference estimates the error of the K15 value; an interval is bisected until its estimate is
-// below tolerance * (its length / total length). Deterministic (fixed bisection order).
+// below tolerance * (its length / total length). Deterministic (fixed bisection order). Each call
+// may evaluate at most kMaxIntervals K15 rules; past that it throws UnresolvedGeometryError.
+
+#include "sloshkit/mesher/unresolved_geometry.hpp"
 
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sloshkit::mesher::detail {
 
@@ -56,34 +60,74 @@ template <class T, class F> T kronrod15(const F& f, double a, double b, double& 
   return kronrod * half;
 }
 
+/// K15 rules one integral may evaluate (15 integrand calls each). The cut-cell and fill integrals
+/// of the shipped cases need at most 9, those of the mesher's tests at most 521 (the nested
+/// integral of a liquid sphere); a piece that needs far more has an integrand the grid cannot
+/// resolve (unresolved_geometry.hpp), and the limit turns a bisection of up to 2^40 rules into an
+/// error after about 0.2 s.
+constexpr long kMaxIntervals = 10000;
+
+/// Counts the K15 rules of one integral and throws once the budget is spent.
+class IntervalBudget {
+ public:
+  IntervalBudget(double a, double b, double tolerance) : a_(a), b_(b), tolerance_(tolerance) {}
+
+  void spend(long intervals) {
+    used_ += intervals;
+    if (used_ > kMaxIntervals) {
+      char text[320];
+      std::snprintf(text, sizeof text,
+                    "an adaptive integral over [%.9g, %.9g] m did not reach its error tolerance "
+                    "%.3g in %ld Gauss-Kronrod rules: the integrand varies on a scale far below "
+                    "the cell",
+                    a_, b_, tolerance_, kMaxIntervals);
+      throw UnresolvedGeometryError(text);
+    }
+  }
+
+ private:
+  double a_;
+  double b_;
+  double tolerance_;
+  long used_ = 0;
+};
+
 template <class T, class F>
 T adaptive_recursive(const F& f, double a, double b, double whole, const T& value, double error,
-                     double tolerance, int depth) {
+                     double tolerance, int depth, IntervalBudget& budget) {
   if (error <= tolerance * (b - a) / whole || depth <= 0) {
     return value;
   }
+  budget.spend(2);
   const double mid = 0.5 * (a + b);
   double error_left = 0.0;
   double error_right = 0.0;
   const T left = kronrod15<T>(f, a, mid, error_left);
   const T right = kronrod15<T>(f, mid, b, error_right);
   const T left_value =
-      adaptive_recursive<T>(f, a, mid, whole, left, error_left, tolerance, depth - 1);
+      adaptive_recursive<T>(f, a, mid, whole, left, error_left, tolerance, depth - 1, budget);
   const T right_value =
-      adaptive_recursive<T>(f, mid, b, whole, right, error_right, tolerance, depth - 1);
+      adaptive_recursive<T>(f, mid, b, whole, right, error_right, tolerance, depth - 1, budget);
   return left_value + right_value;
 }
 
-/// int_a^b f to an absolute error estimate of about `tolerance` (bisection depth limited to 40);
-/// `zero` is the additive identity of T. Returns `zero` if b <= a.
+/// int_a^b f to an absolute error estimate of about `tolerance` (bisection depth limited to 40,
+/// evaluations to kMaxIntervals rules); `zero` is the additive identity of T. Returns `zero` if
+/// b <= a.
 template <class T, class F>
-T integrate(const F& f, double a, double b, double tolerance, const T& zero) {
+T integrate(const F& f, double a, double b, double tolerance, const T& zero,
+            IntervalBudget budget) {
   if (!(b > a)) {
     return zero;
   }
+  budget.spend(1);
   double error = 0.0;
   const T value = kronrod15<T>(f, a, b, error);
-  return adaptive_recursive<T>(f, a, b, b - a, value, error, tolerance, 40);
+  return adaptive_recursive<T>(f, a, b, b - a, value, error, tolerance, 40, budget);
+}
+template <class T, class F>
+T integrate(const F& f, double a, double b, double tolerance, const T& zero) {
+  return integrate(f, a, b, tolerance, zero, IntervalBudget(a, b, tolerance));
 }
 
 /// int_a^b f after the substitution x = a + (b - a) (3u^2 - 2u^3), whose derivative vanishes at
@@ -100,7 +144,7 @@ T integrate_smoothed(const F& f, double a, double b, double tolerance, const T& 
     const T value = f(a + length * u * u * (3.0 - 2.0 * u));
     return T(value * (6.0 * length * u * (1.0 - u)));
   };
-  return integrate(g, 0.0, 1.0, tolerance, zero);
+  return integrate(g, 0.0, 1.0, tolerance, zero, IntervalBudget(a, b, tolerance));
 }
 
 } // namespace sloshkit::mesher::detail

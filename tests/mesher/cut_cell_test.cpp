@@ -4,6 +4,7 @@
 
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/tank.hpp"
+#include "sloshkit/mesher/unresolved_geometry.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -305,5 +306,28 @@ TEST(MesherCutCellGrid, RejectsBadSpacing) {
     build_cut_cell_grid(tank, 0.02);
   } catch (const std::invalid_argument& error) {
     std::printf("message: %s\n", error.what());
+  }
+}
+
+// A head 4.5 um deep on a 6 mm grid, and a crown of radius 90 km: their integrals cannot reach the
+// tolerance, and bisecting without a bound never finished. The evaluation budget ends the build
+// with UnresolvedGeometryError, carried out of the OpenMP loop; 5 s is 25 times the measured
+// 0.2 s and far below an unbounded bisection.
+TEST(MesherCutCellGrid, UnresolvableHeadsEndInAnErrorWithinSeconds) {
+  HeadSpec shallow = ellipsoidal_2_to_1_head();
+  shallow.depth_factor = 1e-4 * 0.5;
+  HeadSpec flat_crown = torispherical_head(1e6, 0.06);
+  for (const HeadSpec& head : {shallow, flat_crown}) {
+    TankSpec spec = spicesat_spec();
+    spec.lower_head = head;
+    spec.upper_head = head;
+    const Tank tank(spec);
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_THROW(build_cut_cell_grid(tank, 6 * mm), UnresolvedGeometryError);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("head kind %d: UnresolvedGeometryError after %.3f s\n", static_cast<int>(head.kind),
+                seconds);
+    EXPECT_LT(seconds, 5.0);
   }
 }

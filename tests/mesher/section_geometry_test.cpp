@@ -62,3 +62,16 @@ TEST(MesherSectionGeometry, SmoothedKronrodHandlesSquareRootEndpoints) {
   const auto three_halves = [](double x) { return std::pow(x, 1.5); };
   EXPECT_NEAR(integrate(three_halves, 0.0, 1.0, 1e-15, 0.0), 0.4, 1e-14);
 }
+
+// The evaluation budget: sin(1e3 x) (160 periods) converges well inside it, to the exact
+// (1 - cos 1e3) / 1e3 within 1e-13 (about 100 rules of 1e-16 round-off each); sin(1e7 x) (1.6e6
+// periods, at least one rule each) cannot, and ends in UnresolvedGeometryError instead of running
+// on for millions of rules.
+TEST(MesherSectionGeometry, KronrodStopsAtItsEvaluationBudget) {
+  const auto slow = [](double x) { return std::sin(1e3 * x); };
+  EXPECT_NEAR(integrate(slow, 0.0, 1.0, 1e-14, 0.0), (1.0 - std::cos(1e3)) / 1e3, 1e-13);
+  const auto fast = [](double x) { return std::sin(1e7 * x); };
+  EXPECT_THROW(integrate(fast, 0.0, 1.0, 1e-14, 0.0), sloshkit::mesher::UnresolvedGeometryError);
+  EXPECT_THROW(integrate_smoothed(fast, 0.0, 1.0, 1e-14, 0.0),
+               sloshkit::mesher::UnresolvedGeometryError);
+}
