@@ -54,6 +54,7 @@ add_library(sloshkit_cli_ops STATIC
   src/batch/case_inputs.cpp
   src/batch/case_status.cpp
   src/batch/runner.cpp
+  src/stop_signals.cpp
   src/batch/summary.cpp
   src/batch/slurm.cpp
   src/batch/sweep.cpp

@@ -60,6 +60,13 @@ std::string number(double x) {
   return format_value(Value(x));
 }
 
+/// Three significant digits (a rule's arithmetic, not a key's value).
+std::string number_short(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
 struct Rule {
   std::string description;
   std::function<void(const RuleContext&)> check;
@@ -259,6 +266,49 @@ const std::vector<Rule>& rules() {
                       format_value(Value(Eigen::Vector3d(moments))) +
                       "; allowed: all positive, each at most the sum of the other two");
          }
+       }},
+      {"The coupling step must resolve the rotation (the slosh load is held explicit over a "
+       "step, so the spacecraft may turn only a little in one): with I_min the smallest "
+       "principal moment of `spacecraft.inertia`, the peak rate w = |`spacecraft.initial_rate`| "
+       "+ (sqrt(3) `spacecraft.wheel_momentum_limit` + |`spacecraft.disturbance_torque`| "
+       "`run.duration`) / I_min and the peak torque T = sqrt(3) `spacecraft.wheel_torque_limit` "
+       "+ |`spacecraft.disturbance_torque`| must turn it by at most 0.1 rad per `run.dt_max` "
+       "(w dt + T dt^2 / (2 I_min) <= 0.1 rad). Not applied to `excitation.kind = "
+       "\"prescribed_rate\"`.",
+       [](const RuleContext& r) {
+         const SpacecraftSpec& s = r.c().spacecraft;
+         if (r.c().excitation.kind == ExcitationKind::prescribed_rate) {
+           return;
+         }
+         const double smallest_moment =
+             Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.inertia, Eigen::EigenvaluesOnly)
+                 .eigenvalues()
+                 .minCoeff();
+         const double dt = r.c().run.dt_max;
+         const double disturbance = s.disturbance_torque.stableNorm();
+         const double from_rate = s.initial_rate.stableNorm() * dt;
+         const double from_momentum =
+             (std::sqrt(3.0) * s.wheel_momentum_limit + disturbance * r.c().run.duration) /
+             smallest_moment * dt;
+         const double from_torque = (std::sqrt(3.0) * s.wheel_torque_limit + disturbance) * dt *
+                                    dt / (2.0 * smallest_moment);
+         const double turn = from_rate + from_momentum + from_torque;
+         if (turn <= 0.1) {
+           return;
+         }
+         const char* key = from_rate >= std::max(from_momentum, from_torque)
+                               ? "spacecraft.initial_rate"
+                           : from_torque >= from_momentum ? "spacecraft.wheel_torque_limit"
+                                                          : "spacecraft.wheel_momentum_limit";
+         if (disturbance > 0.0 && std::string(key) != "spacecraft.initial_rate" &&
+             disturbance >= std::sqrt(3.0) * s.wheel_torque_limit) {
+           key = "spacecraft.disturbance_torque";
+         }
+         r.fail(key, r.value(key) + " lets the spacecraft turn by up to " + number_short(turn) +
+                         " rad in one " + r.value("run.dt_max") + " step (from the initial rate " +
+                         number_short(from_rate) + ", the wheel momentum and disturbance " +
+                         number_short(from_momentum) + ", the torque " + number_short(from_torque) +
+                         "); allowed: at most 0.1 rad per step (a smaller value or run.dt_max)");
        }},
       {"`run.dt_max` must not exceed `run.duration`.",
        [](const RuleContext& r) {

@@ -38,6 +38,7 @@
 #include "sloshkit/vof_solver/pad_pressures.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 #include "sloshkit/vof_solver/vtk_output.hpp"
+#include "stop_signals.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
@@ -303,6 +304,39 @@ std::string format_seconds(double s) {
   return text;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The stepping loop's failures and stops.
+
+/// Runs `simulation` to its end time, calling `progress` after each step. Anything the modules
+/// throw while stepping is a failure of the computation (exit status 3), also a
+/// std::invalid_argument from a solver limit: it is rethrown as std::runtime_error with the time.
+/// SIGINT or SIGTERM: the state after the current step goes to `checkpoint_file`, and the run
+/// stops with exit status 130 and says where the checkpoint is.
+void run_to_end(coupling::CoupledSimulation& simulation, const fs::path& checkpoint_file,
+                const std::function<void(const coupling::CoupledSimulation&)>& progress) {
+  const StopSignals stop_signals;
+  try {
+    simulation.run([&](const coupling::CoupledSimulation& sim) {
+      progress(sim);
+      if (StopSignals::requested() != 0 && !sim.finished()) {
+        write_file_atomically(checkpoint_file,
+                              [&](std::ostream& out) { sim.write_checkpoint(out); });
+        char text[64];
+        std::snprintf(text, sizeof text, " at t = %.6g s", sim.time());
+        throw CLI::RuntimeError(std::string("\nslosh run: stopped by ") +
+                                    (StopSignals::requested() == SIGINT ? "SIGINT" : "SIGTERM") +
+                                    text + "; the state is in " + checkpoint_file.string() +
+                                    " (continue with --restart)",
+                                130);
+      }
+    });
+  } catch (const std::invalid_argument& e) {
+    char text[64];
+    std::snprintf(text, sizeof text, "at t = %.6g s: ", simulation.time());
+    throw std::runtime_error(text + std::string(e.what()));
+  }
+}
+
 nlohmann::ordered_json vector_json(const Eigen::Vector3d& v) {
   return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}};
 }
@@ -455,7 +489,7 @@ void run_case(const RunOptions& options) {
   const double resumed_from = simulation.time();
   const auto start = std::chrono::steady_clock::now();
   double last_print = -1.0;
-  simulation.run([&](const coupling::CoupledSimulation& sim) {
+  run_to_end(simulation, checkpoint_file, [&](const coupling::CoupledSimulation& sim) {
     if (interval > 0.0 && sim.time() >= next_checkpoint - 1e-9 * dt && !sim.finished()) {
       write_file_atomically(checkpoint_file, [&](std::ostream& out) { sim.write_checkpoint(out); });
       next_checkpoint += interval;

@@ -3,10 +3,16 @@
 // is registered with one line in main.cpp. A subcommand's callback reads its case with load_case,
 // does its work, and writes its outputs through OutputFiles (all or nothing). Errors propagate as
 // exceptions; main turns them into the exit status:
-//   0  success
-//   2  bad input: sloshkit::cli::InputError, std::invalid_argument (a module rejecting its input),
-//      or a command-line error
-//   3  failure of the computation or of writing the outputs: any other exception
+//   0    success
+//   2    bad input: sloshkit::cli::InputError; std::invalid_argument (a module rejecting the input
+//        it was handed while a command reads and sets up its inputs); a path that is a loop of
+//        symbolic links; a command-line error
+//   3    failure of the computation or of writing the outputs: any other exception. A module's
+//        std::invalid_argument thrown while a computation steps (a solver limit such as the
+//        advective Courant number) is a computation failure: `run` rethrows it as
+//        std::runtime_error, and the coupled loop stops with std::runtime_error on a non-finite
+//        state or load
+//   130  stopped by SIGINT or SIGTERM (`run` writes a checkpoint first; `batch`)
 
 #include <CLI/CLI.hpp>
 

@@ -1,17 +1,21 @@
 // The `slosh` command. Each subcommand lives in its own cmd_*.cpp and only wires the case file to
 // the module libraries; main owns the one place where errors become messages and exit statuses
-// (commands.hpp): 0 on success, 2 for bad input, 3 for a solver or output failure.
+// (commands.hpp): 0 on success, 2 for bad input, 3 for a solver or output failure, 130 when
+// stopped by a signal.
 #include "commands.hpp"
 #include "sloshkit/cli/input_error.hpp"
+#include "sloshkit/mesher/unresolved_geometry.hpp"
 #include "sloshkit/version.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 int main(int argc, char** argv) {
   namespace cli = sloshkit::cli;
@@ -40,9 +44,20 @@ int main(int argc, char** argv) {
   } catch (const cli::InputError& e) {
     std::cerr << "slosh: " << e.what() << "\n";
     return 2;
+  } catch (const sloshkit::mesher::UnresolvedGeometryError& e) { // not caught with its case
+    std::cerr << "slosh: the tank cannot be meshed at this cell size: " << e.what() << "\n";
+    return 2;
   } catch (const std::invalid_argument& e) {
     std::cerr << "slosh: invalid input: " << e.what() << "\n";
     return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    if (e.code() == std::errc::too_many_symbolic_link_levels) {
+      std::cerr << "slosh: " << e.path1().string()
+                << ": a loop of symbolic links (too many levels); allowed: a path that resolves\n";
+      return 2;
+    }
+    std::cerr << "slosh: failed: " << e.what() << "\n";
+    return 3;
   } catch (const std::bad_alloc&) {
     std::cerr << "slosh: failed: out of memory\n";
     return 3;

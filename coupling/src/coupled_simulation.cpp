@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <limits>
 #include <stdexcept>
@@ -22,6 +23,54 @@ FrozenLiquid checked_frozen_liquid(const std::unique_ptr<SloshPlant>& plant) {
     throw std::invalid_argument("coupled simulation: no slosh plant given");
   }
   return plant->frozen_liquid();
+}
+
+/// Throws std::runtime_error naming `quantity` when a component of `value` is NaN or infinite.
+template <class Vector>
+void require_finite(const Vector& value, const char* quantity, const char* unit, double time) {
+  if (value.allFinite()) {
+    return;
+  }
+  std::string components;
+  for (Eigen::Index i = 0; i < value.size(); ++i) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%s%.3g", i == 0 ? "" : ", ", value[i]);
+    components += text;
+  }
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "coupled simulation: at t = %.6g s the %s is not finite: (%s)%s%s", time, quantity,
+                components.c_str(), *unit != '\0' ? " " : "", unit);
+  throw std::runtime_error(text);
+}
+
+/// Every quantity a step produces and the history records must be finite: a NaN or an overflow in
+/// any plant or in the rigid body would otherwise run on silently into every later row.
+void require_finite_state(const CoupledSimulation& sim) {
+  const double t = sim.time();
+  const RigidBodyState& s = sim.state();
+  require_finite(s.angular_velocity, "angular velocity", "rad/s", t);
+  require_finite(s.attitude.coeffs(), "attitude quaternion (x, y, z, w)", "", t);
+  require_finite(s.wheel_momentum, "wheel momentum", "N m s", t);
+  require_finite(s.origin_velocity, "velocity of O", "m/s", t);
+  require_finite(s.origin_position, "position of O", "m", t);
+  require_finite(s.transferred_slosh_momentum, "transferred slosh momentum", "N m s", t);
+  require_finite(sim.motion().angular_acceleration, "angular acceleration", "rad/s^2", t);
+  require_finite(sim.motion().origin_acceleration, "acceleration of O", "m/s^2", t);
+  const SloshLoads& loads = sim.loads();
+  const std::string plant = sim.plant().name();
+  require_finite(loads.force, (plant + " plant's force on the tank").c_str(), "N", t);
+  require_finite(loads.moment_about_origin, (plant + " plant's moment about O").c_str(), "N m", t);
+  require_finite(loads.slosh_force, (plant + " plant's slosh force").c_str(), "N", t);
+  require_finite(loads.slosh_torque, (plant + " plant's slosh torque").c_str(), "N m", t);
+  const LiquidDiagnostics liquid = sim.plant().diagnostics();
+  require_finite(liquid.centre_of_mass, (plant + " plant's liquid centre of mass").c_str(), "m", t);
+  require_finite(Eigen::Vector2d(liquid.volume_error, liquid.kinetic_energy),
+                 (plant + " plant's (volume error, kinetic energy)").c_str(), "(-, J)", t);
+  const std::vector<double>& pads = sim.pad_pressures();
+  require_finite(
+      Eigen::Map<const Eigen::VectorXd>(pads.data(), static_cast<Eigen::Index>(pads.size())),
+      "pad pressures", "Pa", t);
 }
 
 } // namespace
@@ -86,6 +135,7 @@ CoupledSimulation::CoupledSimulation(const SimulationConfig& config,
   }
   initial_momentum_ = total_angular_momentum();
   pad_pressures_.assign(plant_->pad_pressures().size(), 0.0);
+  require_finite_state(*this);
 }
 
 void CoupledSimulation::update_pads() {
@@ -250,6 +300,7 @@ void CoupledSimulation::step() {
     time_ = next_time;
     ++step_count_;
     update_pads();
+    require_finite_state(*this);
     update_summary();
     return;
   }
@@ -307,6 +358,7 @@ void CoupledSimulation::step() {
   time_ = next_time;
   ++step_count_;
   update_pads();
+  require_finite_state(*this);
   update_summary();
 }
 

@@ -24,3 +24,8 @@ endforeach()
 sloshkit_add_test(NAME cli_spicesat_cases_test SOURCES spicesat_cases_test.cpp
   LIBS sloshkit::case_file sloshkit::vof_solver LABELS unit)
 target_compile_definitions(cli_spicesat_cases_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The bad-input and fault catalogue through the slosh binary. TIMEOUT: the probes take seconds; a
+# probe that hangs fails on the limit.
+sloshkit_add_test(NAME cli_bad_input_catalogue_test SOURCES bad_input_catalogue_test.cpp
+  LABELS unit TIMEOUT 60 RUNS_SLOSH)

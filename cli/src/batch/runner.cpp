@@ -6,6 +6,7 @@
 #include "batch/runner.hpp"
 
 #include "batch/case_inputs.hpp"
+#include "stop_signals.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -31,11 +32,6 @@ namespace sloshkit::cli::batch {
 namespace fs = std::filesystem;
 
 namespace {
-
-volatile std::sig_atomic_t g_stop_requested = 0;
-extern "C" void request_stop(int) {
-  g_stop_requested = 1;
-}
 
 using Clock = std::chrono::steady_clock;
 
@@ -197,14 +193,7 @@ BatchResult run_batch(const std::vector<fs::path>& cases, const BatchOptions& op
   BatchResult result;
   result.outcomes.resize(cases.size());
 
-  g_stop_requested = 0;
-  struct sigaction action {};
-  action.sa_handler = request_stop;
-  sigemptyset(&action.sa_mask);
-  struct sigaction old_int {};
-  struct sigaction old_term {};
-  sigaction(SIGINT, &action, &old_int);
-  sigaction(SIGTERM, &action, &old_term);
+  const StopSignals stop_signals;
 
   std::vector<std::size_t> pending;
   int done = 0;
@@ -290,7 +279,8 @@ BatchResult run_batch(const std::vector<fs::path>& cases, const BatchOptions& op
                 " cases complete from an earlier run: skipped");
   }
   while ((!pending.empty() || !running.empty())) {
-    while (!g_stop_requested && !pending.empty() && static_cast<int>(running.size()) < jobs) {
+    while (!StopSignals::requested() && !pending.empty() &&
+           static_cast<int>(running.size()) < jobs) {
       const std::size_t index = pending.back();
       pending.pop_back();
       fs::remove(status_path(cases[index])); // an interrupted rerun must not look complete
@@ -312,7 +302,7 @@ BatchResult run_batch(const std::vector<fs::path>& cases, const BatchOptions& op
         print_event("start " + case_name(cases[index]));
       }
     }
-    if (g_stop_requested) {
+    if (StopSignals::requested()) {
       for (const Running& r : running) {
         ::kill(-r.pid, SIGTERM);
       }
@@ -387,8 +377,6 @@ BatchResult run_batch(const std::vector<fs::path>& cases, const BatchOptions& op
   if (options.progress != nullptr && options.progress_redraw) {
     *options.progress << "\n";
   }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
   result.wall_seconds = seconds_since(batch_start);
   return result;
 }

@@ -1,0 +1,145 @@
+// The bad-input and fault catalogue of `slosh`: one probe per kind of defect, each run through the
+// binary and held to its exit status (2 bad input, 3 failed computation, 130 stopped by a signal)
+// and to the words of its one-line message. Registered with a time limit: a probe that hangs (an
+// unbounded quadrature did) fails on the limit instead of stalling the suite.
+
+#include "case_test_support.hpp"
+#include "support/run_slosh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using namespace sloshkit::cli::testing;
+using sloshkit::test_support::CommandResult;
+using sloshkit::test_support::read_file;
+using sloshkit::test_support::run_slosh;
+using sloshkit::test_support::source_path;
+using sloshkit::test_support::write_file;
+namespace fs = std::filesystem;
+
+using Edits = std::vector<std::pair<std::string, std::string>>;
+
+/// `text` with the first occurrence of each `from` replaced by its `to`.
+std::string edited(std::string text, const Edits& edits) {
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) {
+      throw std::logic_error("edited: '" + from + "' is not in the text");
+    }
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+/// The SPICEsat EMM-plant case (a second per 100 s run) with `edits`, shortened to 2 s.
+fs::path emm_case(const fs::path& directory, Edits edits) {
+  edits.emplace_back("duration = 100.0", "duration = 2.0");
+  write_file(directory / "case.toml",
+             edited(read_file(source_path("cases/spicesat-emm-x/case.toml")), edits));
+  write_file(directory / "emm.toml", read_file(source_path("cases/spicesat-emm-x/emm.toml")));
+  return directory;
+}
+
+/// The minimal SPICEsat-tank case on a 6 mm grid with its heads replaced by `heads`.
+fs::path mesh_case(const fs::path& directory, const std::string& heads) {
+  write_file(directory / "case.toml",
+             edited(minimal_case_toml(),
+                    {{"straight_length = 0.1295\n", "straight_length = 0.1295\n" + heads + "\n"},
+                     {"cell_size = 0.003", "cell_size = 0.006"}}));
+  return directory;
+}
+
+struct Probe {
+  std::string kind;
+  /// Prepares the probe in its own directory and returns the slosh arguments.
+  std::function<std::vector<std::string>(const fs::path&)> prepare;
+  int exit_code;
+  std::string message; ///< expected in stderr
+};
+
+std::vector<Probe> probes() {
+  return {
+      {"head too shallow to mesh",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "mesh", mesh_case(d, "head = \"ellipsoidal\"\nellipsoidal_depth_ratio = 1e-4")};
+       },
+       2, "[tank] cannot be meshed with grid.cell_size = 0.006 m"},
+      {"crown too flat to mesh",
+       [](const fs::path& d) {
+         return std::vector<std::string>{"mesh", mesh_case(d, "dish_factor = 1e6")};
+       },
+       2, "[tank] cannot be meshed with grid.cell_size = 0.006 m"},
+      {"initial rate out of range",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run", emm_case(d, {{"mass = 6.84", "initial_rate = [1e155, 0.0, 0.0]\nmass = 6.84"}}),
+             "--quiet"};
+       },
+       2, "spacecraft.initial_rate = [1e+155, 0.0, 0.0] rad/s lets the spacecraft turn by up to"},
+      {"wheel torque out of range",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             emm_case(d, {{"wheel_torque_limit = 0.006", "wheel_torque_limit = 1e308"},
+                          {"torque = 0.006", "torque = 1e308"}}),
+             "--quiet"};
+       },
+       2, "spacecraft.wheel_torque_limit = 1e+308 N m lets the spacecraft turn by up to"},
+      {"non-finite state in the run",
+       [](const fs::path& d) {
+         write_file(d / "rate.csv", "time [s],omega_x [rad/s],omega_y [rad/s],omega_z [rad/s]\n"
+                                    "0,0,0,0\n1,1e308,0,0\n100,1e308,0,0\n");
+         return std::vector<std::string>{
+             "run",
+             emm_case(d, {{"kind = \"bang_stop_bang\"",
+                           "kind = \"prescribed_rate\"\ntable_file = \"rate.csv\""}}),
+             "--quiet"};
+       },
+       3,
+       "slosh: failed: coupled simulation: at t = 0.01 s the attitude quaternion (x, y, z, w) "
+       "is not finite"},
+      {"case directory is a symlink loop",
+       [](const fs::path& d) {
+         fs::create_directories(d);
+         fs::create_symlink(d / "b", d / "a");
+         fs::create_symlink(d / "a", d / "b");
+         return std::vector<std::string>{"check", (d / "a").string()};
+       },
+       2, "a: a loop of symbolic links"},
+      {"table file is a symlink loop",
+       [](const fs::path& d) {
+         emm_case(d, {{"kind = \"bang_stop_bang\"",
+                       "kind = \"prescribed_rate\"\ntable_file = \"rate.csv\""}});
+         fs::create_symlink("rate.csv", d / "rate.csv");
+         return std::vector<std::string>{"run", d.string(), "--quiet"};
+       },
+       2, "rate.csv: a loop of symbolic links"},
+  };
+}
+
+TEST(CliBadInputCatalogue, EachProbeEndsWithItsStatusAndOneMessage) {
+  const ScratchDirectory scratch;
+  int index = 0;
+  for (const Probe& probe : probes()) {
+    const fs::path directory = scratch.path() / ("probe" + std::to_string(index++));
+    const CommandResult result = run_slosh(probe.prepare(directory));
+    std::printf("%-34s exit %d | %s", probe.kind.c_str(), result.exit_code, result.err.c_str());
+    EXPECT_EQ(result.exit_code, probe.exit_code) << probe.kind << ": " << result.err;
+    EXPECT_NE(result.err.find(probe.message), std::string::npos)
+        << probe.kind << ": " << result.err;
+    EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << probe.kind << ": not one line";
+    EXPECT_FALSE(fs::exists(directory / "out" / "history.csv")) << probe.kind << ": wrote output";
+  }
+  std::printf("%d probes\n", index);
+}
+
+} // namespace
