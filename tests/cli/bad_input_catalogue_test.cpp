@@ -8,10 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -22,6 +25,8 @@ using sloshkit::test_support::CommandResult;
 using sloshkit::test_support::read_file;
 using sloshkit::test_support::run_slosh;
 using sloshkit::test_support::source_path;
+using sloshkit::test_support::start_slosh;
+using sloshkit::test_support::wait_exit_code;
 using sloshkit::test_support::write_file;
 namespace fs = std::filesystem;
 
@@ -140,6 +145,60 @@ TEST(CliBadInputCatalogue, EachProbeEndsWithItsStatusAndOneMessage) {
     EXPECT_FALSE(fs::exists(directory / "out" / "history.csv")) << probe.kind << ": wrote output";
   }
   std::printf("%d probes\n", index);
+}
+
+/// Waits up to 60 s until `file` holds `text`.
+bool wait_for_text(const fs::path& file, const std::string& text) {
+  for (int poll = 0; poll < 6000; ++poll) {
+    if (read_file(file).find(text) != std::string::npos) {
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+// SIGINT and SIGTERM in the stepping loop: a checkpoint of the step reached, exit 130 with a
+// message naming it, and --restart from it reproduces the uninterrupted run's history and gyro
+// samples byte for byte (the restart guarantee, here from an arbitrary step rather than a
+// checkpoint_interval instant).
+TEST(CliBadInputCatalogue, StopSignalWritesACheckpointAndTheRestartMatches) {
+  const ScratchDirectory scratch;
+  // 1000 s of EMM plant, 1e5 steps: about 1 s, long enough to be signalled mid-run.
+  const Edits long_run = {{"duration = 2.0", "duration = 1000.0"},
+                          {"history_interval = 0.01", "history_interval = 1.0"}};
+  const fs::path whole = scratch.path() / "whole";
+  write_file(whole / "case.toml", edited(read_file(emm_case(whole, {}) / "case.toml"), long_run));
+  ASSERT_EQ(run_slosh({"run", whole.string(), "--quiet"}).exit_code, 0);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const fs::path stopped = scratch.path() / ("stopped" + std::to_string(signal));
+    write_file(stopped / "case.toml",
+               edited(read_file(emm_case(stopped, {}) / "case.toml"), long_run));
+    const fs::path log = scratch.path() / "log.txt";
+    const pid_t pid = start_slosh({"run", stopped.string()}, log);
+    ASSERT_TRUE(wait_for_text(log, "slosh run: t = ")) << read_file(log); // the loop has begun
+    ::kill(pid, signal);
+    const int exit_code = wait_exit_code(pid);
+    const std::string message = read_file(log);
+    const std::size_t last_line = message.rfind("\nslosh run: stopped");
+    std::printf("signal %d: exit %d |%s", signal, exit_code,
+                last_line == std::string::npos ? "\n" : message.substr(last_line).c_str());
+    EXPECT_EQ(exit_code, 130);
+    const fs::path checkpoint = stopped / "out" / "checkpoint.txt";
+    EXPECT_NE(message.find(std::string(signal == SIGINT ? "SIGINT" : "SIGTERM") + " at t = "),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("the state is in " + checkpoint.string() + " (continue with --restart)"),
+              std::string::npos)
+        << message;
+    ASSERT_TRUE(fs::exists(checkpoint));
+    EXPECT_FALSE(fs::exists(stopped / "out" / "history.csv"));
+    const CommandResult restarted = run_slosh({"run", stopped.string(), "--restart", "--quiet"});
+    ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+    for (const char* file : {"history.csv", "sensors/gyro.csv"}) {
+      EXPECT_EQ(read_file(stopped / "out" / file), read_file(whole / "out" / file)) << file;
+    }
+  }
 }
 
 } // namespace
