@@ -34,6 +34,7 @@ add_executable(slosh
   src/cmd_check.cpp
   src/cmd_mesh.cpp
   src/cmd_run.cpp
+  src/checkpoint_file.cpp
   src/cmd_identify.cpp
   src/cmd_schema.cpp
   src/model_file.cpp

@@ -13,8 +13,9 @@
 //                          each file atomically; the .pvd indexes are rewritten after each output)
 // All files appear only once the run has finished (OutputFiles); a progress line with the ETA goes
 // to stderr while it runs. With run.checkpoint_interval > 0 the coupled state is written to
-// <output>/checkpoint.txt (atomically) at that interval of simulated time; `--restart` continues
-// from it, reproducing the uninterrupted run exactly (same case required).
+// <output>/checkpoint.txt (sealed with the case hash and a checksum, checkpoint_file.hpp) at that
+// interval of simulated time, and on SIGINT/SIGTERM; `--restart` continues from it, reproducing
+// the uninterrupted run exactly (same case required).
 //
 // The frozen liquid (m_l, r_c0, J_l0 about O) is integrated from the case's initial liquid on its
 // cut-cell grid. The dry body follows from [spacecraft]: with inertia_includes_liquid the given
@@ -24,6 +25,7 @@
 // fraction of [initial] with the fluids of [fluid]; its frozen part is the whole fluid (liquid and
 // gas) and replaces the liquid above; run.cfl is the flow solver's advective Courant limit,
 // run.dt_max the coupling step (the flow solver sub-cycles within it).
+#include "checkpoint_file.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "model_file.hpp"
@@ -313,14 +315,14 @@ std::string format_seconds(double s) {
 /// SIGINT or SIGTERM: the state after the current step goes to `checkpoint_file`, and the run
 /// stops with exit status 130 and says where the checkpoint is.
 void run_to_end(coupling::CoupledSimulation& simulation, const fs::path& checkpoint_file,
+                const std::string& case_hash,
                 const std::function<void(const coupling::CoupledSimulation&)>& progress) {
   const StopSignals stop_signals;
   try {
     simulation.run([&](const coupling::CoupledSimulation& sim) {
       progress(sim);
       if (StopSignals::requested() != 0 && !sim.finished()) {
-        write_file_atomically(checkpoint_file,
-                              [&](std::ostream& out) { sim.write_checkpoint(out); });
+        write_checkpoint_file(checkpoint_file, case_hash, sim);
         char text[64];
         std::snprintf(text, sizeof text, " at t = %.6g s", sim.time());
         throw CLI::RuntimeError(std::string("\nslosh run: stopped by ") +
@@ -440,18 +442,9 @@ void run_case(const RunOptions& options) {
 
   const fs::path directory = output_directory(the_case, options.output);
   const fs::path checkpoint_file = directory / "checkpoint.txt";
+  const std::string case_hash = resolved_case_hash(the_case);
   if (options.restart) {
-    std::ifstream in(checkpoint_file);
-    if (!in) {
-      throw InputError("--restart: no checkpoint " + checkpoint_file.string() +
-                       " (written every run.checkpoint_interval of simulated time)");
-    }
-    try {
-      simulation.read_checkpoint(in);
-    } catch (const std::runtime_error& e) {
-      throw InputError(checkpoint_file.string() + ": " + e.what() +
-                       " (a restart needs the case that wrote the checkpoint)");
-    }
+    read_checkpoint_file(checkpoint_file, case_hash, simulation);
   }
   const double interval = the_case.run.checkpoint_interval;
   double next_checkpoint =
@@ -489,9 +482,9 @@ void run_case(const RunOptions& options) {
   const double resumed_from = simulation.time();
   const auto start = std::chrono::steady_clock::now();
   double last_print = -1.0;
-  run_to_end(simulation, checkpoint_file, [&](const coupling::CoupledSimulation& sim) {
+  run_to_end(simulation, checkpoint_file, case_hash, [&](const coupling::CoupledSimulation& sim) {
     if (interval > 0.0 && sim.time() >= next_checkpoint - 1e-9 * dt && !sim.finished()) {
-      write_file_atomically(checkpoint_file, [&](std::ostream& out) { sim.write_checkpoint(out); });
+      write_checkpoint_file(checkpoint_file, case_hash, sim);
       next_checkpoint += interval;
     }
     if (vtk_interval > 0.0 && sim.time() >= next_vtk - 1e-9 * dt) {

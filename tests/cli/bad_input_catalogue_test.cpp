@@ -62,6 +62,42 @@ fs::path mesh_case(const fs::path& directory, const std::string& heads) {
   return directory;
 }
 
+/// 64-bit FNV-1a, written out here independently of slosh's to reseal edited checkpoints.
+std::string fnv1a64(const std::string& bytes) {
+  unsigned long long state = 14695981039346656037ull;
+  for (const char c : bytes) {
+    state = (state ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", state);
+  return text;
+}
+
+/// Runs the EMM case in `d` for 2 s with a checkpoint every 0.5 s (the last one at 1.5 s), then
+/// applies `edit` to the checkpoint's state; `reseal`: with a matching size and checksum, so
+/// that only the range checks can refuse it.
+fs::path checkpointed_case(const fs::path& d, const Edits& state_edits, bool reseal) {
+  emm_case(d, {{"duration = 100.0", "duration = 100.0\ncheckpoint_interval = 0.5"}});
+  if (run_slosh({"run", d.string(), "--quiet"}).exit_code != 0) {
+    throw std::runtime_error("the checkpointed run failed");
+  }
+  const fs::path file = d / "out" / "checkpoint.txt";
+  const std::string text = read_file(file);
+  const std::size_t body = text.find('\n') + 1;
+  const std::string state = edited(text.substr(body), state_edits);
+  std::string seal = text.substr(0, body);
+  if (reseal) {
+    seal = edited(seal,
+                  {{seal.substr(seal.find(" bytes ")), " bytes " + std::to_string(state.size()) +
+                                                           " fnv1a64 " + fnv1a64(state) + "\n"}});
+  }
+  write_file(file, seal + state);
+  return d;
+}
+
+/// The checkpoint's time token: the first after the state's header.
+const std::string kTimeAt1_5 = "sloshkit-coupling-checkpoint-3 0x1.8p+0 ";
+
 struct Probe {
   std::string kind;
   /// Prepares the probe in its own directory and returns the slosh arguments.
@@ -128,6 +164,59 @@ std::vector<Probe> probes() {
          return std::vector<std::string>{"run", d.string(), "--quiet"};
        },
        2, "rate.csv: a loop of symbolic links"},
+      {"restart without a checkpoint",
+       [](const fs::path& d) {
+         return std::vector<std::string>{"run", emm_case(d, {}), "--restart", "--quiet"};
+       },
+       2, "--restart: no checkpoint"},
+      {"restart of a changed case",
+       [](const fs::path& d) {
+         checkpointed_case(d, {}, false);
+         write_file(d / "case.toml",
+                    edited(read_file(d / "case.toml"), {{"torque = 0.006", "torque = 0.005"}}));
+         return std::vector<std::string>{"run", d.string(), "--restart", "--quiet"};
+       },
+       2, "checkpoint.txt: written by another case (resolved case hash "},
+      {"restart from an edited checkpoint",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run", checkpointed_case(d, {{"\nrow 0x1p+0 ", "\nrow 0x1.1p+0 "}}, false),
+             "--restart", "--quiet"};
+       },
+       2, "checkpoint.txt: damaged: "},
+      {"restart from a truncated checkpoint",
+       [](const fs::path& d) {
+         checkpointed_case(d, {}, false);
+         const fs::path file = d / "out" / "checkpoint.txt";
+         const std::string text = read_file(file);
+         write_file(file, text.substr(0, text.size() / 2));
+         return std::vector<std::string>{"run", d.string(), "--restart", "--quiet"};
+       },
+       2, "checkpoint.txt: damaged: "},
+      {"restart from a checkpoint at 640 s",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-3 0x1.4p+9 "}}, true),
+             "--restart", "--quiet"};
+       },
+       2, "the checkpoint's time 640 s lies outside the run [0, 2) s"},
+      {"restart from a checkpoint at -1 s",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-3 -0x1p+0 "}}, true),
+             "--restart", "--quiet"};
+       },
+       2, "the checkpoint's time -1 s lies outside the run [0, 2) s"},
+      {"restart from a checkpoint off the step grid",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-3 0x1.9p+0 "}}, true),
+             "--restart", "--quiet"};
+       },
+       2, "the checkpoint's time 1.5625 s is not step 150 of 0.01 s"},
   };
 }
 
@@ -142,7 +231,9 @@ TEST(CliBadInputCatalogue, EachProbeEndsWithItsStatusAndOneMessage) {
     EXPECT_NE(result.err.find(probe.message), std::string::npos)
         << probe.kind << ": " << result.err;
     EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << probe.kind << ": not one line";
-    EXPECT_FALSE(fs::exists(directory / "out" / "history.csv")) << probe.kind << ": wrote output";
+    if (probe.kind.rfind("restart", 0) != 0) { // the restart probes ran once before
+      EXPECT_FALSE(fs::exists(directory / "out" / "history.csv")) << probe.kind << ": wrote output";
+    }
   }
   std::printf("%d probes\n", index);
 }
@@ -199,6 +290,22 @@ TEST(CliBadInputCatalogue, StopSignalWritesACheckpointAndTheRestartMatches) {
       EXPECT_EQ(read_file(stopped / "out" / file), read_file(whole / "out" / file)) << file;
     }
   }
+}
+
+// A restart may extend the run: run.duration is not part of the case hash, and a 2 s run
+// checkpointed at 1.5 s and continued to 3 s writes the history of an uninterrupted 3 s run.
+TEST(CliBadInputCatalogue, RestartMayExtendTheRun) {
+  const ScratchDirectory scratch;
+  const fs::path whole = emm_case(scratch.path() / "whole", {});
+  write_file(whole / "case.toml",
+             edited(read_file(whole / "case.toml"), {{"duration = 2.0", "duration = 3.0"}}));
+  ASSERT_EQ(run_slosh({"run", whole.string(), "--quiet"}).exit_code, 0);
+  const fs::path extended = checkpointed_case(scratch.path() / "extended", {}, false);
+  write_file(extended / "case.toml",
+             edited(read_file(extended / "case.toml"), {{"duration = 2.0", "duration = 3.0"}}));
+  const CommandResult restarted = run_slosh({"run", extended.string(), "--restart", "--quiet"});
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+  EXPECT_EQ(read_file(extended / "out" / "history.csv"), read_file(whole / "out" / "history.csv"));
 }
 
 } // namespace

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -22,6 +23,7 @@ namespace {
 
 using namespace sloshkit::cli;
 using namespace sloshkit::cli::testing;
+namespace fs = std::filesystem;
 
 /// The message load_case throws for `toml`, or "" if it loads.
 std::string error_of(const ScratchDirectory& scratch, const std::string& name,
@@ -315,15 +317,28 @@ TEST(CliResolvedToml, ReadsBackAsTheSameCase) {
       << text;
   const std::string without_program = text.substr(0, text.find("\n[program]\n"));
   const Case reread = load_case(write_case(scratch.path(), "reread", without_program));
+  // Paths are written relative to the case: read back in another directory they name that
+  // directory's files and its own out/, never the original case's.
+  const auto relative = [](const Case& c, const Value& path) {
+    return Value(fs::path(std::get<std::string>(path))
+                     .lexically_relative(fs::absolute(c.directory).lexically_normal())
+                     .generic_string());
+  };
   for (const Parameter& p : case_schema()) {
-    const auto a = p.fetch(original);
-    const auto b = p.fetch(reread);
+    auto a = p.fetch(original);
+    auto b = p.fetch(reread);
     ASSERT_EQ(a.has_value(), b.has_value()) << p.name;
+    if (a && (p.type == ParameterType::file || p.type == ParameterType::directory)) {
+      a = relative(original, *a);
+      b = relative(reread, *b);
+    }
     if (a) {
       EXPECT_EQ(format_value(*a), format_value(*b)) << p.name;
       EXPECT_TRUE(*a == *b) << p.name << ": " << format_value(*a);
     }
   }
+  EXPECT_NE(text.find("\ndirectory = \"out\"\n"), std::string::npos) << text;
+  EXPECT_EQ(reread.output.directory, fs::absolute(scratch.path() / "reread" / "out"));
 }
 
 TEST(CliParameterFormat, NumbersRoundTripInShortestForm) {

@@ -2,12 +2,11 @@
 #include "batch/case_inputs.hpp"
 
 #include "batch/file_text.hpp"
+#include "fnv1a.hpp"
 
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cstdint>
-#include <cstdio>
 #include <functional>
 #include <set>
 #include <stdexcept>
@@ -30,16 +29,6 @@ void collect_strings(const toml::node& node, std::vector<std::string>& strings) 
     strings.push_back(node.value_or(std::string{}));
   }
 }
-
-struct Fnv1a64 {
-  std::uint64_t state = 14695981039346656037ull;
-  void add(const std::string& bytes) {
-    for (const char c : bytes) {
-      state ^= static_cast<unsigned char>(c);
-      state *= 1099511628211ull;
-    }
-  }
-};
 
 } // namespace
 
@@ -75,9 +64,7 @@ std::string hash_case_inputs(const fs::path& case_dir) {
     hash.add(std::string(1, '\0') + std::to_string(bytes.size()) + std::string(1, '\0'));
     hash.add(bytes);
   }
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash.state));
-  return text;
+  return hash.hex();
 }
 
 fs::path directory_path(const fs::path& path) {

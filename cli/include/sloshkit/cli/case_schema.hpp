@@ -106,7 +106,14 @@ struct ProgramInfo {
   int openmp_threads = 0;  ///< threads the run uses
 };
 
-/// Every parameter with the defaults filled in (files as absolute paths), then a [program] table.
+/// Every parameter with the defaults filled in, paths relative to the case directory (the
+/// sections of out/resolved.toml without its header comment and [program] table).
+void write_resolved_parameters(std::ostream& out, const Case& the_case);
+/// FNV-1a hash of the resolved parameters that fix the motion and its history (all but the
+/// description, run.duration, run.checkpoint_interval, run.threads and where outputs go): a
+/// checkpoint records it, and a restart refuses a checkpoint of another case.
+std::string resolved_case_hash(const Case& the_case);
+/// A header comment, write_resolved_parameters, then a [program] table.
 void write_resolved_toml(std::ostream& out, const Case& the_case, const ProgramInfo& program);
 
 } // namespace sloshkit::cli

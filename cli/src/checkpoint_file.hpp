@@ -1,0 +1,26 @@
+#pragma once
+// <output>/checkpoint.txt of `slosh run`: a first line that seals the checkpoint,
+//   sloshkit-checkpoint-file case <hash> bytes <n> fnv1a64 <checksum>
+// then the n bytes of CoupledSimulation::write_checkpoint. <hash> is resolved_case_hash of the
+// case (case_schema.hpp), so a restart refuses a checkpoint of another case or of an edited one;
+// the checksum covers the n bytes, so an edited or truncated checkpoint is refused too. After
+// reading, the restored time and step count must lie inside the run.
+
+#include "sloshkit/cli/case.hpp"
+#include "sloshkit/coupling/coupled_simulation.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace sloshkit::cli {
+
+/// Writes the sealed checkpoint atomically.
+void write_checkpoint_file(const std::filesystem::path& file, const std::string& case_hash,
+                           const coupling::CoupledSimulation& simulation);
+
+/// Restores `simulation` from a sealed checkpoint; throws InputError naming the file when it is
+/// missing, of another case, damaged, or holds a time outside the run.
+void read_checkpoint_file(const std::filesystem::path& file, const std::string& case_hash,
+                          coupling::CoupledSimulation& simulation);
+
+} // namespace sloshkit::cli
