@@ -1,7 +1,10 @@
-// Atomic output files: write a temporary next to the target, then rename it onto the target.
+// Atomic output files: write a temporary next to the target, then rename it onto the target. The
+// temporaries are named ".<name>.tmp-<pid>"; one whose process has ended (killed while writing)
+// is removed by the next OutputFiles that writes into its directory.
 #include "sloshkit/cli/output_files.hpp"
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -12,6 +15,29 @@
 namespace sloshkit::cli {
 
 namespace fs = std::filesystem;
+
+void remove_stale_temporaries(const fs::path& directory) {
+  std::error_code error;
+  for (fs::directory_iterator it(directory, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    const std::size_t mark = name.rfind(".tmp-");
+    if (name.empty() || name[0] != '.' || mark == std::string::npos) {
+      continue;
+    }
+    const std::string digits = name.substr(mark + 5);
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      continue;
+    }
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    // kill(pid, 0) fails with ESRCH only when no such process exists; a live process (another
+    // run writing into the same directory, or this one) keeps its temporaries.
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
+    }
+  }
+}
 
 OutputFiles::OutputFiles(fs::path directory) : directory_(std::move(directory)) {}
 
@@ -34,6 +60,9 @@ void OutputFiles::stage(const std::string& name, const std::function<void(std::o
   if (error) {
     throw std::runtime_error("cannot create the output directory " + directory_.string() + ": " +
                              error.message());
+  }
+  if (staged_.empty()) {
+    remove_stale_temporaries(directory_);
   }
   const fs::path final_path = directory_ / name;
   const fs::path temporary =

@@ -164,6 +164,15 @@ std::vector<Probe> probes() {
          return std::vector<std::string>{"run", d.string(), "--quiet"};
        },
        2, "rate.csv: a loop of symbolic links"},
+      {"a value 100 kB long",
+       [](const fs::path& d) {
+         write_file(
+             d / "case.toml",
+             edited(minimal_case_toml(),
+                    {{"fill_ratio = 0.7", "fill_ratio = \"" + std::string(100000, '7') + "\""}}));
+         return std::vector<std::string>{"check", d.string()};
+       },
+       2, " characters left out ...] "},
       {"restart without a checkpoint",
        [](const fs::path& d) {
          return std::vector<std::string>{"run", emm_case(d, {}), "--restart", "--quiet"};
@@ -231,6 +240,7 @@ TEST(CliBadInputCatalogue, EachProbeEndsWithItsStatusAndOneMessage) {
     EXPECT_NE(result.err.find(probe.message), std::string::npos)
         << probe.kind << ": " << result.err;
     EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << probe.kind << ": not one line";
+    EXPECT_LT(result.err.size(), 1100u) << probe.kind << ": a message of a kilobyte or more";
     if (probe.kind.rfind("restart", 0) != 0) { // the restart probes ran once before
       EXPECT_FALSE(fs::exists(directory / "out" / "history.csv")) << probe.kind << ": wrote output";
     }

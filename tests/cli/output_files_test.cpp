@@ -1,4 +1,5 @@
-// OutputFiles: outputs appear all together or not at all, and no temporary is left behind.
+// OutputFiles: outputs appear all together or not at all, and no temporary is left behind; the
+// temporaries of a killed writer are removed by the next one.
 
 #include "case_test_support.hpp"
 #include "sloshkit/cli/output_files.hpp"
@@ -8,6 +9,10 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -62,6 +67,33 @@ TEST(CliOutputFiles, AnUnwritableDirectoryIsReported) {
   std::ofstream(scratch.path() / "plain_file") << "x";
   OutputFiles files(scratch.path() / "plain_file" / "out");
   EXPECT_THROW(files.stage("a.txt", [](std::ostream& o) { o << "a"; }), std::runtime_error);
+}
+
+// A writer killed between its temporary and the rename leaves ".<name>.tmp-<pid>" behind; the
+// next OutputFiles in the directory removes it, and keeps the temporaries of live processes (its
+// own, another run's) and files that only look alike.
+TEST(CliOutputFiles, StaleTemporariesOfEndedProcessesAreRemoved) {
+  const ScratchDirectory scratch;
+  const pid_t ended = ::fork();
+  if (ended == 0) {
+    ::_exit(0);
+  }
+  ::waitpid(ended, nullptr, 0);
+  const fs::path dir = scratch.path();
+  const std::string stale = ".history.csv.tmp-" + std::to_string(ended);
+  const std::string live = ".history.csv.tmp-" + std::to_string(::getppid());
+  for (const std::string& name :
+       {stale, live, std::string("notes.tmp-1"), std::string(".checkpoint.txt.tmp-x1")}) {
+    std::ofstream(dir / name) << "x";
+  }
+  OutputFiles files(dir);
+  files.stage("summary.json", [](std::ostream& out) { out << "{}\n"; });
+  files.commit();
+  EXPECT_FALSE(fs::exists(dir / stale));
+  EXPECT_TRUE(fs::exists(dir / live));
+  EXPECT_TRUE(fs::exists(dir / "notes.tmp-1"));
+  EXPECT_TRUE(fs::exists(dir / ".checkpoint.txt.tmp-x1"));
+  EXPECT_EQ(read_file(dir / "summary.json"), "{}\n");
 }
 
 } // namespace

@@ -1,7 +1,8 @@
 #pragma once
 // All-or-nothing output: a command stages every file it writes, and only when all of them have
 // been written completely are they renamed into place (rename(2) within one directory is atomic).
-// A failure part-way leaves the previous outputs untouched and no temporary files behind.
+// A failure part-way leaves the previous outputs untouched and no temporary files behind; those of
+// a process killed while writing are removed by the next one that writes into the directory.
 
 #include <filesystem>
 #include <functional>
@@ -37,6 +38,10 @@ class OutputFiles {
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged_; ///< temp, final
   bool committed_ = false;
 };
+
+/// Removes the temporaries ".<name>.tmp-<pid>" in `directory` whose process no longer exists
+/// (left by a run killed while writing); OutputFiles calls it before its first file.
+void remove_stale_temporaries(const std::filesystem::path& directory);
 
 /// One file written atomically: OutputFiles with a single stage and commit.
 void write_file_atomically(const std::filesystem::path& path,
