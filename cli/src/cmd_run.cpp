@@ -25,6 +25,7 @@
 // fraction of [initial] with the fluids of [fluid]; its frozen part is the whole fluid (liquid and
 // gas) and replaces the liquid above; run.cfl is the flow solver's advective Courant limit,
 // run.dt_max the coupling step (the flow solver sub-cycles within it).
+#include "batch/case_status.hpp"
 #include "checkpoint_file.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
@@ -441,6 +442,7 @@ void run_case(const RunOptions& options) {
       {coupling::Gyro(gyro)}, {coupling::Accelerometer(accelerometer)}, std::move(pad_sensors));
 
   const fs::path directory = output_directory(the_case, options.output);
+  const OutputLock output_lock(directory);
   const fs::path checkpoint_file = directory / "checkpoint.txt";
   const std::string case_hash = resolved_case_hash(the_case);
   if (options.restart) {
@@ -514,15 +516,15 @@ void run_case(const RunOptions& options) {
   }
   const coupling::SimulationSummary summary = simulation.summary();
 
-  OutputFiles files(directory);
-  OutputFiles sensor_files(directory / "sensors");
+  // out/ is replaced as a whole, keeping what this run and a batch wrote into it while it ran.
+  OutputFiles files(directory, {"checkpoint.txt", "vtk", batch::kLogFile, batch::kStatusFile});
   stage_resolved_toml(files, the_case, program);
   files.stage("history.csv",
               [&](std::ostream& out) { coupling::write_history_csv(out, simulation.history()); });
-  sensor_files.stage("gyro.csv", [&](std::ostream& out) {
+  files.stage("sensors/gyro.csv", [&](std::ostream& out) {
     coupling::write_sensor_csv(out, simulation.gyros()[0].samples(), "omega", "rad/s");
   });
-  sensor_files.stage("accelerometer.csv", [&](std::ostream& out) {
+  files.stage("sensors/accelerometer.csv", [&](std::ostream& out) {
     coupling::write_sensor_csv(out, simulation.accelerometers()[0].samples(), "specific_force",
                                "m/s^2");
   });
@@ -530,7 +532,7 @@ void run_case(const RunOptions& options) {
     files.stage("pads.csv", [&](std::ostream& out) {
       coupling::write_pad_csv(out, simulation.pad_history(), pad_names);
     });
-    sensor_files.stage("pads.csv", [&](std::ostream& out) {
+    files.stage("sensors/pads.csv", [&](std::ostream& out) {
       coupling::write_pad_csv(out, simulation.pad_sensors()[0].samples(), pad_names);
     });
   }
@@ -575,7 +577,6 @@ void run_case(const RunOptions& options) {
     json["vtk_outputs"] = field_index.size();
   }
   files.stage("summary.json", [&](std::ostream& out) { out << json.dump(2) << "\n"; });
-  sensor_files.commit();
   files.commit();
 
   std::printf("slosh run: %s, plant %s, %ld steps of %g s in %s\n", the_case.file.string().c_str(),

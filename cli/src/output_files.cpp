@@ -5,11 +5,14 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace sloshkit::cli {
@@ -20,7 +23,10 @@ void remove_stale_temporaries(const fs::path& directory) {
   std::error_code error;
   for (fs::directory_iterator it(directory, error), end; !error && it != end; it.increment(error)) {
     const std::string name = it->path().filename().string();
-    const std::size_t mark = name.rfind(".tmp-");
+    std::size_t mark = name.rfind(".tmp-");
+    if (mark == std::string::npos) {
+      mark = name.rfind(".new-"); // a whole directory being staged
+    }
     if (name.empty() || name[0] != '.' || mark == std::string::npos) {
       continue;
     }
@@ -34,15 +40,75 @@ void remove_stale_temporaries(const fs::path& directory) {
     // run writing into the same directory, or this one) keeps its temporaries.
     if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) {
       std::error_code ignored;
-      fs::remove(it->path(), ignored);
+      fs::remove_all(it->path(), ignored);
     }
   }
 }
 
+OutputLock::OutputLock(const fs::path& directory) {
+  const fs::path normal = fs::absolute(directory).lexically_normal();
+  const fs::path target = normal.has_filename() ? normal : normal.parent_path();
+  std::error_code error;
+  fs::create_directories(target.parent_path(), error);
+  const fs::path lock = target.parent_path() / ("." + target.filename().string() + ".lock");
+  descriptor_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (descriptor_ < 0) {
+    throw std::runtime_error("cannot create the lock " + lock.string() + ": " +
+                             std::strerror(errno));
+  }
+  if (::flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
+    const int reason = errno;
+    ::close(descriptor_);
+    throw std::runtime_error("the output directory " + target.string() +
+                             (reason == EWOULDBLOCK
+                                  ? " is in use by another slosh command (lock " + lock.string() +
+                                        "); wait for it to finish, or write elsewhere with --output"
+                                  : " cannot be locked: " + std::string(std::strerror(reason))));
+  }
+}
+
+OutputLock::~OutputLock() {
+  ::close(descriptor_); // releases the flock
+}
+
+namespace {
+
+/// `to` as a tree of hard links to the files of `from` (a copy where linking fails).
+void link_tree(const fs::path& from, const fs::path& to) {
+  if (fs::is_directory(from)) {
+    fs::create_directories(to);
+    for (const fs::directory_entry& entry : fs::directory_iterator(from)) {
+      link_tree(entry.path(), to / entry.path().filename());
+    }
+    return;
+  }
+  std::error_code error;
+  fs::create_hard_link(from, to, error);
+  if (error) {
+    fs::copy_file(from, to);
+  }
+}
+
+} // namespace
+
 OutputFiles::OutputFiles(fs::path directory) : directory_(std::move(directory)) {}
+
+OutputFiles::OutputFiles(fs::path directory, std::vector<std::string> kept)
+    : directory_(fs::absolute(directory).lexically_normal()), whole_(true), kept_(std::move(kept)) {
+  if (!directory_.has_filename()) {
+    directory_ = directory_.parent_path();
+  }
+}
 
 OutputFiles::~OutputFiles() {
   if (committed_) {
+    return;
+  }
+  if (whole_) {
+    std::error_code ignored;
+    if (!staging_.empty()) {
+      fs::remove_all(staging_, ignored);
+    }
     return;
   }
   for (const auto& [temporary, final_path] : staged_) {
@@ -54,6 +120,10 @@ OutputFiles::~OutputFiles() {
 void OutputFiles::stage(const std::string& name, const std::function<void(std::ostream&)>& write) {
   if (committed_) {
     throw std::logic_error("OutputFiles::stage after commit");
+  }
+  if (whole_) {
+    stage_into_fresh_directory(name, write);
+    return;
   }
   std::error_code error;
   fs::create_directories(directory_, error);
@@ -83,7 +153,70 @@ void OutputFiles::stage(const std::string& name, const std::function<void(std::o
   }
 }
 
+void OutputFiles::stage_into_fresh_directory(const std::string& name,
+                                             const std::function<void(std::ostream&)>& write) {
+  std::error_code error;
+  if (staging_.empty()) {
+    const fs::path parent = directory_.parent_path();
+    fs::create_directories(parent, error);
+    if (error) {
+      throw std::runtime_error("cannot create the output directory " + parent.string() + ": " +
+                               error.message());
+    }
+    remove_stale_temporaries(parent);
+    staging_ = parent / ("." + directory_.filename().string() + ".new-" +
+                         std::to_string(static_cast<long>(::getpid())));
+    fs::remove_all(staging_, error);
+  }
+  const fs::path staged = staging_ / name;
+  fs::create_directories(staged.parent_path(), error);
+  if (error) {
+    throw std::runtime_error("cannot create the output directory " + staged.parent_path().string() +
+                             ": " + error.message());
+  }
+  staged_.emplace_back(staged, directory_ / name);
+  std::ofstream out(staged, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    throw std::runtime_error("cannot create " + staged.string() + ": " + std::strerror(errno));
+  }
+  write(out);
+  out.close();
+  if (out.fail()) {
+    throw std::runtime_error("cannot write " + (directory_ / name).string() + ": " +
+                             std::strerror(errno));
+  }
+}
+
+void OutputFiles::commit_whole_directory() {
+  if (staging_.empty()) {
+    committed_ = true;
+    return;
+  }
+  for (const std::string& name : kept_) {
+    std::error_code missing;
+    if (fs::exists(directory_ / name, missing) && !fs::exists(staging_ / name, missing)) {
+      link_tree(directory_ / name, staging_ / name);
+    }
+  }
+  std::error_code exists_error;
+  const bool replace = fs::exists(directory_, exists_error);
+  const int failed = replace ? ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, directory_.c_str(),
+                                           RENAME_EXCHANGE)
+                             : ::rename(staging_.c_str(), directory_.c_str());
+  if (failed != 0) {
+    throw std::runtime_error("cannot put " + staging_.string() + " in place of " +
+                             directory_.string() + ": " + std::strerror(errno));
+  }
+  committed_ = true;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored); // the old directory, swapped out
+}
+
 void OutputFiles::commit() {
+  if (whole_) {
+    commit_whole_directory();
+    return;
+  }
   for (const auto& [temporary, final_path] : staged_) {
     std::error_code error;
     fs::rename(temporary, final_path, error);

@@ -263,6 +263,8 @@ bool wait_for_text(const fs::path& file, const std::string& text) {
 // message naming it, and --restart from it reproduces the uninterrupted run's history and gyro
 // samples byte for byte (the restart guarantee, here from an arbitrary step rather than a
 // checkpoint_interval instant).
+// While the run is going, a second run of the same case is refused (exit 3): the output directory
+// is locked.
 TEST(CliBadInputCatalogue, StopSignalWritesACheckpointAndTheRestartMatches) {
   const ScratchDirectory scratch;
   // 1000 s of EMM plant, 1e5 steps: about 1 s, long enough to be signalled mid-run.
@@ -278,6 +280,11 @@ TEST(CliBadInputCatalogue, StopSignalWritesACheckpointAndTheRestartMatches) {
     const fs::path log = scratch.path() / "log.txt";
     const pid_t pid = start_slosh({"run", stopped.string()}, log);
     ASSERT_TRUE(wait_for_text(log, "slosh run: t = ")) << read_file(log); // the loop has begun
+    // A second run of the same case meanwhile finds its output directory locked.
+    const CommandResult second = run_slosh({"run", stopped.string(), "--quiet"});
+    EXPECT_EQ(second.exit_code, 3) << second.err;
+    EXPECT_NE(second.err.find("out is in use by another slosh command"), std::string::npos)
+        << second.err;
     ::kill(pid, signal);
     const int exit_code = wait_exit_code(pid);
     const std::string message = read_file(log);
@@ -300,6 +307,21 @@ TEST(CliBadInputCatalogue, StopSignalWritesACheckpointAndTheRestartMatches) {
       EXPECT_EQ(read_file(stopped / "out" / file), read_file(whole / "out" / file)) << file;
     }
   }
+}
+
+// out/ holds one run's outputs: a pads.csv left by an earlier (CFD) run in the same case is gone
+// after an EMM run, while the run's checkpoint stays.
+TEST(CliBadInputCatalogue, ARunReplacesTheWholeOutputDirectory) {
+  const ScratchDirectory scratch;
+  const fs::path d = checkpointed_case(scratch.path() / "case", {}, false);
+  write_file(d / "out" / "pads.csv", "time [s],pad [Pa]\n0,1\n");
+  write_file(d / "out" / "sensors" / "pads.csv", "time [s],pad [Pa]\n0,1\n");
+  ASSERT_EQ(run_slosh({"run", d.string(), "--quiet"}).exit_code, 0);
+  EXPECT_FALSE(fs::exists(d / "out" / "pads.csv"));
+  EXPECT_FALSE(fs::exists(d / "out" / "sensors" / "pads.csv"));
+  EXPECT_TRUE(fs::exists(d / "out" / "history.csv"));
+  EXPECT_TRUE(fs::exists(d / "out" / "sensors" / "gyro.csv"));
+  EXPECT_TRUE(fs::exists(d / "out" / "checkpoint.txt"));
 }
 
 // A restart may extend the run: run.duration is not part of the case hash, and a 2 s run

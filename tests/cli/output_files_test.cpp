@@ -96,4 +96,40 @@ TEST(CliOutputFiles, StaleTemporariesOfEndedProcessesAreRemoved) {
   EXPECT_EQ(read_file(dir / "summary.json"), "{}\n");
 }
 
+// The whole directory replaced: a stale file of an earlier command disappears, the kept entries
+// survive as the same files (hard links: a log another process still appends to stays its file),
+// and a failing writer leaves the old directory exactly as it was, with no staging directory.
+TEST(CliOutputFiles, WholeDirectoryIsReplacedKeepingOnlyTheKeptEntries) {
+  const ScratchDirectory scratch;
+  const fs::path out = scratch.path() / "out";
+  fs::create_directories(out / "sensors");
+  std::ofstream(out / "pads.csv") << "stale";
+  std::ofstream(out / "sensors" / "pads.csv") << "stale";
+  std::ofstream(out / "history.csv") << "old";
+  std::ofstream(out / "checkpoint.txt") << "state";
+  std::ofstream log(out / "batch.log");
+  {
+    OutputFiles failing(out, {"checkpoint.txt", "batch.log"});
+    failing.stage("history.csv", [](std::ostream& o) { o << "new"; });
+    EXPECT_THROW(
+        failing.stage("summary.json", [](std::ostream&) { throw std::runtime_error("disk full"); }),
+        std::runtime_error);
+  }
+  EXPECT_EQ(read_file(out / "history.csv"), "old");
+  EXPECT_EQ(entries(scratch.path()), 1u) << "a staging directory was left behind";
+  OutputFiles files(out, {"checkpoint.txt", "batch.log", "vtk"});
+  files.stage("history.csv", [](std::ostream& o) { o << "new"; });
+  files.stage("sensors/gyro.csv", [](std::ostream& o) { o << "gyro"; });
+  files.commit();
+  log << "appended after the swap";
+  log.close();
+  EXPECT_EQ(read_file(out / "history.csv"), "new");
+  EXPECT_EQ(read_file(out / "sensors" / "gyro.csv"), "gyro");
+  EXPECT_FALSE(fs::exists(out / "pads.csv"));
+  EXPECT_FALSE(fs::exists(out / "sensors" / "pads.csv"));
+  EXPECT_EQ(read_file(out / "checkpoint.txt"), "state");
+  EXPECT_EQ(read_file(out / "batch.log"), "appended after the swap");
+  EXPECT_EQ(entries(scratch.path()), 1u) << "the old directory was left behind";
+}
+
 } // namespace
