@@ -30,25 +30,11 @@ using sloshkit::test_support::wait_exit_code;
 using sloshkit::test_support::write_file;
 namespace fs = std::filesystem;
 
-using Edits = std::vector<std::pair<std::string, std::string>>;
-
-/// `text` with the first occurrence of each `from` replaced by its `to`.
-std::string edited(std::string text, const Edits& edits) {
-  for (const auto& [from, to] : edits) {
-    const std::size_t at = text.find(from);
-    if (at == std::string::npos) {
-      throw std::logic_error("edited: '" + from + "' is not in the text");
-    }
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
-
 /// The SPICEsat EMM-plant case (a second per 100 s run) with `edits`, shortened to 2 s.
 fs::path emm_case(const fs::path& directory, Edits edits) {
   edits.emplace_back("duration = 100.0", "duration = 2.0");
   write_file(directory / "case.toml",
-             edited(read_file(source_path("cases/spicesat-emm-x/case.toml")), edits));
+             edited_text(read_file(source_path("cases/spicesat-emm-x/case.toml")), edits));
   write_file(directory / "emm.toml", read_file(source_path("cases/spicesat-emm-x/emm.toml")));
   return directory;
 }
@@ -56,9 +42,9 @@ fs::path emm_case(const fs::path& directory, Edits edits) {
 /// The minimal SPICEsat-tank case on a 6 mm grid with its heads replaced by `heads`.
 fs::path mesh_case(const fs::path& directory, const std::string& heads) {
   write_file(directory / "case.toml",
-             edited(minimal_case_toml(),
-                    {{"straight_length = 0.1295\n", "straight_length = 0.1295\n" + heads + "\n"},
-                     {"cell_size = 0.003", "cell_size = 0.006"}}));
+             edited_text(minimal_case_toml(), {{"straight_length = 0.1295\n",
+                                                "straight_length = 0.1295\n" + heads + "\n"},
+                                               {"cell_size = 0.003", "cell_size = 0.006"}}));
   return directory;
 }
 
@@ -84,12 +70,12 @@ fs::path checkpointed_case(const fs::path& d, const Edits& state_edits, bool res
   const fs::path file = d / "out" / "checkpoint.txt";
   const std::string text = read_file(file);
   const std::size_t body = text.find('\n') + 1;
-  const std::string state = edited(text.substr(body), state_edits);
+  const std::string state = edited_text(text.substr(body), state_edits);
   std::string seal = text.substr(0, body);
   if (reseal) {
-    seal = edited(seal,
-                  {{seal.substr(seal.find(" bytes ")), " bytes " + std::to_string(state.size()) +
-                                                           " fnv1a64 " + fnv1a64(state) + "\n"}});
+    seal = edited_text(
+        seal, {{seal.substr(seal.find(" bytes ")),
+                " bytes " + std::to_string(state.size()) + " fnv1a64 " + fnv1a64(state) + "\n"}});
   }
   write_file(file, seal + state);
   return d;
@@ -166,10 +152,10 @@ std::vector<Probe> probes() {
        2, "rate.csv: a loop of symbolic links"},
       {"a value 100 kB long",
        [](const fs::path& d) {
-         write_file(
-             d / "case.toml",
-             edited(minimal_case_toml(),
-                    {{"fill_ratio = 0.7", "fill_ratio = \"" + std::string(100000, '7') + "\""}}));
+         write_file(d / "case.toml",
+                    edited_text(minimal_case_toml(),
+                                {{"fill_ratio = 0.7",
+                                  "fill_ratio = \"" + std::string(100000, '7') + "\""}}));
          return std::vector<std::string>{"check", d.string()};
        },
        2, " characters left out ...] "},
@@ -181,8 +167,8 @@ std::vector<Probe> probes() {
       {"restart of a changed case",
        [](const fs::path& d) {
          checkpointed_case(d, {}, false);
-         write_file(d / "case.toml",
-                    edited(read_file(d / "case.toml"), {{"torque = 0.006", "torque = 0.005"}}));
+         write_file(d / "case.toml", edited_text(read_file(d / "case.toml"),
+                                                 {{"torque = 0.006", "torque = 0.005"}}));
          return std::vector<std::string>{"run", d.string(), "--restart", "--quiet"};
        },
        2, "checkpoint.txt: written by another case (resolved case hash "},
@@ -271,12 +257,13 @@ TEST(CliBadInputCatalogue, StopSignalWritesACheckpointAndTheRestartMatches) {
   const Edits long_run = {{"duration = 2.0", "duration = 1000.0"},
                           {"history_interval = 0.01", "history_interval = 1.0"}};
   const fs::path whole = scratch.path() / "whole";
-  write_file(whole / "case.toml", edited(read_file(emm_case(whole, {}) / "case.toml"), long_run));
+  write_file(whole / "case.toml",
+             edited_text(read_file(emm_case(whole, {}) / "case.toml"), long_run));
   ASSERT_EQ(run_slosh({"run", whole.string(), "--quiet"}).exit_code, 0);
   for (const int signal : {SIGINT, SIGTERM}) {
     const fs::path stopped = scratch.path() / ("stopped" + std::to_string(signal));
     write_file(stopped / "case.toml",
-               edited(read_file(emm_case(stopped, {}) / "case.toml"), long_run));
+               edited_text(read_file(emm_case(stopped, {}) / "case.toml"), long_run));
     const fs::path log = scratch.path() / "log.txt";
     const pid_t pid = start_slosh({"run", stopped.string()}, log);
     ASSERT_TRUE(wait_for_text(log, "slosh run: t = ")) << read_file(log); // the loop has begun
@@ -330,11 +317,11 @@ TEST(CliBadInputCatalogue, RestartMayExtendTheRun) {
   const ScratchDirectory scratch;
   const fs::path whole = emm_case(scratch.path() / "whole", {});
   write_file(whole / "case.toml",
-             edited(read_file(whole / "case.toml"), {{"duration = 2.0", "duration = 3.0"}}));
+             edited_text(read_file(whole / "case.toml"), {{"duration = 2.0", "duration = 3.0"}}));
   ASSERT_EQ(run_slosh({"run", whole.string(), "--quiet"}).exit_code, 0);
   const fs::path extended = checkpointed_case(scratch.path() / "extended", {}, false);
-  write_file(extended / "case.toml",
-             edited(read_file(extended / "case.toml"), {{"duration = 2.0", "duration = 3.0"}}));
+  write_file(extended / "case.toml", edited_text(read_file(extended / "case.toml"),
+                                                 {{"duration = 2.0", "duration = 3.0"}}));
   const CommandResult restarted = run_slosh({"run", extended.string(), "--restart", "--quiet"});
   ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
   EXPECT_EQ(read_file(extended / "out" / "history.csv"), read_file(whole / "out" / "history.csv"));

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace sloshkit::cli::testing {
 
@@ -28,14 +30,23 @@ inline std::string minimal_case_toml() {
          "duration = 1.0\n";
 }
 
+using Edits = std::vector<std::pair<std::string, std::string>>;
+
+/// `text` with the first occurrence of each `from` replaced by its `to`, in order.
+inline std::string edited_text(std::string text, const Edits& edits) {
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) {
+      throw std::logic_error("edited_text: '" + from + "' is not in the text");
+    }
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
 /// minimal_case_toml() with the first occurrence of `from` replaced by `to`.
 inline std::string edited_case_toml(const std::string& from, const std::string& to) {
-  std::string text = minimal_case_toml();
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos) {
-    throw std::logic_error("edited_case_toml: '" + from + "' is not in the minimal case");
-  }
-  return text.replace(at, from.size(), to);
+  return edited_text(minimal_case_toml(), {{from, to}});
 }
 
 /// Writes `<parent>/<name>/case.toml` and returns the case directory.
