@@ -200,9 +200,22 @@ void OutputFiles::commit_whole_directory() {
   }
   std::error_code exists_error;
   const bool replace = fs::exists(directory_, exists_error);
-  const int failed = replace ? ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, directory_.c_str(),
-                                           RENAME_EXCHANGE)
-                             : ::rename(staging_.c_str(), directory_.c_str());
+  int failed = replace ? ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, directory_.c_str(),
+                                     RENAME_EXCHANGE)
+                       : ::rename(staging_.c_str(), directory_.c_str());
+  if (failed != 0 && replace && (errno == EINVAL || errno == ENOSYS)) {
+    // A file system without the exchange (NFS): two renames, the old directory moved aside first;
+    // a crash between them leaves it beside the case as .<name>.new-<pid>-old, not lost.
+    const fs::path aside = staging_.string() + "-old";
+    failed = ::rename(directory_.c_str(), aside.c_str());
+    if (failed == 0) {
+      failed = ::rename(staging_.c_str(), directory_.c_str());
+      const int reason = errno;
+      std::error_code ignored;
+      fs::rename(aside, failed == 0 ? staging_ : directory_, ignored); // or put the old one back
+      errno = reason;
+    }
+  }
   if (failed != 0) {
     throw std::runtime_error("cannot put " + staging_.string() + " in place of " +
                              directory_.string() + ": " + std::strerror(errno));
