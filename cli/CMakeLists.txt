@@ -34,6 +34,7 @@ add_executable(slosh
   src/cmd_check.cpp
   src/cmd_mesh.cpp
   src/cmd_run.cpp
+  src/checkpoint_file.cpp
   src/cmd_identify.cpp
   src/cmd_schema.cpp
   src/model_file.cpp
@@ -54,6 +55,7 @@ add_library(sloshkit_cli_ops STATIC
   src/batch/case_inputs.cpp
   src/batch/case_status.cpp
   src/batch/runner.cpp
+  src/stop_signals.cpp
   src/batch/summary.cpp
   src/batch/slurm.cpp
   src/batch/sweep.cpp

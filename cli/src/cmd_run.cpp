@@ -13,8 +13,9 @@
 //                          each file atomically; the .pvd indexes are rewritten after each output)
 // All files appear only once the run has finished (OutputFiles); a progress line with the ETA goes
 // to stderr while it runs. With run.checkpoint_interval > 0 the coupled state is written to
-// <output>/checkpoint.txt (atomically) at that interval of simulated time; `--restart` continues
-// from it, reproducing the uninterrupted run exactly (same case required).
+// <output>/checkpoint.txt (sealed with the case hash and a checksum, checkpoint_file.hpp) at that
+// interval of simulated time, and on SIGINT/SIGTERM; `--restart` continues from it, reproducing
+// the uninterrupted run exactly (same case required).
 //
 // The frozen liquid (m_l, r_c0, J_l0 about O) is integrated from the case's initial liquid on its
 // cut-cell grid. The dry body follows from [spacecraft]: with inertia_includes_liquid the given
@@ -24,6 +25,8 @@
 // fraction of [initial] with the fluids of [fluid]; its frozen part is the whole fluid (liquid and
 // gas) and replaces the liquid above; run.cfl is the flow solver's advective Courant limit,
 // run.dt_max the coupling step (the flow solver sub-cycles within it).
+#include "batch/case_status.hpp"
+#include "checkpoint_file.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "model_file.hpp"
@@ -38,6 +41,7 @@
 #include "sloshkit/vof_solver/pad_pressures.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 #include "sloshkit/vof_solver/vtk_output.hpp"
+#include "stop_signals.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
@@ -303,6 +307,39 @@ std::string format_seconds(double s) {
   return text;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The stepping loop's failures and stops.
+
+/// Runs `simulation` to its end time, calling `progress` after each step. Anything the modules
+/// throw while stepping is a failure of the computation (exit status 3), also a
+/// std::invalid_argument from a solver limit: it is rethrown as std::runtime_error with the time.
+/// SIGINT or SIGTERM: the state after the current step goes to `checkpoint_file`, and the run
+/// stops with exit status 130 and says where the checkpoint is.
+void run_to_end(coupling::CoupledSimulation& simulation, const fs::path& checkpoint_file,
+                const std::string& case_hash,
+                const std::function<void(const coupling::CoupledSimulation&)>& progress) {
+  const StopSignals stop_signals;
+  try {
+    simulation.run([&](const coupling::CoupledSimulation& sim) {
+      progress(sim);
+      if (StopSignals::requested() != 0 && !sim.finished()) {
+        write_checkpoint_file(checkpoint_file, case_hash, sim);
+        char text[64];
+        std::snprintf(text, sizeof text, " at t = %.6g s", sim.time());
+        throw CLI::RuntimeError(std::string("\nslosh run: stopped by ") +
+                                    (StopSignals::requested() == SIGINT ? "SIGINT" : "SIGTERM") +
+                                    text + "; the state is in " + checkpoint_file.string() +
+                                    " (continue with --restart)",
+                                130);
+      }
+    });
+  } catch (const std::invalid_argument& e) {
+    char text[64];
+    std::snprintf(text, sizeof text, "at t = %.6g s: ", simulation.time());
+    throw std::runtime_error(text + std::string(e.what()));
+  }
+}
+
 nlohmann::ordered_json vector_json(const Eigen::Vector3d& v) {
   return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}};
 }
@@ -438,19 +475,11 @@ void run_case(const RunOptions& options) {
       {coupling::Gyro(gyro)}, {coupling::Accelerometer(accelerometer)}, std::move(pad_sensors));
 
   const fs::path directory = output_directory(the_case, options.output);
+  const OutputLock output_lock(directory);
   const fs::path checkpoint_file = directory / "checkpoint.txt";
+  const std::string case_hash = resolved_case_hash(the_case);
   if (options.restart) {
-    std::ifstream in(checkpoint_file);
-    if (!in) {
-      throw InputError("--restart: no checkpoint " + checkpoint_file.string() +
-                       " (written every run.checkpoint_interval of simulated time)");
-    }
-    try {
-      simulation.read_checkpoint(in);
-    } catch (const std::runtime_error& e) {
-      throw InputError(checkpoint_file.string() + ": " + e.what() +
-                       " (a restart needs the case that wrote the checkpoint)");
-    }
+    read_checkpoint_file(checkpoint_file, case_hash, simulation);
   }
   const double interval = the_case.run.checkpoint_interval;
   double next_checkpoint =
@@ -488,9 +517,9 @@ void run_case(const RunOptions& options) {
   const double resumed_from = simulation.time();
   const auto start = std::chrono::steady_clock::now();
   double last_print = -1.0;
-  simulation.run([&](const coupling::CoupledSimulation& sim) {
+  run_to_end(simulation, checkpoint_file, case_hash, [&](const coupling::CoupledSimulation& sim) {
     if (interval > 0.0 && sim.time() >= next_checkpoint - 1e-9 * dt && !sim.finished()) {
-      write_file_atomically(checkpoint_file, [&](std::ostream& out) { sim.write_checkpoint(out); });
+      write_checkpoint_file(checkpoint_file, case_hash, sim);
       next_checkpoint += interval;
     }
     if (vtk_interval > 0.0 && sim.time() >= next_vtk - 1e-9 * dt) {
@@ -520,15 +549,15 @@ void run_case(const RunOptions& options) {
   }
   const coupling::SimulationSummary summary = simulation.summary();
 
-  OutputFiles files(directory);
-  OutputFiles sensor_files(directory / "sensors");
+  // out/ is replaced as a whole, keeping what this run and a batch wrote into it while it ran.
+  OutputFiles files(directory, {"checkpoint.txt", "vtk", batch::kLogFile, batch::kStatusFile});
   stage_resolved_toml(files, the_case, program);
   files.stage("history.csv",
               [&](std::ostream& out) { coupling::write_history_csv(out, simulation.history()); });
-  sensor_files.stage("gyro.csv", [&](std::ostream& out) {
+  files.stage("sensors/gyro.csv", [&](std::ostream& out) {
     coupling::write_sensor_csv(out, simulation.gyros()[0].samples(), "omega", "rad/s");
   });
-  sensor_files.stage("accelerometer.csv", [&](std::ostream& out) {
+  files.stage("sensors/accelerometer.csv", [&](std::ostream& out) {
     coupling::write_sensor_csv(out, simulation.accelerometers()[0].samples(), "specific_force",
                                "m/s^2");
   });
@@ -536,7 +565,7 @@ void run_case(const RunOptions& options) {
     files.stage("pads.csv", [&](std::ostream& out) {
       coupling::write_pad_csv(out, simulation.pad_history(), pad_names);
     });
-    sensor_files.stage("pads.csv", [&](std::ostream& out) {
+    files.stage("sensors/pads.csv", [&](std::ostream& out) {
       coupling::write_pad_csv(out, simulation.pad_sensors()[0].samples(), pad_names);
     });
   }
@@ -584,7 +613,6 @@ void run_case(const RunOptions& options) {
     json["flow_solver"] = flow_statistics_json(cfd->flow_statistics());
   }
   files.stage("summary.json", [&](std::ostream& out) { out << json.dump(2) << "\n"; });
-  sensor_files.commit();
   files.commit();
 
   std::printf("slosh run: %s, plant %s, %ld steps of %g s in %s\n", the_case.file.string().c_str(),
