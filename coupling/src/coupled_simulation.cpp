@@ -330,7 +330,11 @@ void CoupledSimulation::step() {
   body_loads.slosh_force_start = loads_.slosh_force;
   body_loads.slosh_torque_start = loads_.slosh_torque;
   body_loads.disturbance_torque = config_.disturbance_torque;
-  SloshLoads end_estimate = loads_; // explicit predictor: the load at t held over the step
+  SloshLoads end_estimate = loads_;
+  if (config_.predictor == SloshLoadPredictor::linear && step_count_ > 0) {
+    end_estimate.slosh_force = 2.0 * loads_.slosh_force - previous_loads_.slosh_force;
+    end_estimate.slosh_torque = 2.0 * loads_.slosh_torque - previous_loads_.slosh_torque;
+  }
   RigidBodyState next;
   vof::FrameMotion end_motion;
   SloshLoads next_loads;
@@ -354,6 +358,7 @@ void CoupledSimulation::step() {
   // w' and a_O at t + dt from the final loads, so that the recorded motion satisfies the
   // equations of motion with the recorded loads (the plant saw the last estimate).
   motion_ = motion_from(next, wheel.torque[2], next_loads);
+  previous_loads_ = loads_;
   loads_ = next_loads;
   time_ = next_time;
   ++step_count_;
@@ -447,6 +452,7 @@ void CoupledSimulation::write_checkpoint(std::ostream& out) const {
   put_state(out, state_);
   checkpoint::put(out, motion_);
   put_loads(out, loads_);
+  put_loads(out, previous_loads_);
   checkpoint::put<3>(out, command_);
   checkpoint::put<3>(out, initial_momentum_);
   checkpoint::put(out, momentum_scale_);
@@ -518,6 +524,7 @@ void CoupledSimulation::read_checkpoint(std::istream& in) {
   state_ = get_state(in);
   motion_ = checkpoint::get_motion(in);
   loads_ = get_loads(in);
+  previous_loads_ = get_loads(in);
   command_ = checkpoint::get_vector<3>(in);
   initial_momentum_ = checkpoint::get_vector<3>(in);
   momentum_scale_ = checkpoint::get_double(in);

@@ -143,7 +143,8 @@ TEST(CfdPlant, FlowStepStatisticsCountTheAcceptedSteps) {
 }
 
 double free_floating_drift(int cells, double dt, int sub_iterations, double end_time,
-                           CfdLoadEstimate estimate = CfdLoadEstimate::momentum_balance) {
+                           CfdLoadEstimate estimate = CfdLoadEstimate::momentum_balance,
+                           SloshLoadPredictor predictor = SloshLoadPredictor::linear) {
   // A 6 x 6 x 6 box tank of 2 cm cells, off O, half full of water along z; the spacecraft spins
   // with the wheels spun up and no torque, so the liquid is set in motion by the rotation alone.
   const double h = 0.12 / cells;
@@ -166,6 +167,7 @@ double free_floating_drift(int cells, double dt, int sub_iterations, double end_
   config.end_time = end_time;
   config.time_step = dt;
   config.sub_iterations = sub_iterations;
+  config.predictor = predictor;
   config.sub_iteration_tolerance = 1e-13;
   config.initial_state.angular_velocity = Eigen::Vector3d(0.05, 0.0, 0.08);
   config.initial_state.wheel_momentum = Eigen::Vector3d(0.0, 0.01, 0.0);
@@ -193,6 +195,22 @@ TEST(CfdPlant, FreeFloatingAngularMomentum) {
   EXPECT_LT(coarse, 1e-6);
   EXPECT_LT(fine, 1e-6);
   EXPECT_LT(coarse_half_dt, 1e-6);
+}
+
+TEST(CfdPlant, FreeFloatingAngularMomentumWithOnePlantPass) {
+  // The same spacecraft with one plant pass per step: the linear predictor of the slosh load keeps
+  // the drift within the 1e-6 of the iterated loop (measured 3.3e-7, 1.6e-7 at dt / 2: the first
+  // order in dt that remains is the solver's, as above); the held predictor gives 3.0e-6.
+  const double linear = free_floating_drift(6, 0.01, 0, 0.3);
+  const double linear_half_dt = free_floating_drift(6, 0.005, 0, 0.3);
+  const double held = free_floating_drift(6, 0.01, 0, 0.3, CfdLoadEstimate::momentum_balance,
+                                          SloshLoadPredictor::held);
+  std::printf("CFD plant, free-floating spacecraft, one plant pass per step, 0.3 s: measured max "
+              "|L - L0| / |L0| %.3e (linear predictor), %.3e (dt / 2), %.3e (held, not asserted); "
+              "tolerance 1e-6\n",
+              linear, linear_half_dt, held);
+  EXPECT_LT(linear, 1e-6);
+  EXPECT_LT(linear_half_dt, 1e-6);
 }
 
 } // namespace

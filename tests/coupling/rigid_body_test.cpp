@@ -139,7 +139,8 @@ struct ReductionError {
   double torque; // max |Gamma_s - exact| / peak Gamma_s
 };
 
-ReductionError single_axis_error(double dt, int sub_iterations) {
+ReductionError single_axis_error(double dt, int sub_iterations,
+                                 SloshLoadPredictor predictor = SloshLoadPredictor::held) {
   const double inertia = 0.058;
   const EmmAxisCoefficients c{0.02, 0.05, 0.1885, 3.553};
   BangStopBang slew{0.006, 6.0, 10.0, 30.0, parse_axis_set("x")};
@@ -149,6 +150,7 @@ ReductionError single_axis_error(double dt, int sub_iterations) {
   config.end_time = 70.0;
   config.time_step = dt;
   config.sub_iterations = sub_iterations;
+  config.predictor = predictor;
   EmmModel model;
   model.axes[0] = c;
   CoupledSimulation sim(
@@ -200,4 +202,21 @@ TEST(CoupledSimulation, SingleAxisReductionConverges) {
   EXPECT_GT(order_iterated, 1.8);
   EXPECT_LT(iterated_fine.torque, 1e-4);
   EXPECT_LT(iterated_fine.rate, 1e-4);
+}
+
+TEST(CoupledSimulation, SingleAxisReductionConvergesAtSecondOrderWithOnePlantPass) {
+  // The linear predictor without sub-iteration: one plant pass per step, and order 2 as with a
+  // sub-iteration (the predictor's error is O(dt^2) per step, as the trapezoidal sub-iteration's;
+  // Felippa, Park & Farhat 2001 on predictors of staggered schemes). 1.8 leaves room for the
+  // pre-asymptotic part at dt 0.02 s; the held predictor measures about 1.
+  const ReductionError coarse = single_axis_error(0.02, 0, SloshLoadPredictor::linear);
+  const ReductionError fine = single_axis_error(0.01, 0, SloshLoadPredictor::linear);
+  const double order = std::log2(coarse.torque / fine.torque);
+  std::printf("single-axis reduction, one pass, linear predictor (dt 0.02 / 0.01 s): Omega err "
+              "%.3e / %.3e, Gamma_s err %.3e / %.3e, measured order %.2f (required >= 1.8); "
+              "tolerance at dt 0.01: 1e-4 relative\n",
+              coarse.rate, fine.rate, coarse.torque, fine.torque, order);
+  EXPECT_GT(order, 1.8);
+  EXPECT_LT(fine.torque, 1e-4);
+  EXPECT_LT(fine.rate, 1e-4);
 }

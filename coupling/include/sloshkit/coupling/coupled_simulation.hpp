@@ -4,8 +4,9 @@
 //   2. the controller (at its own period) turns the measured attitude and rate into Gamma_cmd;
 //   3. the wheels propagate H(s) with Gamma_cmd held and give the delivered torque over the step;
 //   4. the rigid body (frozen-liquid inertia in I_sat, implicit) takes an RK4 step with the slosh
-//      load explicit: F_s, Gamma_s from t, or on a sub-iteration linear between the loads at t
-//      and the latest estimate at t + dt;
+//      load explicit, linear between the loads at t and an estimate at t + dt: on the first pass
+//      the loads of t and t - dt extrapolated (`SloshLoadPredictor::linear`) or those of t held,
+//      on a sub-iteration the latest plant result;
 //   5. the frame motion at t + dt (w, w', a_O) follows from the new state;
 //   6. the plant advances over [t, t + dt] with that motion and returns the loads at t + dt.
 // Pad pressures (plants that resolve wall pressure): after each accepted step the plant's pad
@@ -13,7 +14,9 @@
 // no pressure yet: the flow solver computes it in its first step); zero before that.
 // Steps 4-6 repeat `sub_iterations` more times (or until Gamma_s and F_s change by less than the
 // tolerance); then the plant and the wheels accept the step. With no sub-iteration the
-// partitioned scheme is first order in the slosh load; one sub-iteration makes it trapezoidal.
+// partitioned scheme is second order with the linear predictor (one plant pass per step) and first
+// order with the held one; one sub-iteration makes it trapezoidal (Felippa, Park & Farhat 2001:
+// last-solution and linear predictors of staggered schemes).
 // Prescribed-motion mode replaces 2-5 by a given w(t); the loads do not act on the spacecraft.
 
 #include "sloshkit/coupling/controller.hpp"
@@ -35,14 +38,21 @@
 
 namespace sloshkit::coupling {
 
+/// The first pass's estimate of the slosh load at t + dt (step 4 above).
+enum class SloshLoadPredictor {
+  held,  ///< the load at t (first order in dt without a sub-iteration)
+  linear ///< 2 L(t) - L(t - dt), the load at t on the first step (second order)
+};
+
 struct SimulationConfig {
   DryBody dry_body;
   ReactionWheelParams wheels;
-  double start_time = 0.0;              ///< s
-  double end_time = 0.0;                ///< s
-  double time_step = 0.01;              ///< coupling step dt, s
-  double controller_period = 0.0;       ///< s; <= 0: every step
-  int sub_iterations = 0;               ///< extra rigid-body/plant passes per step
+  double start_time = 0.0;        ///< s
+  double end_time = 0.0;          ///< s
+  double time_step = 0.01;        ///< coupling step dt, s
+  double controller_period = 0.0; ///< s; <= 0: every step
+  int sub_iterations = 0;         ///< extra rigid-body/plant passes per step
+  SloshLoadPredictor predictor = SloshLoadPredictor::linear; ///< first pass's load at t + dt
   double sub_iteration_tolerance = 0.0; ///< stop early when |delta Gamma_s| + |delta F_s| below
   Eigen::Vector3d disturbance_torque = Eigen::Vector3d::Zero(); ///< Gamma_d, B, N m
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();            ///< g, B, m/s^2
@@ -150,6 +160,7 @@ class CoupledSimulation {
   RigidBodyState state_;
   vof::FrameMotion motion_{};
   SloshLoads loads_;
+  SloshLoads previous_loads_; // the loads at t - dt (the linear predictor's second point)
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d initial_momentum_ = Eigen::Vector3d::Zero();
   double momentum_scale_ = 0.0;
