@@ -67,5 +67,17 @@ target_include_directories(sloshkit_cli_ops PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file CLI11::CLI11
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json sloshkit_warnings)
 target_link_libraries(slosh PRIVATE sloshkit_cli_ops)
+
+# The identification campaign: plan, cases, batch, fits and report (a library for the tests).
+add_library(sloshkit_campaign STATIC
+  src/cmd_campaign.cpp
+  src/campaign/plan.cpp
+  src/campaign/model_scores.cpp
+  src/campaign/report.cpp
+  src/campaign/campaign.cpp
+)
+target_link_libraries(sloshkit_campaign PUBLIC sloshkit_cli_ops sloshkit::identify
+  PRIVATE tomlplusplus::tomlplusplus sloshkit_warnings)
+target_link_libraries(slosh PRIVATE sloshkit_campaign)
 add_dependencies(slosh sloshkit_git_version)
 add_dependencies(sloshkit_cli_ops sloshkit_git_version)

@@ -108,26 +108,18 @@ id::Dataset load_history(const std::string& path, const IdentifyOptions& options
   if (options.dt > 0.0) {
     return id::resample_uniform(data, options.time, options.dt);
   }
-  const Eigen::VectorXd t = data.column(options.time);
-  if (t.size() < 3) {
+  if (data.samples() < 3) {
     throw InputError(path + ": a history needs at least 3 samples, got " +
-                     std::to_string(t.size()));
+                     std::to_string(data.samples()));
   }
-  std::vector<double> steps(static_cast<std::size_t>(t.size() - 1));
-  for (Eigen::Index k = 1; k < t.size(); ++k) {
-    steps[static_cast<std::size_t>(k - 1)] = t(k) - t(k - 1);
+  bool resampled = false;
+  id::Dataset uniform = id::uniform_history(data, options.time, &resampled);
+  if (resampled) {
+    notes.push_back("`" + path + "` is not uniformly sampled; resampled at its median step " +
+                    fixed(id::median_step(data, options.time), 6) +
+                    " s (linear interpolation; set --dt to choose)");
   }
-  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
-                   steps.end());
-  const double median = steps[steps.size() / 2];
-  for (Eigen::Index k = 1; k < t.size(); ++k) {
-    if (std::abs(t(k) - t(k - 1) - median) > 1e-6 * median) {
-      notes.push_back("`" + path + "` is not uniformly sampled; resampled at its median step " +
-                      fixed(median, 6) + " s (linear interpolation; set --dt to choose)");
-      return id::resample_uniform(data, options.time, median);
-    }
-  }
-  return data;
+  return uniform;
 }
 
 double step_of(const Eigen::VectorXd& t) {

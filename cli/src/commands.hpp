@@ -23,5 +23,7 @@ void add_batch_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_sizing_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+// The identification campaign (cmd_campaign.cpp).
+void add_campaign_command(CLI::App& app);
 
 } // namespace sloshkit::cli

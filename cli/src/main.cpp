@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   cli::add_sweep_command(app);
   cli::add_sizing_command(app);
   cli::add_report_command(app);
+  cli::add_campaign_command(app);
 
   try {
     app.parse(argc, argv);

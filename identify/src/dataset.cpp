@@ -243,6 +243,37 @@ Dataset resample_uniform(const Dataset& data, const std::string& time_column, do
   return resample(data, time_column, grid);
 }
 
+double median_step(const Dataset& data, const std::string& time_column) {
+  const Eigen::VectorXd t = data.column(time_column);
+  if (t.size() < 2) {
+    throw std::invalid_argument(data.source + ": a step needs at least 2 samples");
+  }
+  std::vector<double> steps(static_cast<std::size_t>(t.size() - 1));
+  for (Eigen::Index k = 1; k < t.size(); ++k) {
+    steps[static_cast<std::size_t>(k - 1)] = t(k) - t(k - 1);
+  }
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                   steps.end());
+  return steps[steps.size() / 2];
+}
+
+Dataset uniform_history(const Dataset& data, const std::string& time_column, bool* resampled) {
+  const double median = median_step(data, time_column);
+  const Eigen::VectorXd t = data.column(time_column);
+  for (Eigen::Index k = 1; k < t.size(); ++k) {
+    if (std::abs(t(k) - t(k - 1) - median) > 1e-6 * median) {
+      if (resampled != nullptr) {
+        *resampled = true;
+      }
+      return resample_uniform(data, time_column, median);
+    }
+  }
+  if (resampled != nullptr) {
+    *resampled = false;
+  }
+  return data;
+}
+
 Dataset align(const std::vector<Dataset>& parts, const std::string& time_column, double dt) {
   if (parts.empty()) {
     throw std::invalid_argument("align needs at least one dataset");

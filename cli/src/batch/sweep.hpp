@@ -17,6 +17,8 @@
 // case.toml's keys set; a case whose generated files are unchanged is left untouched, so a batch
 // over the sweep resumes.
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <istream>
 #include <string>
@@ -28,6 +30,24 @@ struct GeneratedCase {
   std::filesystem::path directory;
   bool written = false; ///< false: existed with identical contents
 };
+
+/// One case to generate from a base case: its directory name and the case.toml values to set, as
+/// dotted keys (e.g. "excitation.torque") on the top level of `values`.
+struct CaseSpec {
+  std::string name;
+  toml::table values;
+};
+
+/// Writes one case directory per spec under `output`: a copy of `base` (its out/ left out) with
+/// the spec's values set in case.toml, which starts with the comment line `header`. A case whose
+/// files are unchanged is left untouched (a batch over the cases resumes). Throws
+/// std::invalid_argument naming `source_file` for two specs with one name or a dotted key that
+/// crosses a non-table value of the base case.
+std::vector<GeneratedCase> write_cases(const std::filesystem::path& base,
+                                       const std::filesystem::path& output,
+                                       const std::vector<CaseSpec>& specs,
+                                       const std::string& header,
+                                       const std::filesystem::path& source_file);
 
 /// Reads the sweep file `sweep_file` and writes the cases. Throws std::invalid_argument (file, key,
 /// value, allowed) on bad input, before writing anything.

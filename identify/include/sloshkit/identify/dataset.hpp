@@ -46,6 +46,13 @@ Dataset resample(const Dataset& data, const std::string& time_column,
                  const Eigen::VectorXd& new_time);
 // Uniform grid t0, t0 + dt, ... <= t_end over the recorded range.
 Dataset resample_uniform(const Dataset& data, const std::string& time_column, double dt);
+// The median step of the time column (at least 2 samples).
+double median_step(const Dataset& data, const std::string& time_column);
+// The history unchanged when its steps are uniform (within 1e-6 of the median), else resampled at
+// its median step, which keeps every sample of a uniform part (e.g. a run whose last step was
+// shortened to land on its end time). `resampled` (optional) says which.
+Dataset uniform_history(const Dataset& data, const std::string& time_column,
+                        bool* resampled = nullptr);
 // Several histories of one run recorded on different clocks (e.g. sensors and loads) merged on the
 // overlap of their time ranges at uniform step dt; the time column is taken once, others are
 // concatenated (duplicate names get rejected).

@@ -1,0 +1,36 @@
+#pragma once
+// Running a campaign plan end to end: generate one case per manoeuvre from the base case (the
+// sweep's case writer), run them as a resumable batch (the batch runner: complete cases are
+// skipped), fit every model on the training histories, score it on the held-out ones and write
+// the report (report.hpp). With a Slurm script requested, the cases are generated and the script
+// written instead of running them; the same command run again after the array has finished fits
+// and reports.
+
+#include "campaign/plan.hpp"
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+namespace sloshkit::cli::campaign {
+
+struct CampaignOptions {
+  int jobs = 1;
+  int threads_per_case = 1;
+  std::string command_template; ///< per-case command; empty: this program's `run <case>`
+  std::string program_version;
+  bool force = false;                     ///< run complete cases again
+  bool dry_run = false;                   ///< list the cases, write nothing
+  std::filesystem::path emit_slurm;       ///< non-empty: write this Slurm script, run nothing
+  std::filesystem::path slosh_executable; ///< for the Slurm script
+  std::ostream* progress = nullptr;
+  bool progress_redraw = false;
+};
+
+enum class CampaignStatus { reported, listed, slurm_written, interrupted };
+
+/// Throws InputError for a generated case the case loader rejects (names the generated file) and
+/// std::runtime_error when a case fails or a history cannot be read (exit status 3).
+CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, std::ostream& out);
+
+} // namespace sloshkit::cli::campaign

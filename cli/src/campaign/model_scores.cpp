@@ -1,0 +1,154 @@
+// The campaign's EMM fits and scores (model_scores.hpp): identify::fit_emm per axis over the
+// training histories of that axis, identify::simulate_emm on the held-out ones.
+#include "campaign/model_scores.hpp"
+
+#include "sloshkit/identify/emm_fit.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace sloshkit::cli::campaign {
+namespace id = sloshkit::identify;
+
+namespace {
+
+std::string fixed(double value, int digits) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << value;
+  return s.str();
+}
+
+int axis_index(const std::string& axis) {
+  return axis == "x" ? 0 : axis == "y" ? 1 : 2;
+}
+
+id::EmmHistory emm_history(const ManoeuvreHistory& history, const std::string& axis) {
+  id::EmmHistory h;
+  h.name = history.manoeuvre.name;
+  h.time = history.data.column("time");
+  h.rate = history.data.column("omega_" + axis);
+  h.rate_derivative = history.data.column("omega_dot_" + axis);
+  h.torque = history.data.column("gamma_s_" + axis);
+  return h;
+}
+
+Prediction prediction(const std::string& model, const ManoeuvreHistory& history,
+                      const std::string& axis, const Eigen::VectorXd& time,
+                      const Eigen::VectorXd& predicted) {
+  Prediction p;
+  p.model = model;
+  p.manoeuvre = history.manoeuvre.name;
+  p.signal = "gamma_s_" + axis;
+  p.unit = history.data.unit(p.signal);
+  const Eigen::Index n = std::min(time.size(), predicted.size());
+  p.time = time.head(n);
+  p.measured = history.data.column(p.signal).head(n);
+  p.predicted = predicted.head(n);
+  const double dt = (p.time(n - 1) - p.time(0)) / static_cast<double>(n - 1);
+  p.score = id::score_prediction(p.predicted, p.measured, dt);
+  return p;
+}
+
+/// Distance of the tank centre from the body axis through O: the lever of a tangential slosh mass.
+double lever_arm(const Eigen::Vector3d& tank_centre, const std::string& axis) {
+  Eigen::Vector3d off_axis = tank_centre;
+  off_axis(axis_index(axis)) = 0.0;
+  return off_axis.norm();
+}
+
+// Below this the tank sits on the axis (well inside any real tank's radius), and a mass moving
+// tangentially about the axis has no lever to act through.
+constexpr double kMinimumLeverArm = 1e-3; // m
+
+} // namespace
+
+std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre) {
+  std::vector<std::string> axes;
+  for (const char a : manoeuvre.axes) {
+    axes.emplace_back(1, a);
+  }
+  return axes;
+}
+
+ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreHistory>& training,
+                          const std::vector<ManoeuvreHistory>& held_out,
+                          const Eigen::Vector3d& tank_centre) {
+  if (model != "four_coefficient" && model != "spring_mass") {
+    throw std::invalid_argument("campaign: unknown model '" + model + "'");
+  }
+  ModelResult result;
+  result.model = model;
+  std::ostringstream tables;
+  std::vector<id::EmmAxisModel> axes;
+  for (const std::string axis : {"x", "y", "z"}) {
+    std::vector<id::EmmHistory> histories;
+    std::vector<const ManoeuvreHistory*> sources;
+    for (const ManoeuvreHistory& h : training) {
+      if (h.manoeuvre.axes.find(axis) != std::string::npos) {
+        histories.push_back(emm_history(h, axis));
+        sources.push_back(&h);
+      }
+    }
+    if (histories.empty()) {
+      continue;
+    }
+    id::EmmFitOptions options;
+    options.kind =
+        model == "spring_mass" ? id::EmmKind::spring_mass : id::EmmKind::four_coefficient;
+    if (options.kind == id::EmmKind::spring_mass) {
+      options.lever_arm = lever_arm(tank_centre, axis);
+      if (options.lever_arm < kMinimumLeverArm) {
+        tables << "Axis " << axis << ": the tank centre lies on the axis (lever arm "
+               << fixed(options.lever_arm, 3)
+               << " m), so a tangential slosh mass has no lever; not fitted.\n\n";
+        continue;
+      }
+    }
+    const id::EmmFitResult fit = id::fit_emm(histories, options);
+    if (!fit.converged) {
+      result.failures.push_back(model + " axis " + axis + ": Ipopt returned " + fit.ipopt_status +
+                                " after " + std::to_string(fit.iterations) + " iterations");
+    }
+    tables << "Axis " << axis << " (" << histories.size() << " training histories; Ipopt "
+           << fit.ipopt_status << ", " << fit.iterations << " iterations):\n\n"
+           << "| coefficient | value | standard error |\n|---|---|---|\n";
+    for (Eigen::Index a = 0; a < fit.parameters.size(); ++a) {
+      tables << "| " << fit.parameter_names[static_cast<std::size_t>(a)] << " | "
+             << fixed(fit.parameters(a), 8) << " | " << fixed(fit.standard_errors(a), 3) << " |\n";
+    }
+    tables << "\nNatural frequency " << fixed(fit.natural_frequency / (2.0 * M_PI), 5) << " Hz ("
+           << fixed(fit.natural_frequency, 6) << " +- " << fixed(fit.natural_frequency_error, 2)
+           << " rad/s), damping ratio " << fixed(fit.damping_ratio, 5) << " +- "
+           << fixed(fit.damping_ratio_error, 2);
+    if (options.kind == id::EmmKind::spring_mass) {
+      tables << ", slosh mass " << fixed(fit.slosh_mass, 6) << " kg at lever arm "
+             << fixed(fit.lever_arm, 4) << " m";
+    }
+    tables << ".\n\n";
+    for (std::size_t h = 0; h < histories.size(); ++h) {
+      result.training_fit.push_back(
+          prediction(model, *sources[h], axis, fit.fitted_time[h], fit.fitted_torque[h]));
+    }
+    for (const ManoeuvreHistory& h : held_out) {
+      if (h.manoeuvre.axes.find(axis) == std::string::npos) {
+        continue;
+      }
+      const id::EmmHistory history = emm_history(h, axis);
+      result.held_out.push_back(prediction(model, h, axis, history.time,
+                                           id::simulate_emm(fit.kind, fit.parameters, history)));
+    }
+    axes.push_back({axis, fit});
+  }
+  result.coefficients_markdown = tables.str();
+  if (result.failures.empty() && !axes.empty()) {
+    std::ostringstream file;
+    id::write_emm_model_file(file, axes);
+    result.model_file_name = model + "_model.toml";
+    result.model_file_text = file.str();
+  }
+  return result;
+}
+
+} // namespace sloshkit::cli::campaign

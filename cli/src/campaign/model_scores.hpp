@@ -1,0 +1,59 @@
+#pragma once
+// Fitting the campaign's reduced models on its training histories and scoring them on its held-out
+// ones. Every model is fitted jointly over all training histories, axis by axis: the histories of
+// axis a are the training manoeuvres that command a torque about a. A held-out manoeuvre is
+// simulated from rest with its measured body rate Omega_a and Omega'_a (the model never sees its
+// torque) and scored on Gamma_s,a: NRMSE, peak error and dominant frequency (identify/scoring.hpp).
+//   four_coefficient  Gamma_s'' = -A_s Omega - B_s Omega' - C_s Gamma_s' - K_s Gamma_s
+//   spring_mass       the slosh mass on a spring at lever arm L, L the distance of the tank centre
+//                     from the axis (from the base case's tank.centre_from_cog)
+
+#include "campaign/plan.hpp"
+#include "sloshkit/identify/dataset.hpp"
+#include "sloshkit/identify/scoring.hpp"
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace sloshkit::cli::campaign {
+
+/// The history of one manoeuvre's run, uniformly sampled.
+struct ManoeuvreHistory {
+  Manoeuvre manoeuvre;
+  identify::Dataset data;
+};
+
+/// A model's prediction of one signal of one held-out manoeuvre.
+struct Prediction {
+  std::string model;
+  std::string manoeuvre;
+  std::string signal; ///< history column, e.g. gamma_s_x
+  std::string unit;
+  Eigen::VectorXd time;
+  Eigen::VectorXd measured;
+  Eigen::VectorXd predicted;
+  identify::PredictionScore score;
+};
+
+struct ModelResult {
+  std::string model;
+  std::vector<std::string> failures; ///< fits that did not converge or are degenerate
+  std::string coefficients_markdown; ///< tables of the fitted coefficients with standard errors
+  std::string model_file_name;       ///< empty: no model file (a failed fit writes none)
+  std::string model_file_text;
+  std::vector<Prediction> training_fit; ///< the fitted output on the training histories
+  std::vector<Prediction> held_out;
+};
+
+/// The axes ("x", "y", "z") a manoeuvre excites.
+std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre);
+
+/// Fits `model` (one of known_models()) and scores it. `tank_centre` is the tank centre from O in
+/// body axes, m. Throws std::invalid_argument for histories without the needed columns.
+ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreHistory>& training,
+                          const std::vector<ManoeuvreHistory>& held_out,
+                          const Eigen::Vector3d& tank_centre);
+
+} // namespace sloshkit::cli::campaign

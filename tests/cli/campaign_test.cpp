@@ -1,0 +1,193 @@
+// The campaign machinery on a tiny plan with the EMM plant: the data of every manoeuvre comes from
+// the EMM plant of cases/spicesat-emm-x (the paper's four-coefficient model, A_s = 0.02,
+// B_s = 0.05, C_s = 0.1885, K_s = 3.553), two x slews train, a third x slew of another torque and
+// timing is held out. The four-coefficient fit is of the same model class as the data, so it must
+// recover the coefficients and reproduce the held-out torque up to the difference between the two
+// discretisations (see kHeldOutNrmseBound). Also: the report files, a resumed campaign that runs
+// nothing again, and bad plans (exit 2, file:line:column and key).
+#include "campaign/campaign.hpp"
+#include "campaign/plan.hpp"
+#include "support/run_slosh.hpp"
+#include "support/scratch_dir.hpp"
+#include "support/text_file.hpp"
+
+#include <gtest/gtest.h>
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace sloshkit::test_support;
+namespace campaign = sloshkit::cli::campaign;
+
+namespace {
+
+// The known EMM of the plant (cases/spicesat-emm-x/emm.toml).
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kA = 0.02, kB = 0.05, kC = 0.1885, kK = 3.553;
+
+// The plant propagates the EMM exactly with the body rate linear over each coupling step of
+// dt = 0.01 s (first-order hold); the fit integrates the same equations by Hermite-Simpson
+// collocation (fourth order) on the recorded Omega and Omega'. The data and the model are thus of
+// one class, and what separates them is the plant's linear interpolation of Omega: its error
+// dt^2/8 |Omega''| peaks where the wheel torque starts or stops, Omega'' = 1.2 T / I_sat (the wheel
+// filter's high-frequency gain 1.2/s on the step T = 0.006 N m, I_sat = 0.058 kg m^2):
+// 1.6e-6 rad/s, or 3e-6 of the 0.5 rad/s peak rate. The bound 5e-5 leaves a factor 15 for where
+// that error accumulates; a coefficient wrong by 1e-4 already moves the response by about that.
+constexpr double kHeldOutNrmseBound = 5e-5;
+// Each coefficient then agrees with the plant's to the same relative order; 2e-4 is four times the
+// NRMSE bound, for the correlation between A_s and B_s (both multiply the one input Omega).
+constexpr double kCoefficientTolerance = 2e-4;
+
+void write_plan(const fs::path& file, const std::string& manoeuvres) {
+  write_file(file, "base = \"base\"\nstart = 1.0\nsettle = 20.0\n"
+                   "models = [\"four_coefficient\", \"spring_mass\"]\n" +
+                       manoeuvres);
+}
+
+const char* kManoeuvres = R"(
+[[manoeuvre]]
+name = "train-a"
+axis = "x"
+torque = 0.006
+t_dur = 5.0
+t_dwell = 10.0
+role = "training"
+
+[[manoeuvre]]
+name = "train-b"
+axis = "x"
+torque = 0.003
+t_dur = 10.0
+t_dwell = 5.0
+role = "training"
+
+[[manoeuvre]]
+name = "held"
+axis = "x"
+torque = 0.0045
+t_dur = 7.0
+t_dwell = 8.0
+role = "held_out"
+)";
+
+fs::path make_campaign(const ScratchDirectory& scratch) {
+  const fs::path base = scratch.path() / "base";
+  fs::create_directories(base);
+  for (const char* name : {"case.toml", "emm.toml"}) {
+    fs::copy_file(source_path("cases/spicesat-emm-x") / name, base / name);
+  }
+  const fs::path plan = scratch.path() / "plan.toml";
+  write_plan(plan, kManoeuvres);
+  return plan;
+}
+
+campaign::CampaignOptions test_options() {
+  campaign::CampaignOptions options;
+  options.command_template = std::string(SLOSH_BINARY) + " run {case}";
+  options.program_version = "campaign-test";
+  return options;
+}
+
+} // namespace
+
+TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
+  const ScratchDirectory scratch;
+  const campaign::Plan plan = campaign::read_plan(make_campaign(scratch));
+  ASSERT_EQ(plan.manoeuvres.size(), 3u);
+  std::ostringstream log;
+  ASSERT_EQ(campaign::run_campaign(plan, test_options(), log), campaign::CampaignStatus::reported)
+      << log.str();
+  const fs::path report = scratch.path() / "report";
+  for (const char* name :
+       {"report.md", "scores.csv", "held_out-held.svg", "four_coefficient_model.toml"}) {
+    EXPECT_TRUE(fs::is_regular_file(report / name)) << name << "\n" << log.str();
+  }
+
+  // Held-out score of the four-coefficient model, from scores.csv.
+  std::istringstream csv(read_file(report / "scores.csv"));
+  std::string line;
+  std::getline(csv, line);
+  double held_out_nrmse = kNaN;
+  double held_out_peak_error = kNaN;
+  while (std::getline(csv, line)) {
+    const auto fields = split_csv_row(line);
+    if (fields[0] == "four_coefficient" && fields[2] == "held_out") {
+      held_out_nrmse = std::stod(fields[4]);
+      held_out_peak_error = std::stod(fields[5]);
+    }
+  }
+  std::cout << "measured: four-coefficient held-out NRMSE " << held_out_nrmse << ", peak error "
+            << held_out_peak_error << " (bound " << kHeldOutNrmseBound << ")\n";
+  EXPECT_LT(held_out_nrmse, kHeldOutNrmseBound);
+  EXPECT_LT(std::abs(held_out_peak_error), kHeldOutNrmseBound);
+
+  const toml::table model = toml::parse_file((report / "four_coefficient_model.toml").string());
+  const double fitted[] = {model["x"]["A_s"].value_or(kNaN), model["x"]["B_s"].value_or(kNaN),
+                           model["x"]["C_s"].value_or(kNaN), model["x"]["K_s"].value_or(kNaN)};
+  const double known[] = {kA, kB, kC, kK};
+  for (int i = 0; i < 4; ++i) {
+    std::cout << "measured: coefficient " << i << " fitted " << fitted[i] << ", plant " << known[i]
+              << ", relative " << (fitted[i] - known[i]) / known[i] << "\n";
+    EXPECT_NEAR(fitted[i], known[i], kCoefficientTolerance * known[i]) << i;
+  }
+  EXPECT_FALSE(model.contains("y")); // no manoeuvre excites y or z
+
+  // Run again: every case is complete, so none runs again (the histories stay as they were).
+  const fs::path history = scratch.path() / "cases" / "held" / "out" / "history.csv";
+  const auto first = fs::last_write_time(history);
+  ASSERT_EQ(campaign::run_campaign(plan, test_options(), log), campaign::CampaignStatus::reported)
+      << log.str();
+  EXPECT_EQ(fs::last_write_time(history), first);
+}
+
+TEST(Campaign, DryRunListsTheCasesAndWritesNothing) {
+  const ScratchDirectory scratch;
+  const fs::path plan = make_campaign(scratch);
+  const CommandResult result = run_slosh({"campaign", plan.string(), "--dry-run"});
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+  for (const char* name : {"train-a", "train-b", "held", "41.0", "46.0", "43.0"}) {
+    EXPECT_NE(result.out.find(name), std::string::npos) << name << "\n" << result.out;
+  }
+  EXPECT_FALSE(fs::exists(scratch.path() / "cases"));
+}
+
+TEST(Campaign, BadPlanExitsWithStatus2NamingFileAndKey) {
+  const ScratchDirectory scratch;
+  const fs::path plan = make_campaign(scratch);
+  struct Bad {
+    std::string text;
+    std::string expected;
+  };
+  const std::string one_training = "[[manoeuvre]]\naxis = \"x\"\ntorque = 0.004\nt_dur = 5.0\n"
+                                   "t_dwell = 10.0\nrole = \"training\"\n";
+  const Bad bad[] = {
+      {"[[manoeuvre]]\naxis = \"w\"\ntorque = 0.004\nt_dur = 5.0\nt_dwell = 10.0\nrole = "
+       "\"training\"\n",
+       "plan.toml:6:8: manoeuvre[0].axis: 'w' is not allowed; allowed: x, y, z, xyz"},
+      {one_training, "manoeuvre: a campaign needs at least one training and one held_out"},
+      {one_training + "[[manoeuvre]]\naxis = \"y\"\ntorque = 0.004\nt_dur = 5.0\nt_dwell = "
+                      "10.0\nrole = \"held_out\"\n",
+       "manoeuvre[1].axis: held-out axis y is excited by no training manoeuvre"},
+      {one_training + "torgue = 1\n", "manoeuvre[0].torgue: unknown key"},
+      {"[[manoeuvre]]\naxis = \"x\"\ntorque = -0.004\nt_dur = 5.0\nt_dwell = 10.0\nrole = "
+       "\"training\"\n",
+       "plan.toml:7:10: manoeuvre[0].torque: -0.004 N m is out of range"},
+  };
+  for (const Bad& b : bad) {
+    write_plan(plan, b.text);
+    const CommandResult result = run_slosh({"campaign", plan.string(), "--dry-run"});
+    EXPECT_EQ(result.exit_code, 2) << result.output();
+    EXPECT_NE(result.err.find(b.expected), std::string::npos) << result.err;
+  }
+  write_file(plan, "base = \"base\"\nmodels = [\"four_coefficient\", \"narx9\"]\n" +
+                       std::string(kManoeuvres));
+  const CommandResult model = run_slosh({"campaign", plan.string(), "--dry-run"});
+  EXPECT_EQ(model.exit_code, 2);
+  EXPECT_NE(model.err.find("plan.toml:2:31: models: 'narx9' is not a model"), std::string::npos)
+      << model.err;
+}
