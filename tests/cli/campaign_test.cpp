@@ -150,10 +150,23 @@ TEST(Campaign, DryRunListsTheCasesAndWritesNothing) {
   const fs::path plan = make_campaign(scratch);
   const CommandResult result = run_slosh({"campaign", plan.string(), "--dry-run"});
   ASSERT_EQ(result.exit_code, 0) << result.output();
-  for (const char* name : {"train-a", "train-b", "held", "41.0", "46.0", "43.0"}) {
+  for (const char* name : {"train-a", "train-b", "held", " 41 ", " 46 ", " 43 "}) {
     EXPECT_NE(result.out.find(name), std::string::npos) << name << "\n" << result.out;
   }
   EXPECT_FALSE(fs::exists(scratch.path() / "cases"));
+
+  // The shipped SPICEsat campaign: seven CFD cases (4 training, 3 held out) at 6 and 3 mm, each
+  // generated case accepted by the case loader.
+  for (const auto& [plan_name, grid] :
+       {std::pair<std::string, std::string>{"plan.toml", "grid 6 mm"},
+        {"plan-3mm.toml", "grid 3 mm"}}) {
+    const CommandResult shipped = run_slosh(
+        {"campaign", source_path("cases/spicesat-campaign/" + plan_name).string(), "--dry-run"});
+    ASSERT_EQ(shipped.exit_code, 0) << shipped.output();
+    EXPECT_NE(shipped.out.find("7 cases"), std::string::npos) << shipped.out;
+    EXPECT_NE(shipped.out.find(grid), std::string::npos) << shipped.out;
+    EXPECT_NE(shipped.out.find("every case checked"), std::string::npos) << shipped.out;
+  }
 }
 
 TEST(Campaign, BadPlanExitsWithStatus2NamingFileAndKey) {
