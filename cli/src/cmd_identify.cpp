@@ -8,7 +8,8 @@
 // input's peak within or beyond the training inputs' peak). Outputs in --output, all or nothing:
 //   emm_model.toml (EMM; the coupling's EMM plant reads it) or sindy_model.txt / dmd_model.txt,
 //   report.md (tables), plot.svg (measured against predicted for every scored history).
-// An EMM fit that Ipopt does not converge (e.g. --max-iterations reached) is a solver failure:
+// An EMM fit that Ipopt does not converge (e.g. --max-iterations reached) or that is degenerate
+// (the rate's coefficients indistinguishable from zero, emm_fit.hpp) is a solver failure:
 // report.md and plot.svg are still written, the model file is not, and the exit status is 3.
 #include "commands.hpp"
 #include "sloshkit/cli/input_error.hpp"
@@ -268,6 +269,9 @@ id::EmmFitResult run_emm_axis(const IdentifyOptions& given, const Histories& his
            << "): the coefficients below are Ipopt's last iterate, not a fit; no model file is "
               "written.\n\n";
   }
+  if (!fit.degenerate.empty()) {
+    report << "**Degenerate fit:** " << fit.degenerate << "; no model file is written.\n\n";
+  }
   report << "| coefficient | value | standard error | equation-error start |\n|---|---|---|---|\n";
   for (Eigen::Index a = 0; a < fit.parameters.size(); ++a) {
     report << "| " << fit.parameter_names[static_cast<std::size_t>(a)] << " | "
@@ -320,6 +324,10 @@ std::vector<std::string> run_emm(const IdentifyOptions& options, const Histories
                          done.fit.ipopt_status + " after " + std::to_string(done.fit.iterations) +
                          " iterations (--max-iterations " + std::to_string(options.max_iterations) +
                          ")");
+    }
+    if (!done.fit.degenerate.empty()) {
+      failures.push_back("the " + options.model + " fit of axis " + done.axis +
+                         " is degenerate: " + done.fit.degenerate);
     }
   }
   if (failures.empty()) {

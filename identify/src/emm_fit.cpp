@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -440,6 +441,21 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
   if (options.kind == EmmKind::spring_mass) {
     result.lever_arm = options.lever_arm;
     result.slosh_mass = result.parameters(2) / (options.lever_arm * options.lever_arm);
+  }
+  // Two standard errors: a coefficient that small is not distinguished from zero at about 95 %.
+  const std::vector<Eigen::Index> input_gains = options.kind == EmmKind::spring_mass
+                                                    ? std::vector<Eigen::Index>{2}
+                                                    : std::vector<Eigen::Index>{0, 1};
+  bool responds = false;
+  std::ostringstream gains;
+  for (const Eigen::Index a : input_gains) {
+    responds = responds || std::abs(result.parameters(a)) > 2.0 * result.standard_errors(a);
+    gains << (gains.tellp() > 0 ? ", " : "") << model.parameter_names[static_cast<std::size_t>(a)]
+          << " = " << result.parameters(a) << " +- " << result.standard_errors(a);
+  }
+  if (!responds) {
+    result.degenerate = "the rate's coefficients are within two standard errors of zero (" +
+                        gains.str() + "): the model does not respond to the manoeuvre";
   }
   for (std::size_t h = 0; h < data.size(); ++h) {
     result.history_names.push_back(histories[h].name);

@@ -10,6 +10,7 @@
 #include "support/run_slosh.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/text_file.hpp"
+#include "support/thrown_message.hpp"
 
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
@@ -99,15 +100,18 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   const ScratchDirectory scratch;
   const campaign::Plan plan = campaign::read_plan(make_campaign(scratch));
   ASSERT_EQ(plan.manoeuvres.size(), 3u);
+  // The spring-mass model cannot represent the four-coefficient plant's response to the rate (its
+  // torque answers Omega' through M s^2 / (s^2 + C s + K), the plant's Omega through
+  // (B_s s + A_s) / (s^2 + C_s s + K_s)): its fit ends with M indistinguishable from zero, which is
+  // flagged as degenerate, so the campaign writes its report and ends as a failure (exit 3).
   std::ostringstream log;
-  ASSERT_EQ(campaign::run_campaign(plan, test_options(), log), campaign::CampaignStatus::reported)
-      << log.str();
+  const std::string failure = thrown_message<std::runtime_error>(
+      [&] { campaign::run_campaign(plan, test_options(), log); });
+  EXPECT_NE(failure.find("spring_mass axis x is degenerate"), std::string::npos) << failure;
   const fs::path report = scratch.path() / "report";
-  for (const char* name :
-       {"report.md", "scores.csv", "held_out-held.svg", "four_coefficient_model.toml"}) {
-    EXPECT_TRUE(fs::is_regular_file(report / name)) << name << "\n" << log.str();
-  }
-
+  EXPECT_FALSE(fs::exists(report / "spring_mass_model.toml"));
+  EXPECT_NE(read_file(report / "report.md").find("**Recommended model:** `four_coefficient`"),
+            std::string::npos);
   // Held-out score of the four-coefficient model, from scores.csv.
   std::istringstream csv(read_file(report / "scores.csv"));
   std::string line;
@@ -140,8 +144,9 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   // Run again: every case is complete, so none runs again (the histories stay as they were).
   const fs::path history = scratch.path() / "cases" / "held" / "out" / "history.csv";
   const auto first = fs::last_write_time(history);
-  ASSERT_EQ(campaign::run_campaign(plan, test_options(), log), campaign::CampaignStatus::reported)
-      << log.str();
+  EXPECT_EQ(thrown_message<std::runtime_error>(
+                [&] { campaign::run_campaign(plan, test_options(), log); }),
+            failure);
   EXPECT_EQ(fs::last_write_time(history), first);
 }
 

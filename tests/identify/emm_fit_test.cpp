@@ -84,6 +84,21 @@ TEST(IdentifyEmmFit, SpringMassModelFitsItsOwnData) {
             << ", tolerance 1e-6 (mass " << fit.slosh_mass << " kg)\n";
   EXPECT_LT(error, 1e-6);
   EXPECT_NEAR(fit.slosh_mass, 0.004 / (0.15 * 0.15), 1e-6);
+  EXPECT_EQ(fit.degenerate, "");
+}
+
+// A spring-mass model cannot answer the four-coefficient model's Omega term (its torque follows
+// Omega' through M s^2 / (s^2 + C s + K)); fitted to such data it ends with M = 0 at its bound,
+// and that must be flagged, not reported as a slosh mass of zero kilograms.
+TEST(IdentifyEmmFit, SpringMassOnFourCoefficientDataIsFlaggedDegenerate) {
+  EmmFitOptions options;
+  options.kind = EmmKind::spring_mass;
+  const EmmFitResult fit = fit_emm(two_manoeuvres(0.0, 0.02), options);
+  std::cout << "spring-mass on four-coefficient data: M = " << fit.parameters(2) << " +- "
+            << fit.standard_errors(2) << ", Ipopt " << fit.ipopt_status << "; " << fit.degenerate
+            << "\n";
+  EXPECT_NE(fit.degenerate.find("within two standard errors of zero (M = "), std::string::npos)
+      << fit.degenerate;
 }
 
 TEST(IdentifyEmmFit, ModelFileHasTheFourCoefficients) {

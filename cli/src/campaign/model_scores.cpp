@@ -111,6 +111,9 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
       result.failures.push_back(model + " axis " + axis + ": Ipopt returned " + fit.ipopt_status +
                                 " after " + std::to_string(fit.iterations) + " iterations");
     }
+    if (!fit.degenerate.empty()) {
+      result.failures.push_back(model + " axis " + axis + " is degenerate: " + fit.degenerate);
+    }
     tables << "Axis " << axis << " (" << histories.size() << " training histories; Ipopt "
            << fit.ipopt_status << ", " << fit.iterations << " iterations):\n\n"
            << "| coefficient | value | standard error |\n|---|---|---|\n";

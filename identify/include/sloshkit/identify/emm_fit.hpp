@@ -71,6 +71,11 @@ struct EmmFitResult {
   double residual_std = 0.0;                  // s, N m
   std::string ipopt_status;
   bool converged = false;
+  // Non-empty when the fit is degenerate: every coefficient through which the rate drives the
+  // slosh (four_coefficient: A_s and B_s; spring_mass: M) is within two standard errors of zero,
+  // so the fitted model barely responds to a manoeuvre (e.g. a spring-mass fit ending at a slosh
+  // mass of 1e-11 kg). Such a fit is no model; callers must not write it as one.
+  std::string degenerate;
   int iterations = 0;
 };
 
