@@ -43,10 +43,14 @@ constexpr double kHeldOutNrmseBound = 5e-5;
 // Each coefficient then agrees with the plant's to the same relative order; 2e-4 is four times the
 // NRMSE bound, for the correlation between A_s and B_s (both multiply the one input Omega).
 constexpr double kCoefficientTolerance = 2e-4;
+// The polynomial NARX (one input lag) answers the rate half a coupling step late: a phase error of
+// w dt / 2 at the mode w = sqrt(K_s), which leaves an NRMSE of about that (0.0094); its bound is
+// w dt, as in identify's narx_test.
+const double kNarxNrmseBound = std::sqrt(kK) * 0.01;
 
 void write_plan(const fs::path& file, const std::string& manoeuvres) {
   write_file(file, "base = \"base\"\nstart = 1.0\nsettle = 20.0\n"
-                   "models = [\"four_coefficient\", \"spring_mass\"]\n" +
+                   "models = [\"four_coefficient\", \"spring_mass\", \"narx\"]\n" +
                        manoeuvres);
 }
 
@@ -118,13 +122,20 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   std::getline(csv, line);
   double held_out_nrmse = kNaN;
   double held_out_peak_error = kNaN;
+  double narx_nrmse = kNaN;
   while (std::getline(csv, line)) {
     const auto fields = split_csv_row(line);
     if (fields[0] == "four_coefficient" && fields[2] == "held_out") {
       held_out_nrmse = std::stod(fields[4]);
       held_out_peak_error = std::stod(fields[5]);
     }
+    if (fields[0] == "narx" && fields[2] == "held_out") {
+      narx_nrmse = std::stod(fields[4]);
+    }
   }
+  std::cout << "measured: NARX held-out free-run NRMSE " << narx_nrmse << " (bound "
+            << kNarxNrmseBound << ")\n";
+  EXPECT_LT(narx_nrmse, kNarxNrmseBound);
   std::cout << "measured: four-coefficient held-out NRMSE " << held_out_nrmse << ", peak error "
             << held_out_peak_error << " (bound " << kHeldOutNrmseBound << ")\n";
   EXPECT_LT(held_out_nrmse, kHeldOutNrmseBound);

@@ -3,6 +3,7 @@
 #include "campaign/model_scores.hpp"
 
 #include "sloshkit/identify/emm_fit.hpp"
+#include "sloshkit/identify/narx.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -62,7 +63,95 @@ double lever_arm(const Eigen::Vector3d& tank_centre, const std::string& axis) {
 // tangentially about the axis has no lever to act through.
 constexpr double kMinimumLeverArm = 1e-3; // m
 
+const std::vector<std::string> kNarxOutputs{"gamma_s_x", "gamma_s_y", "gamma_s_z"};
+const std::vector<std::string> kNarxInputs{"omega_x",     "omega_y",     "omega_z",
+                                           "omega_dot_x", "omega_dot_y", "omega_dot_z"};
+
+id::NarxHistory narx_history(const ManoeuvreHistory& history) {
+  return {id::select_columns(history.data, kNarxOutputs).values,
+          id::select_columns(history.data, kNarxInputs).values};
+}
+
+// One model of the three torques driven by the three rates and their derivatives, fitted over all
+// training histories at once, each held-out manoeuvre simulated in free run from rest.
+ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
+                               const std::vector<ManoeuvreHistory>& held_out) {
+  ModelResult result;
+  result.model = "narx";
+  std::vector<id::NarxHistory> histories;
+  for (const ManoeuvreHistory& h : training) {
+    histories.push_back(narx_history(h));
+  }
+  id::NarxOptions options;
+  options.output_names = kNarxOutputs;
+  options.input_names = kNarxInputs;
+  const id::NarxModel narx = id::fit_narx(histories, options);
+  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
+    const Eigen::MatrixXd predicted = narx.simulate(narx_history(h).inputs);
+    const Eigen::VectorXd time = h.data.column("time");
+    for (const std::string& axis : excited_axes(h.manoeuvre)) {
+      into.push_back(prediction("narx", h, axis, time, predicted.col(axis_index(axis))));
+    }
+    if (!predicted.allFinite()) {
+      result.failures.push_back("narx: the free run of '" + h.manoeuvre.name + "' is not finite");
+    }
+  };
+  for (const ManoeuvreHistory& h : training) {
+    score(h, result.training_fit);
+  }
+  for (const ManoeuvreHistory& h : held_out) {
+    score(h, result.held_out);
+  }
+  if (!narx.stable()) {
+    result.failures.push_back("narx: the output recursion is unstable (spectral radius " +
+                              fixed(narx.spectral_radius, 8) + " >= 1)");
+  }
+  std::ostringstream tables;
+  tables << "Polynomial NARX, " << narx.output_lags << " output lags, " << narx.input_lags
+         << " input lag(s), input monomials up to degree " << narx.input_degree << ": "
+         << narx.terms() << " of " << narx.coefficients.size()
+         << " coefficients kept by STLSQ; spectral radius of the output recursion "
+         << fixed(narx.spectral_radius, 8) << ".\n\n| regressor |";
+  std::ostringstream file;
+  file << "# polynomial NARX: y[k] = sum of coefficient x regressor (narx.hpp); output lags "
+       << narx.output_lags << ", input lags " << narx.input_lags << ", input degree "
+       << narx.input_degree << ", sample step "
+       << fixed(id::median_step(training.front().data, "time"), 10) << " s\nregressor";
+  for (const std::string& output : kNarxOutputs) {
+    tables << " " << output << " |";
+    file << "," << output;
+  }
+  tables << "\n|---|---|---|---|\n";
+  file << "\n" << std::setprecision(17);
+  for (Eigen::Index j = 0; j < narx.coefficients.rows(); ++j) {
+    const std::string& name = narx.regressor_names[static_cast<std::size_t>(j)];
+    file << name;
+    for (Eigen::Index c = 0; c < narx.coefficients.cols(); ++c) {
+      file << "," << narx.coefficients(j, c);
+    }
+    file << "\n";
+    if (!narx.coefficients.row(j).isZero(0.0)) {
+      tables << "| " << name << " |";
+      for (Eigen::Index c = 0; c < narx.coefficients.cols(); ++c) {
+        tables << " " << fixed(narx.coefficients(j, c), 6) << " |";
+      }
+      tables << "\n";
+    }
+  }
+  tables << "\n";
+  result.coefficients_markdown = tables.str();
+  if (result.failures.empty()) {
+    result.model_file_name = model_file_name("narx");
+    result.model_file_text = file.str();
+  }
+  return result;
+}
+
 } // namespace
+
+std::string model_file_name(const std::string& model) {
+  return model == "narx" ? "narx_model.csv" : model + "_model.toml";
+}
 
 std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre) {
   std::vector<std::string> axes;
@@ -75,6 +164,9 @@ std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre) {
 ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreHistory>& training,
                           const std::vector<ManoeuvreHistory>& held_out,
                           const Eigen::Vector3d& tank_centre) {
+  if (model == "narx") {
+    return fit_and_score_narx(training, held_out);
+  }
   if (model != "four_coefficient" && model != "spring_mass") {
     throw std::invalid_argument("campaign: unknown model '" + model + "'");
   }
@@ -148,7 +240,7 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
   if (result.failures.empty() && !axes.empty()) {
     std::ostringstream file;
     id::write_emm_model_file(file, axes);
-    result.model_file_name = model + "_model.toml";
+    result.model_file_name = model_file_name(model);
     result.model_file_text = file.str();
   }
   return result;

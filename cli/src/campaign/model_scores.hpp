@@ -7,6 +7,9 @@
 //   four_coefficient  Gamma_s'' = -A_s Omega - B_s Omega' - C_s Gamma_s' - K_s Gamma_s
 //   spring_mass       the slosh mass on a spring at lever arm L, L the distance of the tank centre
 //                     from the axis (from the base case's tank.centre_from_cog)
+//   narx              one polynomial NARX of Gamma_s about x, y, z driven by Omega and Omega' about
+//                     x, y, z and their products (identify/narx.hpp), fitted over all training
+//                     histories at once and scored in free run; unstable or non-finite: a failure
 
 #include "campaign/plan.hpp"
 #include "sloshkit/identify/dataset.hpp"
@@ -46,6 +49,10 @@ struct ModelResult {
   std::vector<Prediction> training_fit; ///< the fitted output on the training histories
   std::vector<Prediction> held_out;
 };
+
+/// The file a fitted model is written to: <model>_model.toml for the EMMs (the EMM plant's format),
+/// narx_model.csv for the NARX coefficients.
+std::string model_file_name(const std::string& model);
 
 /// The axes ("x", "y", "z") a manoeuvre excites.
 std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre);

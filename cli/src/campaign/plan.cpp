@@ -131,7 +131,7 @@ Manoeuvre read_manoeuvre(const fs::path& file, const toml::table& table, std::si
 } // namespace
 
 const std::vector<std::string>& known_models() {
-  static const std::vector<std::string> models{"four_coefficient", "spring_mass"};
+  static const std::vector<std::string> models{"four_coefficient", "spring_mass", "narx"};
   return models;
 }
 

@@ -176,7 +176,7 @@ std::vector<fs::path> write_report(const Plan& plan, const CampaignResults& resu
   for (const ModelResult& m : results.models) {
     if (m.model_file_name.empty()) { // a model file of an earlier run must not outlive its fit
       std::error_code ignored;
-      fs::remove(plan.report_directory / (m.model + "_model.toml"), ignored);
+      fs::remove(plan.report_directory / model_file_name(m.model), ignored);
     }
   }
   return files.paths();

@@ -4,7 +4,7 @@
 //                     errors, its fit on the training histories and the recommended model
 //   scores.csv        one row per model, manoeuvre (training and held out) and signal
 //   held_out-<manoeuvre>.svg  per held-out manoeuvre: measured Gamma_s and every model's, per axis
-//   <model>_model.toml        every model that fitted (the four-coefficient file is the one the
+//   model_file_name(model)    every model that fitted (the four-coefficient file is the one the
 //                             EMM plant of `slosh run` reads); that of a failed fit is removed
 
 #include "campaign/model_scores.hpp"
