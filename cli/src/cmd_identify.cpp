@@ -9,7 +9,8 @@
 //   emm_model.toml (EMM; the coupling's EMM plant reads it) or sindy_model.txt / dmd_model.txt,
 //   report.md (tables), plot.svg (measured against predicted for every scored history).
 // An EMM fit that Ipopt does not converge (e.g. --max-iterations reached) or that is degenerate
-// (the rate's coefficients indistinguishable from zero, emm_fit.hpp) is a solver failure:
+// (the rate's coefficients indistinguishable from zero, emm_fit.hpp), and a DMD or DMDc fit that
+// is not finite or unstable (dmd_failure, dmd.hpp), is a solver failure:
 // report.md and plot.svg are still written, the model file is not, and the exit status is 3.
 #include "commands.hpp"
 #include "sloshkit/cli/input_error.hpp"
@@ -444,8 +445,10 @@ void run_sindy(const IdentifyOptions& options, const Histories& histories, Outpu
   report << "Every history is simulated (RK4) from its first state with its measured inputs.\n\n";
 }
 
-void run_dmd(const IdentifyOptions& options, const Histories& histories, OutputFiles& files,
-             std::ostream& report, std::vector<Scored>& scored) {
+// Returns the fit's failure (dmd_failure), empty when the model file was staged.
+std::vector<std::string> run_dmd(const IdentifyOptions& options, const Histories& histories,
+                                 OutputFiles& files, std::ostream& report,
+                                 std::vector<Scored>& scored) {
   const bool control = options.model == "dmdc";
   const std::vector<std::string>& columns = control ? options.states : options.channels;
   if (columns.empty()) {
@@ -468,10 +471,12 @@ void run_dmd(const IdentifyOptions& options, const Histories& histories, OutputF
   Eigen::VectorXd damping;
   Eigen::VectorXcd eigenvalues;
   std::function<Eigen::MatrixXd(const id::Dataset&)> predict;
+  std::string failure;
   const auto start = std::chrono::steady_clock::now();
   if (control) {
     const Eigen::MatrixXd u = id::select_columns(training, options.inputs).values;
     const id::DmdcModel model = id::fit_dmdc(data, u, dt, options.rank);
+    failure = model.failure();
     frequencies = model.frequencies_hz();
     damping = model.damping_ratios();
     eigenvalues = model.eigenvalues;
@@ -492,6 +497,7 @@ void run_dmd(const IdentifyOptions& options, const Histories& histories, OutputF
                       ? id::DmdVariant::total_least_squares
                       : id::DmdVariant::exact;
     const id::DmdModel model = id::fit_dmd(data, dt, dmd);
+    failure = model.failure();
     frequencies = model.frequencies_hz();
     damping = model.damping_ratios();
     eigenvalues = model.eigenvalues;
@@ -513,9 +519,15 @@ void run_dmd(const IdentifyOptions& options, const Histories& histories, OutputF
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  files.stage("dmd_model.txt", [&](std::ostream& out) { out << model_text.str(); });
+  if (failure.empty()) {
+    files.stage("dmd_model.txt", [&](std::ostream& out) { out << model_text.str(); });
+  }
   report << "## Model: " << (control ? "DMDc" : "DMD") << " (fit " << fixed(seconds, 3)
-         << " s)\n\n| eigenvalue | frequency [Hz] | damping ratio |\n|---|---|---|\n";
+         << " s)\n\n";
+  if (!failure.empty()) {
+    report << "**Failed:** " << failure << "; no model file is written.\n\n";
+  }
+  report << "| eigenvalue | frequency [Hz] | damping ratio |\n|---|---|---|\n";
   for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
     report << "| " << fixed(eigenvalues(i).real(), 8) << (eigenvalues(i).imag() < 0 ? " - " : " + ")
            << fixed(std::abs(eigenvalues(i).imag()), 8) << "i | " << fixed(frequencies(i), 6)
@@ -541,6 +553,10 @@ void run_dmd(const IdentifyOptions& options, const Histories& histories, OutputF
   for (const id::Dataset& d : histories.test) {
     score_all(d, "held-out");
   }
+  if (failure.empty()) {
+    return {};
+  }
+  return {"the " + options.model + " fit failed: " + failure};
 }
 
 void run_identify(const IdentifyOptions& options) {
@@ -569,7 +585,7 @@ void run_identify(const IdentifyOptions& options) {
   } else if (options.model == "sindy") {
     run_sindy(options, histories, files, report, scored);
   } else {
-    run_dmd(options, histories, files, report, scored);
+    failures = run_dmd(options, histories, files, report, scored);
   }
   report << "## Scores\n\nNRMSE = RMS(model - measured) / RMS(measured); peak error = (max|model| "
             "- max|measured|) / max|measured|; frequency = dominant periodogram peak.\n\n";

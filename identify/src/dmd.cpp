@@ -9,6 +9,7 @@
 #include <complex>
 #include <limits>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -218,6 +219,7 @@ DmdModel fit_dmd(const Eigen::MatrixXd& data, double dt, const DmdOptions& optio
     power = power.cwiseProduct(model.eigenvalues);
   }
   model.reconstruction_error = (reconstructed - embedded).norm() / embedded.norm();
+  model.fitted_snapshots = m;
   return model;
 }
 
@@ -281,7 +283,33 @@ DmdcModel fit_dmdc(const Eigen::MatrixXd& states, const Eigen::MatrixXd& inputs,
   model.input_matrix = g.rightCols(q);
   model.eigenvalues = model.state_matrix.eigenvalues();
   model.fit_error = (y - g * omega).norm() / y.norm();
+  model.fitted_snapshots = m + 1;
   return model;
+}
+
+std::string dmd_failure(const Eigen::VectorXcd& eigenvalues, double error,
+                        Eigen::Index fitted_snapshots) {
+  if (!eigenvalues.allFinite() || !std::isfinite(error)) {
+    return "the fit is not finite (an eigenvalue or the fit error is NaN or infinite)";
+  }
+  const double largest = eigenvalues.size() > 0 ? eigenvalues.cwiseAbs().maxCoeff() : 0.0;
+  const double growth =
+      std::pow(largest, static_cast<double>(std::max<Eigen::Index>(fitted_snapshots - 1, 0)));
+  if (!(growth <= 2.0)) {
+    std::ostringstream text;
+    text << "the fit is unstable: its largest eigenvalue |lambda| = " << largest << " grows "
+         << growth << "-fold over the " << fitted_snapshots << " fitted snapshots (allowed: 2)";
+    return text.str();
+  }
+  return "";
+}
+
+std::string DmdModel::failure() const {
+  return dmd_failure(eigenvalues, reconstruction_error, fitted_snapshots);
+}
+
+std::string DmdcModel::failure() const {
+  return dmd_failure(eigenvalues, fit_error, fitted_snapshots);
 }
 
 } // namespace sloshkit::identify

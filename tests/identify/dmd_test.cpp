@@ -167,5 +167,29 @@ TEST(IdentifyDmd, BadInputIsRejected) {
                std::invalid_argument);
 }
 
+// Forward-backward DMD at a rank beyond the data's (the clean waves have rank 4): the backward
+// operator is near singular and the fit returns eigenvalues of order 1e21 and a NaN
+// reconstruction. It must be reported as failed; the rank-4 fit of the same data must not.
+TEST(IdentifyDmd, ForwardBackwardBeyondTheDataRankIsReportedAsFailed) {
+  DmdOptions options;
+  options.variant = DmdVariant::forward_backward;
+  options.delays = 2;
+  options.rank = 6;
+  const DmdModel bad = fit_dmd(waves(0.0, 0), kDt, options);
+  std::cout << "forward-backward DMD rank 6: |eigenvalues| "
+            << bad.eigenvalues.cwiseAbs().transpose() << ", reconstruction error "
+            << bad.reconstruction_error << ": " << bad.failure() << "\n";
+  EXPECT_NE(bad.failure().find("not finite"), std::string::npos) << bad.failure();
+  options.rank = 4;
+  const DmdModel good = fit_dmd(waves(0.0, 0), kDt, options);
+  EXPECT_EQ(good.failure(), "");
+  // An eigenvalue that grows threefold over the record is unstable; one that holds is not.
+  Eigen::VectorXcd growing(2);
+  growing << std::complex<double>(std::pow(3.0, 1.0 / 99.0), 0.0), std::complex<double>(0.5, 0.0);
+  EXPECT_NE(dmd_failure(growing, 0.01, 100).find("unstable"), std::string::npos);
+  growing(0) = std::complex<double>(0.0, 1.0);
+  EXPECT_EQ(dmd_failure(growing, 0.01, 100), "");
+}
+
 } // namespace
 } // namespace sloshkit::identify

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -112,6 +113,49 @@ TEST(IdentifyCommand, IterationLimitIsSolverFailure) {
   EXPECT_NE(report.find("Maximum_Iterations_Exceeded"), std::string::npos) << report;
   EXPECT_NE(report.find("**Not converged**"), std::string::npos) << report;
   EXPECT_FALSE(fs::exists(out / "emm_model.toml"));
+}
+
+// Forward-backward DMD at a rank beyond the data's (two damped waves on 16 points have rank 4):
+// the fit is not finite, so `slosh identify` reports it, writes no model file and exits with 3.
+TEST(IdentifyCommand, NonFiniteDmdIsSolverFailure) {
+  const test_support::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
+  Dataset d;
+  d.names = {"time"};
+  d.units = {"s"};
+  const int points = 16;
+  const int samples = 500;
+  std::string channels;
+  for (int j = 0; j < points; ++j) {
+    d.names.push_back("u" + std::to_string(j));
+    d.units.push_back("-");
+    channels += (j == 0 ? "" : ",") + d.names.back();
+  }
+  d.values.resize(samples, points + 1);
+  for (int k = 0; k < samples; ++k) {
+    const double t = 0.02 * k;
+    d.values(k, 0) = t;
+    for (int j = 0; j < points; ++j) {
+      const double x = static_cast<double>(j) / points;
+      d.values(k, j + 1) = std::sin(2.0 * M_PI * x) * std::cos(M_PI * t) * std::exp(-0.1 * t) +
+                           0.7 * std::cos(4.0 * M_PI * x - 2.4 * M_PI * t) * std::exp(-0.25 * t);
+    }
+  }
+  {
+    std::ofstream out(dir / "waves.csv");
+    write_history_csv(out, d);
+  }
+  const fs::path out = dir / "out";
+  const test_support::CommandResult result = test_support::run_slosh(
+      {"identify", "--model", "dmd", "--train", (dir / "waves.csv").string(), "--channels",
+       channels, "--delays", "2", "--rank", "6", "--dmd-variant", "forward_backward", "-o",
+       out.string()});
+  std::cout << "slosh identify --model dmd forward_backward rank 6: exit status "
+            << result.exit_code << ", stderr: " << result.err;
+  EXPECT_EQ(result.exit_code, 3) << result.output();
+  EXPECT_NE(result.err.find("the dmd fit failed: the fit is"), std::string::npos) << result.err;
+  EXPECT_NE(test_support::read_file(out / "report.md").find("**Failed:**"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "dmd_model.txt"));
 }
 
 } // namespace

@@ -20,6 +20,8 @@
 
 #include <Eigen/Dense>
 
+#include <string>
+
 namespace sloshkit::identify {
 
 enum class DmdVariant { exact, forward_backward, total_least_squares };
@@ -40,6 +42,9 @@ struct DmdModel {
   Eigen::MatrixXcd modes;            // (features * delays) x rank
   Eigen::VectorXcd amplitudes;       // least-squares fit of the first snapshot
   double reconstruction_error = 0.0; // |X_reconstructed - X|_F / |X|_F over the fitted data
+  Eigen::Index fitted_snapshots = 0; // m, the (embedded) snapshots fitted
+  // Empty when the model can be used; otherwise why not (dmd_failure).
+  std::string failure() const;
 
   Eigen::VectorXcd continuous_eigenvalues() const;
   Eigen::VectorXd frequencies_hz() const;
@@ -50,6 +55,14 @@ struct DmdModel {
   // fitted to that embedded snapshot, then propagated; samples x features.
   Eigen::MatrixXd predict(const Eigen::MatrixXd& initial_samples, Eigen::Index samples) const;
 };
+
+// Why a fitted (discrete) model is no model, or "": a non-finite eigenvalue or error, or an
+// eigenvalue that grows more than twofold over the fitted record, |lambda|^(m-1) > 2. A slosh
+// record decays or at most holds its amplitude, and the fit reproduces it, so a mode that doubles
+// within it is an artefact of an ill-conditioned fit (e.g. forward-backward DMD at a rank beyond
+// the data's, whose backward operator is then near singular), and it swamps every prediction.
+std::string dmd_failure(const Eigen::VectorXcd& eigenvalues, double error,
+                        Eigen::Index fitted_snapshots);
 
 // data: rows are samples (uniform step dt), columns are features.
 DmdModel fit_dmd(const Eigen::MatrixXd& data, double dt, const DmdOptions& options);
@@ -69,6 +82,8 @@ struct DmdcModel {
   Eigen::VectorXcd eigenvalues; // of A
   int rank = 0;                 // rank kept of [X; U]
   double fit_error = 0.0;       // |Y - A X - B U|_F / |Y|_F
+  Eigen::Index fitted_snapshots = 0;
+  std::string failure() const; // as DmdModel::failure, on A's eigenvalues and fit error
   Eigen::VectorXd frequencies_hz() const;
   Eigen::VectorXd damping_ratios() const;
   // x_k+1 = A x_k + B u_k from x_0; samples x states.
