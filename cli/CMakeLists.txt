@@ -57,6 +57,7 @@ add_library(sloshkit_cli_ops STATIC
   src/batch/summary.cpp
   src/batch/slurm.cpp
   src/batch/sweep.cpp
+  src/batch/run_arguments.cpp
   src/report/svg_plot.cpp
   src/report/html_report.cpp
   src/report/case_spacecraft.cpp

@@ -8,18 +8,16 @@
 
 #include "batch/case_inputs.hpp"
 #include "batch/file_text.hpp"
+#include "batch/run_arguments.hpp"
 #include "batch/runner.hpp"
 #include "batch/slurm.hpp"
 #include "batch/summary.hpp"
 #include "batch/sweep.hpp"
-#include "sloshkit/version.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <thread>
-#include <unistd.h>
 
 namespace sloshkit::cli {
 namespace fs = std::filesystem;
@@ -28,11 +26,8 @@ namespace {
 
 struct BatchArguments {
   std::vector<std::string> cases;
-  int jobs = 1;
-  int threads = 0;
+  batch::RunArguments run;
   std::string out;
-  std::string case_command;
-  bool force = false;
   bool no_summary = false;
   bool summary_only = false;
   std::string emit_slurm;
@@ -60,19 +55,17 @@ void run_batch_command(const BatchArguments& arguments) {
     throw CLI::RuntimeError(std::string("slosh batch: ") + error.what(), 2);
   }
   const fs::path summary_dir = summary_directory(arguments);
-  const int hardware = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = std::max(1, arguments.jobs);
-  const int threads = arguments.threads > 0 ? arguments.threads : std::max(1, hardware / jobs);
+  const batch::BatchOptions options = batch::batch_options(arguments.run);
 
   if (!arguments.emit_slurm.empty()) {
     batch::SlurmOptions slurm;
     slurm.slosh_executable = fs::read_symlink("/proc/self/exe");
     slurm.summary_directory = summary_dir;
-    slurm.cpus_per_task = threads;
+    slurm.cpus_per_task = options.threads_per_case;
     slurm.max_concurrent_tasks = arguments.slurm_max_parallel;
     slurm.time_limit = arguments.slurm_time;
     slurm.partition = arguments.slurm_partition;
-    slurm.command_template = arguments.case_command;
+    slurm.command_template = options.command_template;
     const fs::path script = fs::absolute(arguments.emit_slurm);
     batch::write_text_atomically(script, batch::slurm_script(cases, slurm));
     fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
@@ -83,16 +76,8 @@ void run_batch_command(const BatchArguments& arguments) {
 
   int failed = 0;
   if (!arguments.summary_only) {
-    batch::BatchOptions options;
-    options.jobs = jobs;
-    options.threads_per_case = threads;
-    options.command_template = arguments.case_command;
-    options.program_version = std::string(kVersion) + " " + kGitVersion;
-    options.force = arguments.force;
-    options.progress = &std::cerr;
-    options.progress_redraw = ::isatty(STDERR_FILENO) != 0;
-    std::cerr << "slosh batch: " << cases.size() << " cases, " << jobs << " at a time, " << threads
-              << " OpenMP thread(s) each\n";
+    std::cerr << "slosh batch: " << cases.size() << " cases, " << options.jobs << " at a time, "
+              << options.threads_per_case << " OpenMP thread(s) each\n";
     const batch::BatchResult result = batch::run_batch(cases, options);
     if (result.interrupted) {
       throw CLI::RuntimeError("slosh batch: interrupted; run the same command again to resume",
@@ -128,17 +113,9 @@ void add_batch_command(CLI::App& app) {
       ->add_option("cases", arguments->cases,
                    "case directories, or directories holding case directories")
       ->required();
-  command->add_option("-j,--jobs", arguments->jobs, "cases run at the same time")
-      ->check(CLI::Range(1, 1024));
-  command
-      ->add_option("--threads", arguments->threads,
-                   "OpenMP threads per case (OMP_NUM_THREADS); default cores / jobs")
-      ->check(CLI::Range(1, 1024));
+  batch::add_run_options(*command, arguments->run);
   command->add_option("--out", arguments->out,
                       "directory for batch-summary.{csv,md} (default: the batch directory)");
-  command->add_option("--case-command", arguments->case_command,
-                      "per-case shell command instead of `slosh run {case}` ({case} = directory)");
-  command->add_flag("--force", arguments->force, "run complete cases again");
   command->add_flag("--no-summary", arguments->no_summary, "do not write the summary");
   command->add_flag("--summary-only", arguments->summary_only,
                     "run nothing, only summarise the recorded results");

@@ -93,8 +93,8 @@ fs::path make_campaign(const ScratchDirectory& scratch) {
 
 campaign::CampaignOptions test_options() {
   campaign::CampaignOptions options;
-  options.command_template = std::string(SLOSH_BINARY) + " run {case}";
-  options.program_version = "campaign-test";
+  options.batch.command_template = std::string(SLOSH_BINARY) + " run {case}";
+  options.batch.program_version = "campaign-test";
   return options;
 }
 
@@ -170,6 +170,19 @@ TEST(Campaign, DryRunListsTheCasesAndWritesNothing) {
     EXPECT_NE(result.out.find(name), std::string::npos) << name << "\n" << result.out;
   }
   EXPECT_FALSE(fs::exists(scratch.path() / "cases"));
+
+  // --emit-slurm: the cases are generated and the batch's job-array script written, one task each.
+  const fs::path script = scratch.path() / "run.slurm";
+  const CommandResult slurm =
+      run_slosh({"campaign", plan.string(), "--emit-slurm", script.string()});
+  ASSERT_EQ(slurm.exit_code, 0) << slurm.output();
+  EXPECT_NE(slurm.out.find("3 array tasks"), std::string::npos) << slurm.out;
+  const std::string text = read_file(script);
+  for (const char* name : {"/cases/train-a", "/cases/train-b", "/cases/held"}) {
+    EXPECT_NE(text.find(name), std::string::npos) << name;
+  }
+  EXPECT_EQ(run_command({"bash", "-n", script.string()}).exit_code, 0);
+  EXPECT_FALSE(fs::exists(scratch.path() / "cases" / "held" / "out"));
 
   // The shipped SPICEsat campaign: seven CFD cases (4 training, 3 held out) at 6 and 3 mm, each
   // generated case accepted by the case loader.

@@ -71,6 +71,23 @@ TEST(IdentifyDataset, ResampleWindowSplitAlign) {
   EXPECT_THROW(resample(d, "t", Eigen::VectorXd::Constant(1, 5.0)), std::invalid_argument);
 }
 
+// A run whose last step was shortened to land on its end time: resampled at the median step, which
+// keeps every earlier sample exactly; a uniform history comes back unchanged.
+TEST(IdentifyDataset, UniformHistoryResamplesOnlyANonUniformRecord) {
+  const Dataset shortened = parse("t [s],x [m]\n0,0\n0.5,5\n1,10\n1.5,15\n1.6,16\n");
+  EXPECT_DOUBLE_EQ(median_step(shortened, "t"), 0.5);
+  bool resampled = false;
+  const Dataset uniform = uniform_history(shortened, "t", &resampled);
+  EXPECT_TRUE(resampled);
+  ASSERT_EQ(uniform.samples(), 4);
+  for (Eigen::Index k = 0; k < 4; ++k) {
+    EXPECT_EQ(uniform.column("x")(k), shortened.column("x")(k)) << k;
+  }
+  const Dataset kept = uniform_history(uniform, "t", &resampled);
+  EXPECT_FALSE(resampled);
+  EXPECT_EQ(kept.values, uniform.values);
+}
+
 TEST(IdentifyDerivatives, SavitzkyGolayIsExactOnCubics) {
   const double dt = 0.1;
   Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(50, 0.0, 4.9);

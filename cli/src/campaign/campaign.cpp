@@ -8,6 +8,7 @@
 #include "batch/slurm.hpp"
 #include "batch/summary.hpp"
 #include "campaign/model_scores.hpp"
+#include "campaign/number_text.hpp"
 #include "campaign/report.hpp"
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/input_error.hpp"
@@ -23,12 +24,6 @@ namespace sloshkit::cli::campaign {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string number_text(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 
 void list_cases(const Plan& plan, std::ostream& out) {
   out << std::left << std::setw(28) << "manoeuvre" << std::setw(10) << "role" << std::setw(6)
@@ -126,8 +121,8 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
     batch::SlurmOptions slurm;
     slurm.slosh_executable = options.slosh_executable;
     slurm.summary_directory = plan.cases_directory;
-    slurm.cpus_per_task = options.threads_per_case;
-    slurm.command_template = options.command_template;
+    slurm.cpus_per_task = options.batch.threads_per_case;
+    slurm.command_template = options.batch.command_template;
     batch::write_text_atomically(options.emit_slurm, batch::slurm_script(directories, slurm));
     fs::permissions(options.emit_slurm, fs::perms::owner_exec | fs::perms::group_exec,
                     fs::perm_options::add);
@@ -137,15 +132,7 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
     return CampaignStatus::slurm_written;
   }
 
-  batch::BatchOptions batch_options;
-  batch_options.jobs = options.jobs;
-  batch_options.threads_per_case = options.threads_per_case;
-  batch_options.command_template = options.command_template;
-  batch_options.program_version = options.program_version;
-  batch_options.force = options.force;
-  batch_options.progress = options.progress;
-  batch_options.progress_redraw = options.progress_redraw;
-  const batch::BatchResult batch_result = batch::run_batch(directories, batch_options);
+  const batch::BatchResult batch_result = batch::run_batch(directories, options.batch);
   if (batch_result.interrupted) {
     return CampaignStatus::interrupted;
   }

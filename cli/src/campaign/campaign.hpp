@@ -6,6 +6,7 @@
 // written instead of running them; the same command run again after the array has finished fits
 // and reports.
 
+#include "batch/runner.hpp"
 #include "campaign/plan.hpp"
 
 #include <filesystem>
@@ -15,16 +16,10 @@
 namespace sloshkit::cli::campaign {
 
 struct CampaignOptions {
-  int jobs = 1;
-  int threads_per_case = 1;
-  std::string command_template; ///< per-case command; empty: this program's `run <case>`
-  std::string program_version;
-  bool force = false;                     ///< run complete cases again
-  bool dry_run = false;                   ///< list the cases, write nothing
+  batch::BatchOptions batch;              ///< how the cases run (jobs, threads, command, force)
+  bool dry_run = false;                   ///< generate and check the cases elsewhere, list them
   std::filesystem::path emit_slurm;       ///< non-empty: write this Slurm script, run nothing
   std::filesystem::path slosh_executable; ///< for the Slurm script
-  std::ostream* progress = nullptr;
-  bool progress_redraw = false;
 };
 
 enum class CampaignStatus { reported, listed, slurm_written, interrupted };

@@ -2,6 +2,7 @@
 // training histories of that axis, identify::simulate_emm on the held-out ones.
 #include "campaign/model_scores.hpp"
 
+#include "campaign/number_text.hpp"
 #include "sloshkit/identify/emm_fit.hpp"
 #include "sloshkit/identify/narx.hpp"
 
@@ -14,12 +15,6 @@ namespace sloshkit::cli::campaign {
 namespace id = sloshkit::identify;
 
 namespace {
-
-std::string fixed(double value, int digits) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << value;
-  return s.str();
-}
 
 int axis_index(const std::string& axis) {
   return axis == "x" ? 0 : axis == "y" ? 1 : 2;
@@ -104,19 +99,19 @@ ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
   }
   if (!narx.stable()) {
     result.failures.push_back("narx: the output recursion is unstable (spectral radius " +
-                              fixed(narx.spectral_radius, 8) + " >= 1)");
+                              number_text(narx.spectral_radius, 8) + " >= 1)");
   }
   std::ostringstream tables;
   tables << "Polynomial NARX, " << narx.output_lags << " output lags, " << narx.input_lags
          << " input lag(s), input monomials up to degree " << narx.input_degree << ": "
          << narx.terms() << " of " << narx.coefficients.size()
          << " coefficients kept by STLSQ; spectral radius of the output recursion "
-         << fixed(narx.spectral_radius, 8) << ".\n\n| regressor |";
+         << number_text(narx.spectral_radius, 8) << ".\n\n| regressor |";
   std::ostringstream file;
   file << "# polynomial NARX: y[k] = sum of coefficient x regressor (narx.hpp); output lags "
        << narx.output_lags << ", input lags " << narx.input_lags << ", input degree "
        << narx.input_degree << ", sample step "
-       << fixed(id::median_step(training.front().data, "time"), 10) << " s\nregressor";
+       << number_text(id::median_step(training.front().data, "time"), 10) << " s\nregressor";
   for (const std::string& output : kNarxOutputs) {
     tables << " " << output << " |";
     file << "," << output;
@@ -133,7 +128,7 @@ ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
     if (!narx.coefficients.row(j).isZero(0.0)) {
       tables << "| " << name << " |";
       for (Eigen::Index c = 0; c < narx.coefficients.cols(); ++c) {
-        tables << " " << fixed(narx.coefficients(j, c), 6) << " |";
+        tables << " " << number_text(narx.coefficients(j, c), 6) << " |";
       }
       tables << "\n";
     }
@@ -193,7 +188,7 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
       options.lever_arm = lever_arm(tank_centre, axis);
       if (options.lever_arm < kMinimumLeverArm) {
         tables << "Axis " << axis << ": the tank centre lies on the axis (lever arm "
-               << fixed(options.lever_arm, 3)
+               << number_text(options.lever_arm, 3)
                << " m), so a tangential slosh mass has no lever; not fitted.\n\n";
         continue;
       }
@@ -211,15 +206,17 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
            << "| coefficient | value | standard error |\n|---|---|---|\n";
     for (Eigen::Index a = 0; a < fit.parameters.size(); ++a) {
       tables << "| " << fit.parameter_names[static_cast<std::size_t>(a)] << " | "
-             << fixed(fit.parameters(a), 8) << " | " << fixed(fit.standard_errors(a), 3) << " |\n";
+             << number_text(fit.parameters(a), 8) << " | " << number_text(fit.standard_errors(a), 3)
+             << " |\n";
     }
-    tables << "\nNatural frequency " << fixed(fit.natural_frequency / (2.0 * M_PI), 5) << " Hz ("
-           << fixed(fit.natural_frequency, 6) << " +- " << fixed(fit.natural_frequency_error, 2)
-           << " rad/s), damping ratio " << fixed(fit.damping_ratio, 5) << " +- "
-           << fixed(fit.damping_ratio_error, 2);
+    tables << "\nNatural frequency " << number_text(fit.natural_frequency / (2.0 * M_PI), 5)
+           << " Hz (" << number_text(fit.natural_frequency, 6) << " +- "
+           << number_text(fit.natural_frequency_error, 2) << " rad/s), damping ratio "
+           << number_text(fit.damping_ratio, 5) << " +- "
+           << number_text(fit.damping_ratio_error, 2);
     if (options.kind == id::EmmKind::spring_mass) {
-      tables << ", slosh mass " << fixed(fit.slosh_mass, 6) << " kg at lever arm "
-             << fixed(fit.lever_arm, 4) << " m";
+      tables << ", slosh mass " << number_text(fit.slosh_mass, 6) << " kg at lever arm "
+             << number_text(fit.lever_arm, 4) << " m";
     }
     tables << ".\n\n";
     for (std::size_t h = 0; h < histories.size(); ++h) {

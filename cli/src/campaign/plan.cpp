@@ -2,13 +2,14 @@
 // so a misspelt key is an error rather than silently ignored.
 #include "campaign/plan.hpp"
 
+#include "campaign/number_text.hpp"
+
 #include "sloshkit/cli/input_error.hpp"
 
 #include <toml++/toml.h>
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <set>
 #include <sstream>
 
@@ -84,12 +85,6 @@ std::optional<double> number_value(const fs::path& file, const toml::table& tabl
     fail(file, node, prefix + key, allowed.str());
   }
   return value;
-}
-
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
 }
 
 Manoeuvre read_manoeuvre(const fs::path& file, const toml::table& table, std::size_t index) {

@@ -1,6 +1,7 @@
 // The campaign report (report.hpp). Plots go through identify's SVG plotter.
 #include "campaign/report.hpp"
 
+#include "campaign/number_text.hpp"
 #include "sloshkit/cli/output_files.hpp"
 #include "sloshkit/identify/svg_plot.hpp"
 
@@ -15,12 +16,6 @@ namespace sloshkit::cli::campaign {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string fixed(double value, int digits) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << value;
-  return s.str();
-}
 
 const char* role_name(Role role) {
   return role == Role::training ? "training" : "held_out";
@@ -43,9 +38,9 @@ const char* model_colour(std::size_t index) {
 void write_score_rows(std::ostream& out, const std::vector<Prediction>& predictions) {
   for (const Prediction& p : predictions) {
     out << "| " << p.manoeuvre << " | " << p.signal << " | " << p.model << " | "
-        << fixed(p.score.nrmse, 4) << " | " << fixed(100.0 * p.score.peak_error, 3) << " % | "
-        << fixed(p.score.measured_frequency, 5) << " | " << fixed(p.score.predicted_frequency, 5)
-        << " |\n";
+        << number_text(p.score.nrmse, 4) << " | " << number_text(100.0 * p.score.peak_error, 3)
+        << " % | " << number_text(p.score.measured_frequency, 5) << " | "
+        << number_text(p.score.predicted_frequency, 5) << " |\n";
   }
 }
 
@@ -59,11 +54,11 @@ std::string report_markdown(const Plan& plan, const CampaignResults& results) {
   for (const CaseRun& c : results.cases) {
     md << "| " << c.manoeuvre.name << " | " << role_name(c.manoeuvre.role) << " | "
        << c.manoeuvre.axes << " | " << c.manoeuvre.torque << " | " << c.manoeuvre.t_dur << " | "
-       << c.manoeuvre.t_dwell << " | " << fixed(c.wall_seconds, 4) << " |\n";
+       << c.manoeuvre.t_dwell << " | " << number_text(c.wall_seconds, 4) << " |\n";
   }
-  md << "\nThis invocation: batch " << fixed(results.batch_wall_seconds, 4)
+  md << "\nThis invocation: batch " << number_text(results.batch_wall_seconds, 4)
      << " s (cases already complete are skipped), fits and scores "
-     << fixed(results.fit_wall_seconds, 4) << " s.\n\n";
+     << number_text(results.fit_wall_seconds, 4) << " s.\n\n";
 
   md << "## Scores on the held-out manoeuvres\n\nEvery model is simulated from rest with the "
         "measured body rate and its derivative; NRMSE = RMS(model - measured) / RMS(measured); "
@@ -115,7 +110,7 @@ std::vector<identify::PlotPanel> held_out_panels(const Manoeuvre& manoeuvre,
         panel.y_label = p.signal + " [" + p.unit + "]";
         panel.series.push_back({"measured", p.time, p.measured, "#1f77b4", false});
       }
-      panel.series.push_back({p.model + " (NRMSE " + fixed(p.score.nrmse, 3) + ")", p.time,
+      panel.series.push_back({p.model + " (NRMSE " + number_text(p.score.nrmse, 3) + ")", p.time,
                               p.predicted, model_colour(m), true});
     }
   }
