@@ -47,10 +47,15 @@ constexpr double kCoefficientTolerance = 2e-4;
 // w dt / 2 at the mode w = sqrt(K_s), which leaves an NRMSE of about that (0.0094); its bound is
 // w dt, as in identify's narx_test.
 const double kNarxNrmseBound = std::sqrt(kK) * 0.01;
+// SINDy on (Gamma_s, Gamma_s') takes Gamma_s' and the state derivatives from Savitzky-Golay cubics
+// over M = 10 samples either side; their truncation error is of relative order (w M dt)^4
+// = 1.3e-3 at the mode (w = 1.885 rad/s, dt = 0.01 s), with a coefficient below one, and it is all
+// that separates the data from the model class: bound 1.3e-3.
+const double kSindyNrmseBound = std::pow(std::sqrt(kK) * 10 * 0.01, 4);
 
 void write_plan(const fs::path& file, const std::string& manoeuvres) {
   write_file(file, "base = \"base\"\nstart = 1.0\nsettle = 20.0\n"
-                   "models = [\"four_coefficient\", \"spring_mass\", \"narx\"]\n" +
+                   "models = [\"four_coefficient\", \"spring_mass\", \"narx\", \"sindy\"]\n" +
                        manoeuvres);
 }
 
@@ -123,6 +128,7 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   double held_out_nrmse = kNaN;
   double held_out_peak_error = kNaN;
   double narx_nrmse = kNaN;
+  double sindy_nrmse = kNaN;
   while (std::getline(csv, line)) {
     const auto fields = split_csv_row(line);
     if (fields[0] == "four_coefficient" && fields[2] == "held_out") {
@@ -132,7 +138,13 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
     if (fields[0] == "narx" && fields[2] == "held_out") {
       narx_nrmse = std::stod(fields[4]);
     }
+    if (fields[0] == "sindy" && fields[2] == "held_out") {
+      sindy_nrmse = std::stod(fields[4]);
+    }
   }
+  std::cout << "measured: SINDy held-out NRMSE " << sindy_nrmse << " (bound " << kSindyNrmseBound
+            << ")\n";
+  EXPECT_LT(sindy_nrmse, kSindyNrmseBound);
   std::cout << "measured: NARX held-out free-run NRMSE " << narx_nrmse << " (bound "
             << kNarxNrmseBound << ")\n";
   EXPECT_LT(narx_nrmse, kNarxNrmseBound);

@@ -1,5 +1,7 @@
 // Validation 2 and 3 of issue 6: SINDy on the Lorenz system and SINDy with control on a forced
 // damped oscillator (derivatives exact, by finite differences, and the weak form on noisy data).
+#include "rate_product_system.hpp"
+
 #include "sloshkit/identify/sindy.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <string>
 
 namespace sloshkit::identify {
 namespace {
@@ -267,6 +270,75 @@ TEST(IdentifySindy, UserTermQuadraticDrag) {
   EXPECT_THROW(parse_custom_term("w*v", {"v", "u"}), std::invalid_argument);
   EXPECT_THROW(parse_custom_term("tan(v)", {"v", "u"}), std::invalid_argument);
   EXPECT_THROW(parse_custom_term("v^0", {"v", "u"}), std::invalid_argument);
+}
+
+// SINDy with control with the rotating-frame library: the two-mode system of
+// rate_product_system.hpp (an independent RK4 integrator) on states (y_x, y_z, y_x', y_z') and
+// inputs Omega, Omega' about x, y, z, all monomials up to degree 2 (65 terms, the products
+// Omega_i Omega_j among them), derivatives by Savitzky-Golay cubics over 21 samples. Their
+// truncation error is of relative order (w M dt)^4 for the fastest signal, the product
+// Omega_x^2 at w = 2 x 1.3 rad/s: (2.6 x 10 x 0.01)^4 = 4.6e-3, which bounds the coefficient errors
+// (relative) and the NRMSE of the RK4 simulation of a held-out history from rest.
+TEST(IdentifySindy, RateProductLibraryRecoversTheRotatingFrameTerms) {
+  std::vector<SindyHistory> training;
+  for (const test::Rates& rates : {test::kTrainA, test::kTrainB}) {
+    const test::RateProductRecord r = test::record_rate_product_system(rates, 40.0);
+    SindyHistory h;
+    h.time = r.time;
+    h.states.resize(r.time.size(), 4);
+    h.states << r.outputs, r.output_rates;
+    h.inputs = r.inputs;
+    training.push_back(h);
+  }
+  SindyOptions options;
+  options.state_names = {"y_x", "y_z", "v_x", "v_z"};
+  options.input_names = {"omega_x",     "omega_y",     "omega_z",
+                         "omega_dot_x", "omega_dot_y", "omega_dot_z"};
+  options.library.polynomial_degree = 2;
+  options.library.include_constant = false;
+  options.derivative.method = DerivativeMethod::savitzky_golay;
+  const SindyModel model = fit_sindy(training, options);
+  std::cout << model.equations(6);
+  const double bound = std::pow(2.6 * 10 * test::kDt, 4);
+  const auto coefficient = [&](const std::string& feature, Eigen::Index state) {
+    for (std::size_t j = 0; j < model.feature_names.size(); ++j) {
+      if (model.feature_names[j] == feature) {
+        return model.coefficients(static_cast<Eigen::Index>(j), state);
+      }
+    }
+    ADD_FAILURE() << "no feature " << feature;
+    return 0.0;
+  };
+  const struct {
+    const char* feature;
+    Eigen::Index state;
+    double expected;
+  } terms[] = {{"y_x", 2, -test::kK},
+               {"v_x", 2, -test::kC},
+               {"omega_x", 2, -test::kA},
+               {"omega_dot_x", 2, -test::kB},
+               {"omega_y omega_z", 2, test::kE},
+               {"y_z", 3, -test::kKz},
+               {"v_z", 3, -test::kCz},
+               {"omega_dot_z", 3, -test::kBz},
+               {"omega_x^2", 3, test::kEz}};
+  for (const auto& term : terms) {
+    const double fitted = coefficient(term.feature, term.state);
+    std::cout << "measured: " << term.feature << " in " << options.state_names[term.state]
+              << "': " << fitted << " (true " << term.expected << ", relative "
+              << (fitted - term.expected) / term.expected << ", tolerance " << bound << ")\n";
+    EXPECT_NEAR(fitted, term.expected, bound * std::abs(term.expected));
+  }
+  const test::RateProductRecord held = test::record_rate_product_system(test::kHeldOut, 40.0);
+  const Eigen::MatrixXd simulated =
+      model.simulate(Eigen::VectorXd::Zero(4), held.time, held.inputs);
+  for (Eigen::Index c = 0; c < 2; ++c) {
+    const double error =
+        (simulated.col(c) - held.outputs.col(c)).norm() / held.outputs.col(c).norm();
+    std::cout << "measured: SINDy held-out simulation NRMSE, output " << c << ": " << error
+              << " (bound " << bound << ")\n";
+    EXPECT_LT(error, bound);
+  }
 }
 
 TEST(IdentifySindy, BadInputIsRejected) {

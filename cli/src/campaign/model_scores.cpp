@@ -3,8 +3,10 @@
 #include "campaign/model_scores.hpp"
 
 #include "campaign/number_text.hpp"
+#include "sloshkit/identify/differentiation.hpp"
 #include "sloshkit/identify/emm_fit.hpp"
 #include "sloshkit/identify/narx.hpp"
+#include "sloshkit/identify/sindy.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -142,10 +144,81 @@ ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
   return result;
 }
 
+// SINDy with control on the second-order state (Gamma_s, Gamma_s') of the three axes, driven by
+// Omega and Omega'; Gamma_s' is the Savitzky-Golay derivative of the recorded torque (cubic over
+// 21 samples), and the state derivatives are taken the same way.
+constexpr int kSindyHalfWindow = 10;
+
+const std::vector<std::string> kSindyStates{"gamma_s_x",     "gamma_s_y",     "gamma_s_z",
+                                            "gamma_s_dot_x", "gamma_s_dot_y", "gamma_s_dot_z"};
+
+id::SindyHistory sindy_history(const ManoeuvreHistory& history) {
+  id::SindyHistory h;
+  h.time = history.data.column("time");
+  const double dt = id::median_step(history.data, "time");
+  const Eigen::MatrixXd torque = id::select_columns(history.data, kNarxOutputs).values;
+  h.states.resize(torque.rows(), 6);
+  h.states.leftCols(3) = torque;
+  for (Eigen::Index c = 0; c < 3; ++c) {
+    h.states.col(3 + c) = id::savitzky_golay(torque.col(c), dt, kSindyHalfWindow, 3, 1);
+  }
+  h.inputs = id::select_columns(history.data, kNarxInputs).values;
+  return h;
+}
+
+// Fitted on all training histories at once; each history simulated (RK4) from rest.
+ModelResult fit_and_score_sindy(const std::vector<ManoeuvreHistory>& training,
+                                const std::vector<ManoeuvreHistory>& held_out) {
+  ModelResult result;
+  result.model = "sindy";
+  std::vector<id::SindyHistory> histories;
+  for (const ManoeuvreHistory& h : training) {
+    histories.push_back(sindy_history(h));
+  }
+  id::SindyOptions options;
+  options.state_names = kSindyStates;
+  options.input_names = kNarxInputs;
+  options.library.polynomial_degree = 2; // the products Omega_i Omega_j, Omega_i Omega'_j, ...
+  options.library.include_constant = false;
+  options.derivative.method = id::DerivativeMethod::savitzky_golay;
+  options.derivative.half_window = kSindyHalfWindow;
+  const id::SindyModel sindy = id::fit_sindy(histories, options);
+  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
+    const id::SindyHistory history = sindy_history(h);
+    const Eigen::MatrixXd simulated =
+        sindy.simulate(Eigen::VectorXd::Zero(6), history.time, history.inputs);
+    for (const std::string& axis : excited_axes(h.manoeuvre)) {
+      into.push_back(prediction("sindy", h, axis, history.time, simulated.col(axis_index(axis))));
+    }
+    if (!simulated.allFinite()) {
+      result.failures.push_back("sindy: the simulation of '" + h.manoeuvre.name +
+                                "' is not finite");
+    }
+  };
+  for (const ManoeuvreHistory& h : training) {
+    score(h, result.training_fit);
+  }
+  for (const ManoeuvreHistory& h : held_out) {
+    score(h, result.held_out);
+  }
+  result.coefficients_markdown = "SINDy with control, threshold " + number_text(sindy.threshold) +
+                                 " (normalised), library: monomials of the states and inputs up to "
+                                 "degree 2; Gamma_s' is the Savitzky-Golay derivative of the "
+                                 "torque (cubic, 21 samples).\n\n```\n" +
+                                 sindy.equations(6) + "```\n\n";
+  if (result.failures.empty()) {
+    result.model_file_name = model_file_name("sindy");
+    result.model_file_text = sindy.equations(17);
+  }
+  return result;
+}
+
 } // namespace
 
 std::string model_file_name(const std::string& model) {
-  return model == "narx" ? "narx_model.csv" : model + "_model.toml";
+  return model == "narx"    ? "narx_model.csv"
+         : model == "sindy" ? "sindy_model.txt"
+                            : model + "_model.toml";
 }
 
 std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre) {
@@ -161,6 +234,9 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
                           const Eigen::Vector3d& tank_centre) {
   if (model == "narx") {
     return fit_and_score_narx(training, held_out);
+  }
+  if (model == "sindy") {
+    return fit_and_score_sindy(training, held_out);
   }
   if (model != "four_coefficient" && model != "spring_mass") {
     throw std::invalid_argument("campaign: unknown model '" + model + "'");

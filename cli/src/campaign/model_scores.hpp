@@ -10,6 +10,8 @@
 //   narx              one polynomial NARX of Gamma_s about x, y, z driven by Omega and Omega' about
 //                     x, y, z and their products (identify/narx.hpp), fitted over all training
 //                     histories at once and scored in free run; unstable or non-finite: a failure
+//   sindy             SINDy with control on (Gamma_s, Gamma_s') of x, y, z with inputs Omega,
+//                     Omega' of x, y, z, monomials to degree 2 (the rate products among them)
 
 #include "campaign/plan.hpp"
 #include "sloshkit/identify/dataset.hpp"

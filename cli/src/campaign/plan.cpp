@@ -126,7 +126,7 @@ Manoeuvre read_manoeuvre(const fs::path& file, const toml::table& table, std::si
 } // namespace
 
 const std::vector<std::string>& known_models() {
-  static const std::vector<std::string> models{"four_coefficient", "spring_mass", "narx"};
+  static const std::vector<std::string> models{"four_coefficient", "spring_mass", "narx", "sindy"};
   return models;
 }
 
