@@ -112,11 +112,12 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   // The spring-mass model cannot represent the four-coefficient plant's response to the rate (its
   // torque answers Omega' through M s^2 / (s^2 + C s + K), the plant's Omega through
   // (B_s s + A_s) / (s^2 + C_s s + K_s)): its fit ends with M indistinguishable from zero, which is
-  // flagged as degenerate, so the campaign writes its report and ends as a failure (exit 3).
+  // flagged as degenerate; the campaign reports it as failed and goes on with the others.
   std::ostringstream log;
-  const std::string failure = thrown_message<std::runtime_error>(
-      [&] { campaign::run_campaign(plan, test_options(), log); });
-  EXPECT_NE(failure.find("spring_mass axis x is degenerate"), std::string::npos) << failure;
+  ASSERT_EQ(campaign::run_campaign(plan, test_options(), log), campaign::CampaignStatus::reported)
+      << log.str();
+  EXPECT_NE(log.str().find("failed: spring_mass axis x is degenerate"), std::string::npos)
+      << log.str();
   const fs::path report = scratch.path() / "report";
   EXPECT_FALSE(fs::exists(report / "spring_mass_model.toml"));
   EXPECT_NE(read_file(report / "report.md").find("**Recommended model:** `four_coefficient`"),
@@ -167,9 +168,22 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   // Run again: every case is complete, so none runs again (the histories stay as they were).
   const fs::path history = scratch.path() / "cases" / "held" / "out" / "history.csv";
   const auto first = fs::last_write_time(history);
-  EXPECT_EQ(thrown_message<std::runtime_error>(
-                [&] { campaign::run_campaign(plan, test_options(), log); }),
-            failure);
+  ASSERT_EQ(campaign::run_campaign(plan, test_options(), log), campaign::CampaignStatus::reported)
+      << log.str();
+  EXPECT_EQ(fs::last_write_time(history), first);
+
+  // The same cases with the spring-mass model alone: no model qualifies, so the campaign fails
+  // (exit status 3) after writing the report that shows why.
+  write_file(plan.file,
+             "base = \"base\"\nstart = 1.0\nsettle = 20.0\nmodels = [\"spring_mass\"]\n" +
+                 std::string(kManoeuvres));
+  const std::string failure = thrown_message<std::runtime_error>(
+      [&] { campaign::run_campaign(campaign::read_plan(plan.file), test_options(), log); });
+  EXPECT_NE(failure.find("no model fitted and predicted the held-out manoeuvres: spring_mass axis "
+                         "x is degenerate"),
+            std::string::npos)
+      << failure;
+  EXPECT_NE(read_file(report / "report.md").find("**Recommended model:** none"), std::string::npos);
   EXPECT_EQ(fs::last_write_time(history), first);
 }
 

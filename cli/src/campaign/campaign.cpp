@@ -155,22 +155,33 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
     (m.role == Role::training ? training : held_out).push_back(read_history(m, cases[i]));
   }
   for (const std::string& model : plan.models) {
-    results.models.push_back(fit_and_score(model, training, held_out, base.tank.centre_from_cog));
+    try {
+      results.models.push_back(fit_and_score(model, training, held_out, base.tank.centre_from_cog));
+    } catch (const std::runtime_error& error) { // a fit that fails outright fails only itself
+      ModelResult failed;
+      failed.model = model;
+      failed.failures.push_back(model + ": " + error.what());
+      results.models.push_back(failed);
+    }
   }
   results.fit_wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - fit_start).count();
   for (const fs::path& path : write_report(plan, results)) {
     out << "wrote " << path.string() << "\n";
   }
+  // A model that fails is a result of the comparison (that model cannot stand in for the data);
+  // the campaign fails only when no model can.
   std::string failures;
   for (const ModelResult& m : results.models) {
     for (const std::string& failure : m.failures) {
+      out << "failed: " << failure << "\n";
       failures += (failures.empty() ? "" : "; ") + failure;
     }
   }
-  if (!failures.empty()) {
-    throw std::runtime_error("campaign: " + failures + " (see " +
-                             (plan.report_directory / "report.md").string() + ")");
+  if (recommended_model(results.models).empty()) {
+    throw std::runtime_error(
+        "campaign: no model fitted and predicted the held-out manoeuvres: " + failures + " (see " +
+        (plan.report_directory / "report.md").string() + ")");
   }
   return CampaignStatus::reported;
 }

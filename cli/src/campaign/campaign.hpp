@@ -25,7 +25,9 @@ struct CampaignOptions {
 enum class CampaignStatus { reported, listed, slurm_written, interrupted };
 
 /// Throws InputError for a generated case the case loader rejects (names the generated file) and
-/// std::runtime_error when a case fails or a history cannot be read (exit status 3).
+/// std::runtime_error (exit status 3) when a case fails, a history cannot be read, or no model
+/// qualifies for the recommendation (every one failed); a model that fails while others do not is
+/// reported (report.md and a "failed: ..." line on `out`), not thrown.
 CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, std::ostream& out);
 
 } // namespace sloshkit::cli::campaign

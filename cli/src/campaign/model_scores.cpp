@@ -185,8 +185,14 @@ ModelResult fit_and_score_sindy(const std::vector<ManoeuvreHistory>& training,
   const id::SindyModel sindy = id::fit_sindy(histories, options);
   const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
     const id::SindyHistory history = sindy_history(h);
-    const Eigen::MatrixXd simulated =
-        sindy.simulate(Eigen::VectorXd::Zero(6), history.time, history.inputs);
+    Eigen::MatrixXd simulated;
+    try {
+      simulated = sindy.simulate(Eigen::VectorXd::Zero(6), history.time, history.inputs);
+    } catch (const std::runtime_error& error) { // diverged: no prediction of this history
+      result.failures.push_back("sindy: the simulation of '" + h.manoeuvre.name +
+                                "' failed: " + error.what());
+      return;
+    }
     for (const std::string& axis : excited_axes(h.manoeuvre)) {
       into.push_back(prediction("sindy", h, axis, history.time, simulated.col(axis_index(axis))));
     }
