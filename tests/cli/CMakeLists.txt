@@ -20,11 +20,11 @@ foreach(ops_test batch_test report_test)
     LIBS sloshkit::sizing LABELS unit TIMEOUT 120 RUNS_SLOSH)
 endforeach()
 
+# The identification campaign on a tiny EMM-plant plan (in process, the cases run by slosh).
+sloshkit_add_test(NAME cli_campaign_test SOURCES campaign_test.cpp
+  LIBS sloshkit_campaign tomlplusplus::tomlplusplus LABELS unit TIMEOUT 120 RUNS_SLOSH)
+
 # The SPICEsat reference cases load and validate (no run); their pads fit the tank.
 sloshkit_add_test(NAME cli_spicesat_cases_test SOURCES spicesat_cases_test.cpp
   LIBS sloshkit::case_file sloshkit::vof_solver LABELS unit)
 target_compile_definitions(cli_spicesat_cases_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-# The identification campaign on a tiny EMM-plant plan (in process, the cases run by slosh).
-sloshkit_add_test(NAME cli_campaign_test SOURCES campaign_test.cpp
-  LIBS sloshkit_campaign tomlplusplus::tomlplusplus LABELS unit TIMEOUT 120 RUNS_SLOSH)
