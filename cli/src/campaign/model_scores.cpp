@@ -1,0 +1,328 @@
+// The campaign's EMM fits and scores (model_scores.hpp): identify::fit_emm per axis over the
+// training histories of that axis, identify::simulate_emm on the held-out ones.
+#include "campaign/model_scores.hpp"
+
+#include "campaign/number_text.hpp"
+#include "sloshkit/identify/differentiation.hpp"
+#include "sloshkit/identify/emm_fit.hpp"
+#include "sloshkit/identify/narx.hpp"
+#include "sloshkit/identify/sindy.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace sloshkit::cli::campaign {
+namespace id = sloshkit::identify;
+
+namespace {
+
+int axis_index(const std::string& axis) {
+  return axis == "x" ? 0 : axis == "y" ? 1 : 2;
+}
+
+id::EmmHistory emm_history(const ManoeuvreHistory& history, const std::string& axis) {
+  id::EmmHistory h;
+  h.name = history.manoeuvre.name;
+  h.time = history.data.column("time");
+  h.rate = history.data.column("omega_" + axis);
+  h.rate_derivative = history.data.column("omega_dot_" + axis);
+  h.torque = history.data.column("gamma_s_" + axis);
+  return h;
+}
+
+Prediction prediction(const std::string& model, const ManoeuvreHistory& history,
+                      const std::string& axis, const Eigen::VectorXd& time,
+                      const Eigen::VectorXd& predicted) {
+  Prediction p;
+  p.model = model;
+  p.manoeuvre = history.manoeuvre.name;
+  p.signal = "gamma_s_" + axis;
+  p.unit = history.data.unit(p.signal);
+  const Eigen::Index n = std::min(time.size(), predicted.size());
+  p.time = time.head(n);
+  p.measured = history.data.column(p.signal).head(n);
+  p.predicted = predicted.head(n);
+  const double dt = (p.time(n - 1) - p.time(0)) / static_cast<double>(n - 1);
+  p.score = id::score_prediction(p.predicted, p.measured, dt);
+  return p;
+}
+
+/// Distance of the tank centre from the body axis through O: the lever of a tangential slosh mass.
+double lever_arm(const Eigen::Vector3d& tank_centre, const std::string& axis) {
+  Eigen::Vector3d off_axis = tank_centre;
+  off_axis(axis_index(axis)) = 0.0;
+  return off_axis.norm();
+}
+
+// Below this the tank sits on the axis (well inside any real tank's radius), and a mass moving
+// tangentially about the axis has no lever to act through.
+constexpr double kMinimumLeverArm = 1e-3; // m
+
+const std::vector<std::string> kNarxOutputs{"gamma_s_x", "gamma_s_y", "gamma_s_z"};
+const std::vector<std::string> kNarxInputs{"omega_x",     "omega_y",     "omega_z",
+                                           "omega_dot_x", "omega_dot_y", "omega_dot_z"};
+
+id::NarxHistory narx_history(const ManoeuvreHistory& history) {
+  return {id::select_columns(history.data, kNarxOutputs).values,
+          id::select_columns(history.data, kNarxInputs).values};
+}
+
+// One model of the three torques driven by the three rates and their derivatives, fitted over all
+// training histories at once, each held-out manoeuvre simulated in free run from rest.
+ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
+                               const std::vector<ManoeuvreHistory>& held_out) {
+  ModelResult result;
+  result.model = "narx";
+  std::vector<id::NarxHistory> histories;
+  for (const ManoeuvreHistory& h : training) {
+    histories.push_back(narx_history(h));
+  }
+  id::NarxOptions options;
+  options.output_names = kNarxOutputs;
+  options.input_names = kNarxInputs;
+  const id::NarxModel narx = id::fit_narx(histories, options);
+  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
+    const Eigen::MatrixXd predicted = narx.simulate(narx_history(h).inputs);
+    const Eigen::VectorXd time = h.data.column("time");
+    for (const std::string& axis : excited_axes(h.manoeuvre)) {
+      into.push_back(prediction("narx", h, axis, time, predicted.col(axis_index(axis))));
+    }
+    if (!predicted.allFinite()) {
+      result.failures.push_back("narx: the free run of '" + h.manoeuvre.name + "' is not finite");
+    }
+  };
+  for (const ManoeuvreHistory& h : training) {
+    score(h, result.training_fit);
+  }
+  for (const ManoeuvreHistory& h : held_out) {
+    score(h, result.held_out);
+  }
+  if (!narx.stable()) {
+    result.failures.push_back("narx: the output recursion is unstable (spectral radius " +
+                              number_text(narx.spectral_radius, 8) + " >= 1)");
+  }
+  std::ostringstream tables;
+  tables << "Polynomial NARX, " << narx.output_lags << " output lags, " << narx.input_lags
+         << " input lag(s), input monomials up to degree " << narx.input_degree << ": "
+         << narx.terms() << " of " << narx.coefficients.size()
+         << " coefficients kept by STLSQ; spectral radius of the output recursion "
+         << number_text(narx.spectral_radius, 8) << ".\n\n| regressor |";
+  std::ostringstream file;
+  file << "# polynomial NARX: y[k] = sum of coefficient x regressor (narx.hpp); output lags "
+       << narx.output_lags << ", input lags " << narx.input_lags << ", input degree "
+       << narx.input_degree << ", sample step "
+       << number_text(id::median_step(training.front().data, "time"), 10) << " s\nregressor";
+  for (const std::string& output : kNarxOutputs) {
+    tables << " " << output << " |";
+    file << "," << output;
+  }
+  tables << "\n|---|---|---|---|\n";
+  file << "\n" << std::setprecision(17);
+  for (Eigen::Index j = 0; j < narx.coefficients.rows(); ++j) {
+    const std::string& name = narx.regressor_names[static_cast<std::size_t>(j)];
+    file << name;
+    for (Eigen::Index c = 0; c < narx.coefficients.cols(); ++c) {
+      file << "," << narx.coefficients(j, c);
+    }
+    file << "\n";
+    if (!narx.coefficients.row(j).isZero(0.0)) {
+      tables << "| " << name << " |";
+      for (Eigen::Index c = 0; c < narx.coefficients.cols(); ++c) {
+        tables << " " << number_text(narx.coefficients(j, c), 6) << " |";
+      }
+      tables << "\n";
+    }
+  }
+  tables << "\n";
+  result.coefficients_markdown = tables.str();
+  if (result.failures.empty()) {
+    result.model_file_name = model_file_name("narx");
+    result.model_file_text = file.str();
+  }
+  return result;
+}
+
+// SINDy with control on the second-order state (Gamma_s, Gamma_s') of the three axes, driven by
+// Omega and Omega'; Gamma_s' is the Savitzky-Golay derivative of the recorded torque (cubic over
+// 21 samples), and the state derivatives are taken the same way.
+constexpr int kSindyHalfWindow = 10;
+
+const std::vector<std::string> kSindyStates{"gamma_s_x",     "gamma_s_y",     "gamma_s_z",
+                                            "gamma_s_dot_x", "gamma_s_dot_y", "gamma_s_dot_z"};
+
+id::SindyHistory sindy_history(const ManoeuvreHistory& history) {
+  id::SindyHistory h;
+  h.time = history.data.column("time");
+  const double dt = id::median_step(history.data, "time");
+  const Eigen::MatrixXd torque = id::select_columns(history.data, kNarxOutputs).values;
+  h.states.resize(torque.rows(), 6);
+  h.states.leftCols(3) = torque;
+  for (Eigen::Index c = 0; c < 3; ++c) {
+    h.states.col(3 + c) = id::savitzky_golay(torque.col(c), dt, kSindyHalfWindow, 3, 1);
+  }
+  h.inputs = id::select_columns(history.data, kNarxInputs).values;
+  return h;
+}
+
+// Fitted on all training histories at once; each history simulated (RK4) from rest.
+ModelResult fit_and_score_sindy(const std::vector<ManoeuvreHistory>& training,
+                                const std::vector<ManoeuvreHistory>& held_out) {
+  ModelResult result;
+  result.model = "sindy";
+  std::vector<id::SindyHistory> histories;
+  for (const ManoeuvreHistory& h : training) {
+    histories.push_back(sindy_history(h));
+  }
+  id::SindyOptions options;
+  options.state_names = kSindyStates;
+  options.input_names = kNarxInputs;
+  options.library.polynomial_degree = 2; // the products Omega_i Omega_j, Omega_i Omega'_j, ...
+  options.library.include_constant = false;
+  options.derivative.method = id::DerivativeMethod::savitzky_golay;
+  options.derivative.half_window = kSindyHalfWindow;
+  const id::SindyModel sindy = id::fit_sindy(histories, options);
+  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
+    const id::SindyHistory history = sindy_history(h);
+    Eigen::MatrixXd simulated;
+    try {
+      simulated = sindy.simulate(Eigen::VectorXd::Zero(6), history.time, history.inputs);
+    } catch (const std::runtime_error& error) { // diverged: no prediction of this history
+      result.failures.push_back("sindy: the simulation of '" + h.manoeuvre.name +
+                                "' failed: " + error.what());
+      return;
+    }
+    for (const std::string& axis : excited_axes(h.manoeuvre)) {
+      into.push_back(prediction("sindy", h, axis, history.time, simulated.col(axis_index(axis))));
+    }
+    if (!simulated.allFinite()) {
+      result.failures.push_back("sindy: the simulation of '" + h.manoeuvre.name +
+                                "' is not finite");
+    }
+  };
+  for (const ManoeuvreHistory& h : training) {
+    score(h, result.training_fit);
+  }
+  for (const ManoeuvreHistory& h : held_out) {
+    score(h, result.held_out);
+  }
+  result.coefficients_markdown = "SINDy with control, threshold " + number_text(sindy.threshold) +
+                                 " (normalised), library: monomials of the states and inputs up to "
+                                 "degree 2; Gamma_s' is the Savitzky-Golay derivative of the "
+                                 "torque (cubic, 21 samples).\n\n```\n" +
+                                 sindy.equations(6) + "```\n\n";
+  if (result.failures.empty()) {
+    result.model_file_name = model_file_name("sindy");
+    result.model_file_text = sindy.equations(17);
+  }
+  return result;
+}
+
+} // namespace
+
+std::string model_file_name(const std::string& model) {
+  return model == "narx"    ? "narx_model.csv"
+         : model == "sindy" ? "sindy_model.txt"
+                            : model + "_model.toml";
+}
+
+std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre) {
+  std::vector<std::string> axes;
+  for (const char a : manoeuvre.axes) {
+    axes.emplace_back(1, a);
+  }
+  return axes;
+}
+
+ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreHistory>& training,
+                          const std::vector<ManoeuvreHistory>& held_out,
+                          const Eigen::Vector3d& tank_centre) {
+  if (model == "narx") {
+    return fit_and_score_narx(training, held_out);
+  }
+  if (model == "sindy") {
+    return fit_and_score_sindy(training, held_out);
+  }
+  if (model != "four_coefficient" && model != "spring_mass") {
+    throw std::invalid_argument("campaign: unknown model '" + model + "'");
+  }
+  ModelResult result;
+  result.model = model;
+  std::ostringstream tables;
+  std::vector<id::EmmAxisModel> axes;
+  for (const std::string axis : {"x", "y", "z"}) {
+    std::vector<id::EmmHistory> histories;
+    std::vector<const ManoeuvreHistory*> sources;
+    for (const ManoeuvreHistory& h : training) {
+      if (h.manoeuvre.axes.find(axis) != std::string::npos) {
+        histories.push_back(emm_history(h, axis));
+        sources.push_back(&h);
+      }
+    }
+    if (histories.empty()) {
+      continue;
+    }
+    id::EmmFitOptions options;
+    options.kind =
+        model == "spring_mass" ? id::EmmKind::spring_mass : id::EmmKind::four_coefficient;
+    if (options.kind == id::EmmKind::spring_mass) {
+      options.lever_arm = lever_arm(tank_centre, axis);
+      if (options.lever_arm < kMinimumLeverArm) {
+        tables << "Axis " << axis << ": the tank centre lies on the axis (lever arm "
+               << number_text(options.lever_arm, 3)
+               << " m), so a tangential slosh mass has no lever; not fitted.\n\n";
+        continue;
+      }
+    }
+    const id::EmmFitResult fit = id::fit_emm(histories, options);
+    if (!fit.converged) {
+      result.failures.push_back(model + " axis " + axis + ": Ipopt returned " + fit.ipopt_status +
+                                " after " + std::to_string(fit.iterations) + " iterations");
+    }
+    if (!fit.degenerate.empty()) {
+      result.failures.push_back(model + " axis " + axis + " is degenerate: " + fit.degenerate);
+    }
+    tables << "Axis " << axis << " (" << histories.size() << " training histories; Ipopt "
+           << fit.ipopt_status << ", " << fit.iterations << " iterations):\n\n"
+           << "| coefficient | value | standard error |\n|---|---|---|\n";
+    for (Eigen::Index a = 0; a < fit.parameters.size(); ++a) {
+      tables << "| " << fit.parameter_names[static_cast<std::size_t>(a)] << " | "
+             << number_text(fit.parameters(a), 8) << " | " << number_text(fit.standard_errors(a), 3)
+             << " |\n";
+    }
+    tables << "\nNatural frequency " << number_text(fit.natural_frequency / (2.0 * M_PI), 5)
+           << " Hz (" << number_text(fit.natural_frequency, 6) << " +- "
+           << number_text(fit.natural_frequency_error, 2) << " rad/s), damping ratio "
+           << number_text(fit.damping_ratio, 5) << " +- "
+           << number_text(fit.damping_ratio_error, 2);
+    if (options.kind == id::EmmKind::spring_mass) {
+      tables << ", slosh mass " << number_text(fit.slosh_mass, 6) << " kg at lever arm "
+             << number_text(fit.lever_arm, 4) << " m";
+    }
+    tables << ".\n\n";
+    for (std::size_t h = 0; h < histories.size(); ++h) {
+      result.training_fit.push_back(
+          prediction(model, *sources[h], axis, fit.fitted_time[h], fit.fitted_torque[h]));
+    }
+    for (const ManoeuvreHistory& h : held_out) {
+      if (h.manoeuvre.axes.find(axis) == std::string::npos) {
+        continue;
+      }
+      const id::EmmHistory history = emm_history(h, axis);
+      result.held_out.push_back(prediction(model, h, axis, history.time,
+                                           id::simulate_emm(fit.kind, fit.parameters, history)));
+    }
+    axes.push_back({axis, fit});
+  }
+  result.coefficients_markdown = tables.str();
+  if (result.failures.empty() && !axes.empty()) {
+    std::ostringstream file;
+    id::write_emm_model_file(file, axes);
+    result.model_file_name = model_file_name(model);
+    result.model_file_text = file.str();
+  }
+  return result;
+}
+
+} // namespace sloshkit::cli::campaign
