@@ -36,6 +36,7 @@ add_executable(slosh
   src/cmd_run.cpp
   src/cmd_identify.cpp
   src/cmd_schema.cpp
+  src/cmd_spectrum.cpp
   src/model_file.cpp
 )
 target_include_directories(slosh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src

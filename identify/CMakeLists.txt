@@ -11,6 +11,7 @@ add_library(sloshkit_identify
   src/scoring.cpp
   src/sindy.cpp
   src/sparse_regression.cpp
+  src/spectrum.cpp
   src/svg_plot.cpp
 )
 add_library(sloshkit::identify ALIAS sloshkit_identify)

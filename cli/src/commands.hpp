@@ -17,6 +17,7 @@ void add_check_command(CLI::App& app);
 void add_mesh_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_identify_command(CLI::App& app);
+void add_spectrum_command(CLI::App& app);
 // Operations (cmd_batch.cpp, cmd_sizing.cpp, cmd_report.cpp). A command that must end with its own
 // status throws CLI::RuntimeError(message, status): batch 3 when a case failed, 130 interrupted.
 void add_batch_command(CLI::App& app);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::add_mesh_command(app);
   cli::add_run_command(app);
   cli::add_identify_command(app);
+  cli::add_spectrum_command(app);
   cli::add_batch_command(app);
   cli::add_sweep_command(app);
   cli::add_sizing_command(app);

@@ -1,5 +1,6 @@
-// SVG line plots: axes with 1-2-5 ticks, polylines decimated to at most ~2000 points per series
-// (min/max per pixel column are kept, so peaks survive), legend.
+// SVG line plots: axes with 1-2-5 ticks (whole decades on a logarithmic y axis), polylines
+// decimated to at most ~2000 points per series (min/max per pixel column are kept, so peaks
+// survive), legend.
 #include "sloshkit/identify/svg_plot.hpp"
 
 #include <algorithm>
@@ -47,6 +48,25 @@ std::string number(double value) {
   return s.str();
 }
 
+// A logarithmic panel as a linear one of log10(y), so ticks, decimation and the legend are shared.
+PlotPanel log10_of_y(const PlotPanel& panel) {
+  PlotPanel logarithmic = panel;
+  for (PlotSeries& s : logarithmic.series) {
+    if (s.y.size() > 0 && !(s.y.minCoeff() > 0.0)) {
+      throw std::invalid_argument("SVG plot: series '" + s.label +
+                                  "' has a value <= 0 on a logarithmic axis");
+    }
+    s.y = s.y.array().log10().matrix();
+  }
+  return logarithmic;
+}
+
+// "1e-4" for the decade -4 (1 and 10 written out).
+std::string decade_label(double exponent) {
+  const long e = std::lround(exponent);
+  return e == 0 ? "1" : e == 1 ? "10" : "1e" + std::to_string(e);
+}
+
 } // namespace
 
 void write_svg_plot(std::ostream& out, const std::vector<PlotPanel>& panels, int width,
@@ -60,7 +80,7 @@ void write_svg_plot(std::ostream& out, const std::vector<PlotPanel>& panels, int
   const double top = 30.0;
   const double bottom = 45.0;
   for (std::size_t p = 0; p < panels.size(); ++p) {
-    const PlotPanel& panel = panels[p];
+    const PlotPanel panel = panels[p].log_y ? log10_of_y(panels[p]) : panels[p];
     const double y0 = static_cast<double>(p) * panel_height;
     double x_min = std::numeric_limits<double>::infinity();
     double x_max = -x_min;
@@ -89,9 +109,14 @@ void write_svg_plot(std::ostream& out, const std::vector<PlotPanel>& panels, int
     if (!(y_max > y_min)) {
       y_max = y_min + 1.0;
     }
-    const double pad = 0.05 * (y_max - y_min);
-    y_min -= pad;
-    y_max += pad;
+    if (panel.log_y) { // whole decades
+      y_min = std::floor(y_min);
+      y_max = std::max(std::ceil(y_max), y_min + 1.0);
+    } else {
+      const double pad = 0.05 * (y_max - y_min);
+      y_min -= pad;
+      y_max += pad;
+    }
     const double plot_w = width - left - right;
     const double plot_h = panel_height - top - bottom;
     auto sx = [&](double x) { return left + (x - x_min) / (x_max - x_min) * plot_w; };
@@ -106,11 +131,13 @@ void write_svg_plot(std::ostream& out, const std::vector<PlotPanel>& panels, int
           << y0 + top + plot_h << "\" stroke=\"#dddddd\"/>\n<text x=\"" << sx(t) << "\" y=\""
           << y0 + top + plot_h + 15 << "\" text-anchor=\"middle\">" << number(t) << "</text>\n";
     }
-    const double y_step = nice_step(y_max - y_min, 5);
+    const double y_step = panel.log_y ? std::max(1.0, std::round(nice_step(y_max - y_min, 6)))
+                                      : nice_step(y_max - y_min, 5);
     for (double v = std::ceil(y_min / y_step) * y_step; v <= y_max + 1e-9 * y_step; v += y_step) {
       out << "<line x1=\"" << left << "\" y1=\"" << sy(v) << "\" x2=\"" << left + plot_w
           << "\" y2=\"" << sy(v) << "\" stroke=\"#dddddd\"/>\n<text x=\"" << left - 5 << "\" y=\""
-          << sy(v) + 4 << "\" text-anchor=\"end\">" << number(v) << "</text>\n";
+          << sy(v) + 4 << "\" text-anchor=\"end\">" << (panel.log_y ? decade_label(v) : number(v))
+          << "</text>\n";
     }
     out << "<text x=\"" << left + plot_w / 2 << "\" y=\"" << y0 + panel_height - 8
         << "\" text-anchor=\"middle\">" << escape(panel.x_label) << "</text>\n";

@@ -24,3 +24,7 @@ endforeach()
 sloshkit_add_test(NAME cli_spicesat_cases_test SOURCES spicesat_cases_test.cpp
   LIBS sloshkit::case_file sloshkit::vof_solver LABELS unit)
 target_compile_definitions(cli_spicesat_cases_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `slosh spectrum` through the binary: JSON against the library, SVG, exit status 2 on bad input.
+sloshkit_add_test(NAME cli_spectrum_command_test SOURCES spectrum_command_test.cpp
+  LIBS sloshkit::identify nlohmann_json::nlohmann_json LABELS unit RUNS_SLOSH)

@@ -145,5 +145,23 @@ TEST(IdentifySvg, WritesAPolylinePerSeries) {
   EXPECT_EQ(count, 2U);
 }
 
+TEST(IdentifySvg, LogarithmicAxisHasDecadeTicksAndRejectsNonPositiveValues) {
+  PlotPanel panel;
+  panel.log_y = true;
+  // 3e-5 .. 2e-2: the axis spans the whole decades 1e-5 .. 1e-1.
+  panel.series.push_back({"a", Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(3e-5, 2e-2)});
+  std::ostringstream out;
+  write_svg_plot(out, {panel});
+  for (const char* tick : {">1e-5<", ">1e-4<", ">0.001<", ">1e-1<"}) {
+    const bool expected = std::string(tick) != ">0.001<"; // decades are written 1e-N
+    EXPECT_EQ(out.str().find(tick) != std::string::npos, expected) << tick;
+  }
+  panel.series.front().y(0) = 0.0;
+  std::ostringstream rejected;
+  const std::string message = test_support::thrown_message<std::invalid_argument>(
+      [&] { write_svg_plot(rejected, {panel}); });
+  EXPECT_NE(message.find("value <= 0 on a logarithmic axis"), std::string::npos) << message;
+}
+
 } // namespace
 } // namespace sloshkit::identify

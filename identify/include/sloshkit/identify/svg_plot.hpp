@@ -1,5 +1,6 @@
 // A small self-contained SVG line plot (no plotting dependency): one panel per call, several
-// series on shared axes with "nice" 1-2-5 ticks, a legend, axis labels with units.
+// series on shared axes with "nice" 1-2-5 ticks (or decades on a logarithmic y axis), a legend,
+// axis labels with units.
 #pragma once
 
 #include <Eigen/Dense>
@@ -23,6 +24,7 @@ struct PlotPanel {
   std::string x_label;
   std::string y_label;
   std::vector<PlotSeries> series;
+  bool log_y = false; // logarithmic y axis; every y value must then be positive
 };
 
 // Panels stacked vertically in one SVG document, each width x panel_height pixels.
