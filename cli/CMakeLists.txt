@@ -62,10 +62,14 @@ add_library(sloshkit_cli_ops STATIC
   src/report/html_report.cpp
   src/report/case_spacecraft.cpp
   src/report/case_summary.cpp
+  src/report/interface_snapshots.cpp
+  src/report/interface_picture.cpp
+  src/report/tank_outline.cpp
+  src/report/liquid_pictures.cpp
 )
 target_include_directories(sloshkit_cli_ops PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file CLI11::CLI11
+target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file sloshkit::coupling CLI11::CLI11
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json sloshkit_warnings)
 target_link_libraries(slosh PRIVATE sloshkit_cli_ops)
 add_dependencies(slosh sloshkit_git_version)

@@ -28,3 +28,9 @@ target_compile_definitions(cli_spicesat_cases_test PRIVATE SLOSHKIT_SOURCE_DIR="
 # `slosh spectrum` through the binary: JSON against the library, SVG, exit status 2 on bad input.
 sloshkit_add_test(NAME cli_spectrum_command_test SOURCES spectrum_command_test.cpp
   LIBS sloshkit::identify nlohmann_json::nlohmann_json LABELS unit RUNS_SLOSH)
+
+# The report's liquid pictures in process: snapshot reader, tank outline, facet order and colour,
+# size budget, the section of a case with snapshots.
+sloshkit_add_test(NAME cli_liquid_pictures_test SOURCES liquid_pictures_test.cpp
+  LIBS sloshkit_cli_ops sloshkit::vof_solver sloshkit::case_file LABELS unit)
+target_compile_definitions(cli_liquid_pictures_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

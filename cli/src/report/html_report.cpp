@@ -91,6 +91,13 @@ const char* const kStyle =
     ".pass{color:#070}.fail{color:#b00;font-weight:bold}.note{color:#a60}"
     "code{background:#f4f4f4}</style>\n";
 
+// A script error anywhere on the page is recorded on the document element, where a headless
+// browser's DOM dump (the report's browser test) finds it.
+const char* const kScriptErrorRecorder =
+    "<script>window.addEventListener(\"error\", function (e) {\n"
+    "  document.documentElement.setAttribute(\"data-script-error\", String(e.message));\n"
+    "});</script>\n";
+
 std::string paper_table_header() {
   return "<table><tr><th>case</th><th>excitation</th><th>peak |F<sub>s</sub>| [N]</th>"
          "<th>peak |&Gamma;<sub>s</sub>| [N m]</th><th>peak pad pressure [psi]</th>"
@@ -219,6 +226,7 @@ CaseData load_case_data(const fs::path& case_dir, const sizing::SensorSuite& sui
       d.overlay_source = d.overlay ? overlay : "";
     }
   }
+  d.liquid = load_liquid_pictures(case_dir, d.history, d.notes);
   d.peak_pad_pressure =
       d.pads ? std::optional<double>(sizing::peak_pad_pressure(*d.pads)) : summary_pad_peak;
   if (d.history) {
@@ -236,14 +244,17 @@ std::string case_report_html(const CaseData& d) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>sloshkit case "
        << html_escape(d.name) << "</title>\n"
-       << kStyle << "</head><body>\n<h1>Case " << html_escape(d.name) << "</h1>\n<p>"
-       << html_escape(d.case_dir.string())
+       << kStyle << kScriptErrorRecorder << "</head><body>\n<h1>Case " << html_escape(d.name)
+       << "</h1>\n<p>" << html_escape(d.case_dir.string())
        << (d.status.empty() ? "" : " &mdash; " + html_escape(d.status)) << "</p>\n";
   for (const std::string& problem : d.notes) {
     html << "<p class=\"note\">" << html_escape(problem) << "</p>\n";
   }
   html << "<h2>Peak slosh loads (the paper's table)</h2>\n"
        << paper_table_header() << paper_table_rows(d, "") << "</table>\n";
+  if (d.liquid) {
+    html << liquid_section_html(*d.liquid);
+  }
   if (d.history) {
     const sizing::History& h = *d.history;
     const auto plot = [&html](const std::vector<Series>& series, const std::string& title,

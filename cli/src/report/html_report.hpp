@@ -2,8 +2,11 @@
 // Self-contained HTML reports (inline SVG, inline CSS, no external files) for a case and for a
 // batch: histories of wheel torque, rates, F_s and Gamma_s; the pad pressure heat map when the case
 // has out/pads.csv; an EMM-vs-CFD overlay of Gamma_s when out/emm_history.csv (or
-// reference/history.csv) exists; the paper's table (peak F_s, peak Gamma_s, peak pad pressure,
+// reference/history.csv) exists; for a CFD case with interface snapshots, pictures of the liquid
+// (liquid_pictures.hpp); the paper's table (peak F_s, peak Gamma_s, peak pad pressure,
 // Omega_s', Omega_s per excitation) beside reference values from reference.toml; the sizing table.
+
+#include "report/liquid_pictures.hpp"
 
 #include "sloshkit/sizing/sizing_checks.hpp"
 
@@ -27,6 +30,7 @@ struct CaseData {
   std::string overlay_source;
   std::optional<sizing::SloshSignals> signals;
   std::optional<sizing::SizingReport> sizing;
+  std::optional<LiquidPictures> liquid;    ///< out/vtk/interface.pvd drawn, if the case has it
   std::optional<double> peak_pad_pressure; ///< Pa
   std::map<std::string, double>
       reference;                  ///< peak_force [N], peak_torque [N m], peak_pad_pressure_psi
