@@ -34,3 +34,10 @@ sloshkit_add_test(NAME cli_spectrum_command_test SOURCES spectrum_command_test.c
 sloshkit_add_test(NAME cli_liquid_pictures_test SOURCES liquid_pictures_test.cpp
   LIBS sloshkit_cli_ops sloshkit::vof_solver sloshkit::case_file LABELS unit)
 target_compile_definitions(cli_liquid_pictures_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The report in headless Chromium (skipped when /usr/bin/chromium is missing): no script error,
+# the scrubber ran, the pictures are on the screenshot (decoded with zlib).
+find_package(ZLIB REQUIRED)
+sloshkit_add_test(NAME cli_report_browser_test SOURCES report_browser_test.cpp
+  LIBS sloshkit::vof_solver sloshkit::case_file ZLIB::ZLIB LABELS validation TIMEOUT 300
+  RUNS_SLOSH)

@@ -11,12 +11,10 @@
 // - a case with snapshots gets the section with every frame; a damaged snapshot becomes a note.
 #include "report/liquid_pictures.hpp"
 
-#include "sloshkit/cli/case.hpp"
-#include "sloshkit/cli/mesher_inputs.hpp"
-#include "sloshkit/vof_solver/plic.hpp"
-#include "sloshkit/vof_solver/vtk_output.hpp"
+#include "interface_snapshot_case.hpp"
 
-#include "support/scratch_dir.hpp"
+#include "sloshkit/vof_solver/plic.hpp"
+
 #include "support/text_file.hpp"
 #include "support/thrown_message.hpp"
 
@@ -34,36 +32,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kCoarseCase = fs::path(SLOSHKIT_SOURCE_DIR) / "cases" / "spicesat-x-coarse";
-
-// The coarse SPICEsat case's initial liquid written as snapshot 0 of a scratch case.
-struct SnapshotCase {
-  test_support::ScratchDirectory scratch;
-  Case the_case = load_case(kCoarseCase);
-  mesher::Tank tank = make_tank(the_case);
-  mesher::CutCellGrid grid = build_case_grid(the_case, tank);
-  std::vector<double> fraction =
-      initial_liquid_fraction(initial_liquid(the_case, tank), tank, grid);
-
-  SnapshotCase() {
-    fs::create_directories(scratch.path() / "out" / "vtk");
-    fs::copy_file(kCoarseCase / "case.toml", scratch.path() / "case.toml");
-  }
-  void write_snapshots(int count) const {
-    std::vector<vof::PvdEntry> entries;
-    for (int n = 0; n < count; ++n) {
-      const std::string file = "interface_" + std::to_string(n) + ".vtp";
-      std::ofstream out(scratch.path() / "out" / "vtk" / file);
-      vof::write_interface_vtp(out, grid, fraction);
-      entries.push_back({0.5 * n, file});
-    }
-    std::ofstream pvd(scratch.path() / "out" / "vtk" / "interface.pvd");
-    vof::write_pvd(pvd, entries);
-  }
-};
-
 TEST(LiquidPictures, ReadsThePolygonsTheSolverWrote) {
-  const SnapshotCase c;
+  const test::SnapshotCase c;
   c.write_snapshots(2);
   const std::vector<SnapshotFile> files =
       read_snapshot_index(c.scratch.path() / "out" / "vtk" / "interface.pvd");
@@ -121,7 +91,7 @@ Eigen::Vector4d path_box(const std::string& svg) {
 }
 
 TEST(LiquidPictures, TankOutlineHasTheTanksExtent) {
-  const SnapshotCase c;
+  const test::SnapshotCase c;
   const std::vector<View> views = tank_views(c.tank);
   const double length = c.tank.overall_length();
   const double diameter = 2.0 * c.tank.radius();
@@ -163,7 +133,7 @@ TEST(LiquidPictures, TankOutlineHasTheTanksExtent) {
 }
 
 TEST(LiquidPictures, FacetsAreDrawnBackToFrontAndColouredByTheSideSeen) {
-  const SnapshotCase c;
+  const test::SnapshotCase c;
   const PictureFrame across = picture_frame(c.tank, tank_views(c.tank)[1], 300, 220);
   // The across view looks down -q (z for an x tank): z is towards the viewer.
   const Eigen::Vector3d centre = c.tank.spec().centre;
@@ -192,7 +162,7 @@ TEST(LiquidPictures, FacetsAreDrawnBackToFrontAndColouredByTheSideSeen) {
 }
 
 TEST(LiquidPictures, SizeBudgetKeepsTheLargestFacets) {
-  const SnapshotCase c;
+  const test::SnapshotCase c;
   const PictureFrame across = picture_frame(c.tank, tank_views(c.tank)[1], 300, 220);
   InterfaceSnapshot snapshot;
   const Eigen::Vector3d centre = c.tank.spec().centre;
@@ -216,7 +186,7 @@ TEST(LiquidPictures, SizeBudgetKeepsTheLargestFacets) {
 }
 
 TEST(LiquidPictures, ACaseWithSnapshotsGetsTheSectionAndADamagedOneANote) {
-  const SnapshotCase c;
+  const test::SnapshotCase c;
   c.write_snapshots(5);
   std::vector<std::string> notes;
   const std::optional<LiquidPictures> pictures =
