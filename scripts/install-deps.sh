@@ -10,4 +10,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake git pkg-config clang-format \
   libeigen3-dev libcgal-dev coinor-libipopt-dev libsuitesparse-dev \
   libopenblas0-pthread libtomlplusplus-dev nlohmann-json3-dev libcli11-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev >/dev/null
+  libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev >/dev/null
+# The report's browser test (tests/cli/report_browser_test.cpp) opens the report in headless
+# Chromium; without it that test is skipped.
+$SUDO apt-get install -y -qq --no-install-recommends chromium >/dev/null

@@ -259,7 +259,8 @@ std::string liquid_section_html(const LiquidPictures& pictures) {
           "    timer = setInterval(function () { show((Number(range.value) + 1) % "
           "captions.length); }, 250);\n"
           "  });\n"
-          "  show(0);\n"
+          "  var start = /frame=(\\d+)/.exec(location.hash);\n"
+          "  show(start ? Math.min(Number(start[1]), captions.length - 1) : 0);\n"
           "  document.body.setAttribute(\"data-liquid-frames\", String(captions.length));\n"
           "})();\n</script>\n";
   return html.str();

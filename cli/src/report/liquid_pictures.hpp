@@ -2,8 +2,9 @@
 // The "Liquid in the tank" section of a CFD case's report: the interface snapshots of
 // out/vtk/interface.pvd drawn in three fixed views (interface_picture.hpp) at chosen times (the
 // initial state, the peak wheel torque, the end of the run) and as an animation with a scrubber
-// (plain HTML and JavaScript, no network). Every picture is an SVG group defined once in the page
-// and drawn with <use>, so the table and the animation share the bytes.
+// (plain HTML and JavaScript, no network; report.html#frame=N opens it at frame N + 1). Every
+// picture is an SVG group defined once in the page and drawn with <use>, so the table and the
+// animation share the bytes.
 //
 // Size: at most kMaximumFrames frames (evenly spaced over the snapshots, plus the chosen times),
 // each view of a frame at most kPictureBytes (the smallest facets are left out beyond that, and the
