@@ -66,6 +66,7 @@ add_library(sloshkit_cli_ops STATIC
   src/report/interface_picture.cpp
   src/report/tank_outline.cpp
   src/report/liquid_pictures.cpp
+  src/report/wall_clip.cpp
 )
 target_include_directories(sloshkit_cli_ops PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -10,6 +10,7 @@
 // - the size budget holds and keeps the largest facets;
 // - a case with snapshots gets the section with every frame; a damaged snapshot becomes a note.
 #include "report/liquid_pictures.hpp"
+#include "report/wall_clip.hpp"
 
 #include "interface_snapshot_case.hpp"
 
@@ -183,6 +184,38 @@ TEST(LiquidPictures, SizeBudgetKeepsTheLargestFacets) {
   EXPECT_GT(picture.drawn, 100U);
   const int big = static_cast<int>(std::lround(0.03 * across.scale)); // its projected legs
   EXPECT_NE(picture.svg.find("l" + std::to_string(big) + " 0"), std::string::npos) << big;
+}
+
+TEST(LiquidPictures, WallClipLeavesFacetsOutsideByAtMostTheSagitta) {
+  const test::SnapshotCase c;
+  const double r = c.tank.radius();
+  // Facets in the mid cross-section (axial 0), as (radial p, transverse q) rectangles.
+  const auto facet = [&](double p0, double p1, double q_half) {
+    std::vector<Eigen::Vector3d> f;
+    for (const Eigen::Vector2d& pq : {Eigen::Vector2d(p0, -q_half), Eigen::Vector2d(p1, -q_half),
+                                      Eigen::Vector2d(p1, q_half), Eigen::Vector2d(p0, q_half)}) {
+      f.push_back(c.tank.to_body(Eigen::Vector3d(0.0, pq.x(), pq.y())));
+    }
+    return f;
+  };
+  InterfaceSnapshot snapshot;
+  snapshot.polygons = {facet(r - 0.004, r + 0.004, 0.003), facet(r + 0.001, r + 0.005, 0.003),
+                       facet(r - 0.010, r - 0.004, 0.003)};
+  snapshot.normals.assign(3, Eigen::Vector3d::UnitY());
+  const std::vector<Eigen::Vector3d> inside = snapshot.polygons[2];
+  clip_facets_to_wall(snapshot, c.tank);
+  ASSERT_EQ(snapshot.polygons.size(), 2U); // the facet wholly outside is gone
+  double outside = 0.0;
+  for (const Eigen::Vector3d& v : snapshot.polygons[0]) {
+    outside = std::max(outside, c.tank.signed_distance(v));
+  }
+  // Clipped at the tangent plane p = R: the corners at q = +-3 mm are outside the circle by
+  // sqrt(R^2 + q^2) - R ~ q^2 / (2 R).
+  const double sagitta = std::hypot(r, 0.003) - r;
+  std::printf("clipped facet: at most %.4g m outside the wall, sagitta %.4g m\n", outside, sagitta);
+  EXPECT_LE(outside, sagitta * (1.0 + 1e-6));
+  EXPECT_GT(outside, 0.5 * sagitta);       // clipped at the wall, not inside it
+  EXPECT_EQ(snapshot.polygons[1], inside); // a facet inside the tank is untouched
 }
 
 TEST(LiquidPictures, ACaseWithSnapshotsGetsTheSectionAndADamagedOneANote) {

@@ -2,6 +2,7 @@
 #include "report/liquid_pictures.hpp"
 
 #include "report/svg_plot.hpp"
+#include "report/wall_clip.hpp"
 
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/mesher_inputs.hpp"
@@ -144,7 +145,8 @@ std::optional<LiquidPictures> load_liquid_pictures(const fs::path& case_dir,
       pictures.outlines.push_back(tank_outline_group(tank, frames.back(), "tank-" + view.id));
     }
     for (const std::size_t file : selected) {
-      const InterfaceSnapshot snapshot = read_interface_snapshot(files[file]);
+      InterfaceSnapshot snapshot = read_interface_snapshot(files[file]);
+      clip_facets_to_wall(snapshot, tank);
       LiquidFrame frame;
       frame.time = snapshot.time;
       const std::string phase = manoeuvre_phase(the_case, snapshot.time);
