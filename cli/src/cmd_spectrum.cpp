@@ -44,7 +44,25 @@ struct ColumnSpectrum {
   std::string name;
   std::string unit;
   id::AmplitudeSpectrum spectrum;
+  bool round_off = false; // see mark_round_off
 };
+
+double total_rms(const id::AmplitudeSpectrum& s) {
+  return std::hypot(s.rms_below, s.rms_above);
+}
+
+// A column whose RMS is below 1e-9 of the largest RMS among the columns of its unit holds only
+// round-off (e.g. F_s,x of a slew about x, ~1e-16 N beside ~1e-4 N): its ratio says nothing.
+void mark_round_off(std::vector<ColumnSpectrum>& spectra) {
+  for (ColumnSpectrum& c : spectra) {
+    double largest = 0.0;
+    for (const ColumnSpectrum& other : spectra) {
+      largest = other.unit == c.unit ? std::max(largest, total_rms(other.spectrum)) : largest;
+    }
+    const double total = total_rms(c.spectrum);
+    c.round_off = total > 0.0 && total < 1e-9 * largest;
+  }
+}
 
 std::string number(double value, int digits = 4) {
   if (std::isnan(value)) {
@@ -70,7 +88,8 @@ nlohmann::json finite_or_null(double value) {
 
 // One panel per unit (forces together, torques together), amplitudes on a logarithmic axis with a
 // display floor 1e-9 below each column's largest amplitude (a zero bin has no logarithm); the DC
-// bin (zero after the mean removal) is left out. Columns without fluctuation are not drawn.
+// bin (zero after the mean removal) is left out. Columns without fluctuation or with only round-off
+// are not drawn.
 std::vector<id::PlotPanel> spectrum_panels(const std::vector<ColumnSpectrum>& spectra,
                                            double cutoff_frequency) {
   static const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c",
@@ -79,7 +98,7 @@ std::vector<id::PlotPanel> spectrum_panels(const std::vector<ColumnSpectrum>& sp
   std::vector<std::string> panel_units;
   for (const ColumnSpectrum& c : spectra) {
     const double largest = c.spectrum.amplitude.maxCoeff();
-    if (!(largest > 0.0)) {
+    if (!(largest > 0.0) || c.round_off) {
       continue;
     }
     std::size_t p = 0;
@@ -150,8 +169,11 @@ void run_spectrum(const SpectrumArguments& arguments) {
   std::vector<ColumnSpectrum> spectra;
   for (const std::string& name : columns) {
     spectra.push_back({name, window.unit(name),
-                       id::amplitude_spectrum(window.column(name), time_step, arguments.spectrum)});
+                       id::amplitude_spectrum(window.column(name), time_step, arguments.spectrum),
+                       false});
   }
+
+  mark_round_off(spectra);
 
   const fs::path svg = arguments.output.empty()
                            ? fs::path(arguments.history).replace_extension(".spectrum.svg")
@@ -182,6 +204,7 @@ void run_spectrum(const SpectrumArguments& arguments) {
            {"rms_below", c.spectrum.rms_below},
            {"rms_above", c.spectrum.rms_above},
            {"ratio_above_below", finite_or_null(c.spectrum.noise_ratio())},
+           {"round_off", c.round_off},
            {"peaks", peaks},
            {"peak_above_cutoff", c.spectrum.peak_above_cutoff.amplitude > 0.0
                                      ? peak_json(c.spectrum.peak_above_cutoff)
@@ -205,7 +228,7 @@ void run_spectrum(const SpectrumArguments& arguments) {
     }
     std::cout << std::setw(14) << c.name << std::setw(6) << c.unit << std::setw(12)
               << number(c.spectrum.rms_below) << std::setw(12) << number(c.spectrum.rms_above)
-              << std::setw(13) << number(c.spectrum.noise_ratio(), 3)
+              << std::setw(13) << (c.round_off ? "round-off" : number(c.spectrum.noise_ratio(), 3))
               << (peaks.empty() ? "-" : peaks) << "; "
               << (c.spectrum.peak_above_cutoff.amplitude > 0.0
                       ? peak_text(c.spectrum.peak_above_cutoff)

@@ -26,17 +26,18 @@ using test_support::run_slosh;
 constexpr double kPi = 3.14159265358979323846;
 
 // 1001 samples at 0.01 s: force_s_y a 0.3 Hz slosh oscillation with 20 Hz noise, gamma_s_x the
-// same at another phase, force_x (not a slosh load) a ramp.
+// same at another phase, gamma_s_y round-off (1e-19 N m), force_x (not a slosh load) a ramp.
 identify::Dataset synthetic_history(Eigen::Index samples) {
   identify::Dataset h;
-  h.names = {"time", "force_x", "force_s_y", "gamma_s_x"};
-  h.units = {"s", "N", "N", "N m"};
-  h.values.resize(samples, 4);
+  h.names = {"time", "force_x", "force_s_y", "gamma_s_x", "gamma_s_y"};
+  h.units = {"s", "N", "N", "N m", "N m"};
+  h.values.resize(samples, 5);
   for (Eigen::Index n = 0; n < samples; ++n) {
     const double t = 0.01 * static_cast<double>(n);
     h.values.row(n) << t, 0.1 * t,
         1e-3 * std::sin(2 * kPi * 0.3 * t) + 2e-5 * std::sin(2 * kPi * 20 * t),
-        1e-4 * std::cos(2 * kPi * 0.3 * t) + 3e-6 * std::sin(2 * kPi * 20 * t);
+        1e-4 * std::cos(2 * kPi * 0.3 * t) + 3e-6 * std::sin(2 * kPi * 20 * t),
+        1e-19 * std::sin(2 * kPi * 3 * t);
   }
   return h;
 }
@@ -56,6 +57,8 @@ TEST(SpectrumCommand, PrintsTheLibrarysNumbersAndWritesTheSvg) {
   ASSERT_EQ(table.exit_code, 0) << table.output();
   EXPECT_NE(table.out.find("force_s_y"), std::string::npos) << table.out;
   EXPECT_EQ(table.out.find("force_x "), std::string::npos) << table.out; // not a slosh load
+  // gamma_s_y is 1e-15 of gamma_s_x: no ratio, and not drawn.
+  EXPECT_NE(table.out.find("round-off"), std::string::npos) << table.out;
   const std::string svg = test_support::read_file(scratch.path() / "history.spectrum.svg");
   std::size_t polylines = 0;
   for (std::size_t at = svg.find("<polyline"); at != std::string::npos;
@@ -63,6 +66,7 @@ TEST(SpectrumCommand, PrintsTheLibrarysNumbersAndWritesTheSvg) {
     ++polylines;
   }
   EXPECT_EQ(polylines, 4U); // force_s_y + cut-off (N panel), gamma_s_x + cut-off (N m panel)
+  EXPECT_EQ(svg.find(">gamma_s_y<"), std::string::npos);
   EXPECT_NE(svg.find(">1e-"), std::string::npos); // decade labels of the logarithmic axis
 
   const auto json =
