@@ -70,8 +70,8 @@ add_library(sloshkit_cli_ops STATIC
 )
 target_include_directories(sloshkit_cli_ops PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file sloshkit::coupling CLI11::CLI11
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json sloshkit_warnings)
+target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file sloshkit::coupling
+  CLI11::CLI11 PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json sloshkit_warnings)
 target_link_libraries(slosh PRIVATE sloshkit_cli_ops)
 add_dependencies(slosh sloshkit_git_version)
 add_dependencies(sloshkit_cli_ops sloshkit_git_version)
