@@ -37,6 +37,7 @@ add_executable(slosh
   src/checkpoint_file.cpp
   src/cmd_identify.cpp
   src/cmd_schema.cpp
+  src/cmd_spectrum.cpp
   src/model_file.cpp
 )
 target_include_directories(slosh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
@@ -64,11 +65,16 @@ add_library(sloshkit_cli_ops STATIC
   src/report/html_report.cpp
   src/report/case_spacecraft.cpp
   src/report/case_summary.cpp
+  src/report/interface_snapshots.cpp
+  src/report/interface_picture.cpp
+  src/report/tank_outline.cpp
+  src/report/liquid_pictures.cpp
+  src/report/wall_clip.cpp
 )
 target_include_directories(sloshkit_cli_ops PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file CLI11::CLI11
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json sloshkit_warnings)
+target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file sloshkit::coupling
+  CLI11::CLI11 PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json sloshkit_warnings)
 target_link_libraries(slosh PRIVATE sloshkit_cli_ops)
 
 # The identification campaign: plan, cases, batch, fits and report (a library for the tests).
