@@ -17,3 +17,8 @@ target_link_libraries(vof_advection_bench PRIVATE sloshkit::vof_solver OpenMP::O
 # Which cells set the advective time-step limit on the SPICEsat tank: docs/vof_solver.md.
 add_executable(vof_step_bench_limits vof_step_bench_limits.cpp)
 target_link_libraries(vof_step_bench_limits PRIVATE sloshkit::vof_solver sloshkit_warnings)
+
+# Identification fit times on 4 histories of 10^4 samples (EMM, SINDy, DMD): docs/identify.md.
+add_executable(identify_fit_bench identify_fit_bench.cpp)
+target_include_directories(identify_fit_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/identify)
+target_link_libraries(identify_fit_bench PRIVATE sloshkit::identify sloshkit_warnings)

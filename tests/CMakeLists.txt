@@ -1,5 +1,8 @@
 # Test suites. Labels: `unit` (fast, also run under ASan/UBSan), `validation` (analytic answers,
-# default suite), `long` (large grids and long runs, excluded from the default suite).
+# default suite), `long` (large grids and long runs, excluded from the default suite), and
+# `sanitize` on a few small validation tests, one per module (mesher_fill_test, poisson_box_test,
+# coupling_rigid_body_test, identify_sindy_test; under a second in Release), so that the
+# ASan/UBSan build can also run validation code: `ctest -L "unit|sanitize"`.
 include(GoogleTest)
 
 # Helpers shared by the tests (scratch directories, files, child processes): tests/support/*.hpp,
@@ -25,8 +28,19 @@ function(sloshkit_add_test)
   endif()
   # Passive OpenMP waiting: ctest -j2 runs two 2-thread tests on 2 cores, and spinning threads
   # then steal the cores their partners need (seen: 380 ms instead of 9 ms per advection step).
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+  # gtest_discover_tests flattens PROPERTIES (CMake 3.25), so a list of labels would break the
+  # property pairs: it gets the first label, and with several a script run after the discovered
+  # tests' own (TEST_INCLUDE_FILES, in order) sets them all on the test list it defines.
+  list(GET T_LABELS 0 first_label)
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${first_label}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "OMP_WAIT_POLICY=passive" DISCOVERY_TIMEOUT 60)
+  list(LENGTH T_LABELS label_count)
+  if(label_count GREATER 1)
+    set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}_labels.cmake")
+    file(WRITE "${labels_file}" "if(DEFINED ${T_NAME}_TESTS)\n  set_tests_properties("
+      "\${${T_NAME}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
+  endif()
 endfunction()
 
 foreach(module mesher vof_solver coupling identify sizing cli)

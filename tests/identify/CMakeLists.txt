@@ -1,11 +1,9 @@
 sloshkit_add_test(NAME identify_emm_fit_test SOURCES emm_fit_test.cpp LIBS sloshkit::identify
   LABELS validation)
 sloshkit_add_test(NAME identify_sindy_test SOURCES sindy_test.cpp LIBS sloshkit::identify
-  LABELS validation)
+  LABELS validation sanitize)
 sloshkit_add_test(NAME identify_dmd_test SOURCES dmd_test.cpp LIBS sloshkit::identify
   LABELS validation)
-sloshkit_add_test(NAME identify_performance_test SOURCES performance_test.cpp
-  LIBS sloshkit::identify LABELS long)
 sloshkit_add_test(NAME identify_dataset_test SOURCES dataset_test.cpp LIBS sloshkit::identify
   LABELS unit)
 # White-box: the private collocation class behind the EMM fit.

@@ -2,7 +2,8 @@ sloshkit_add_test(NAME mesher_box_grid_test SOURCES box_grid_test.cpp LIBS slosh
 sloshkit_add_test(NAME mesher_tank_test SOURCES tank_test.cpp LIBS sloshkit::mesher LABELS unit)
 sloshkit_add_test(NAME mesher_cut_cell_test SOURCES cut_cell_test.cpp
   LIBS sloshkit::mesher OpenMP::OpenMP_CXX LABELS validation)
-sloshkit_add_test(NAME mesher_fill_test SOURCES fill_test.cpp LIBS sloshkit::mesher LABELS validation)
+sloshkit_add_test(NAME mesher_fill_test SOURCES fill_test.cpp LIBS sloshkit::mesher
+  LABELS validation sanitize)
 sloshkit_add_test(NAME mesher_surface_mesh_test SOURCES surface_mesh_test.cpp LIBS sloshkit::mesher LABELS validation)
 sloshkit_add_test(NAME mesher_vtk_output_test SOURCES vtk_output_test.cpp LIBS sloshkit::mesher LABELS unit)
 sloshkit_add_test(NAME mesher_cut_cell_convergence_long_test

@@ -24,7 +24,7 @@ sloshkit_add_test(NAME ns_conservation_test SOURCES ns_conservation_test.cpp
 # vof_solver tests.
 # Pressure Poisson solver (docs/pressure_poisson.md).
 sloshkit_add_test(NAME poisson_box_test SOURCES poisson_box_test.cpp
-  LIBS sloshkit::vof_solver LABELS validation)
+  LIBS sloshkit::vof_solver LABELS validation sanitize)
 sloshkit_add_test(NAME poisson_cut_cell_test SOURCES poisson_cut_cell_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME poisson_density_ratio_test SOURCES poisson_density_ratio_test.cpp

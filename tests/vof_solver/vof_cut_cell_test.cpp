@@ -1,4 +1,4 @@
-// Advection through cut cells (issue 3): liquid carried along the wall of a closed cylinder that
+// Advection through cut cells: liquid carried along the wall of a closed cylinder that
 // cuts the Cartesian grid. The cylinder (axis z through (0.5, 0.5), radius R) is built by hand on
 // a make_box_grid: per cell the open volume fraction is the area of disc n square (prismatic
 // cells), per x/y face the open length of its segment, per z face the same area as its cells.
@@ -9,6 +9,14 @@
 // psi = 0 exactly at ends clipped by the wall. Around a cut cell these differences telescope:
 // the FAVOR divergence sum a_f u_f h^2 vanishes to round-off. The flow forms two counter-rotating
 // cells; the bottom one carries a liquid layer along the wall and back through the middle.
+//
+// The field is steady, so the exact solution at any time comes from the characteristics: a point
+// holds liquid at t if its departure point (the ODE dx/dt = u(x) integrated back over t, classical
+// Runge-Kutta) lay in the initial layer. The forward/back test compares with it at the turning
+// time, where the layer has been carried round the wall: the L1 error within A h / 4 (A the
+// interface area: the interface on average within a quarter cell of its exact place) and the
+// liquid centroid within h / 10 of the exact one (the same fractions of a cell as the box tests in
+// vof_translation_rotation_test.cpp, set by what the scheme must resolve, not by its error).
 
 #include "vof_test_fields.hpp"
 
@@ -158,6 +166,90 @@ std::array<std::vector<double>, 3> wall_following_velocity(const mesher::CutCell
   return u;
 }
 
+// The continuum field of wall_following_velocity: u = f(z) (d psi / dy, -d psi / dx, 0).
+Eigen::Vector3d wall_following_point_velocity(const Eigen::Vector3d& x, const Cylinder& cylinder,
+                                              double length, double speed) {
+  const double X = x.x() - cylinder.centre, Y = x.y() - cylinder.centre;
+  const double r2 = cylinder.radius * cylinder.radius;
+  const double f = 1.0 + 0.5 * std::sin(2 * pi * x.z() / length);
+  return f * speed * Eigen::Vector3d(1.0 - (X * X + 3.0 * Y * Y) / r2, 2.0 * X * Y / r2, 0.0);
+}
+
+// Exact c at time t of the liquid that started in y < layer_top: per open cell the share of
+// sample points inside the cylinder whose departure point lay below layer_top; 4 x 4 x 2 points
+// first, 16 x 16 x 4 where those disagree (a partly filled cell).
+std::vector<double> exact_layer(const mesher::CutCellGrid& grid, const Cylinder& cylinder,
+                                double speed, double layer_top, double t) {
+  const double h = grid.spacing, length = grid.cells.z() * h;
+  const int rk_steps = 40;
+  auto departed_in_layer = [&](Eigen::Vector3d x) {
+    const double dt = -t / rk_steps;
+    auto u = [&](const Eigen::Vector3d& p) {
+      return wall_following_point_velocity(p, cylinder, length, speed);
+    };
+    for (int s = 0; s < rk_steps; ++s) {
+      const Eigen::Vector3d k1 = u(x), k2 = u(x + 0.5 * dt * k1), k3 = u(x + 0.5 * dt * k2),
+                            k4 = u(x + dt * k3);
+      x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return x.y() < layer_top;
+  };
+  auto share = [&](int i, int j, int k, int n, int nz) {
+    int inside = 0, liquid = 0;
+    for (int c = 0; c < nz; ++c) {
+      for (int b = 0; b < n; ++b) {
+        for (int a = 0; a < n; ++a) {
+          const Eigen::Vector3d x =
+              grid.origin +
+              h * Eigen::Vector3d(i + (a + 0.5) / n, j + (b + 0.5) / n, k + (c + 0.5) / nz);
+          const double X = x.x() - cylinder.centre, Y = x.y() - cylinder.centre;
+          if (X * X + Y * Y >= cylinder.radius * cylinder.radius) {
+            continue;
+          }
+          ++inside;
+          liquid += departed_in_layer(x) ? 1 : 0;
+        }
+      }
+    }
+    return inside > 0 ? static_cast<double>(liquid) / inside : -1.0;
+  };
+  std::vector<double> c(grid.cell_count(), 0.0);
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) {
+        const std::size_t index = grid.cell_index(i, j, k);
+        if (!(grid.open_volume_fraction[index] > 0.0)) {
+          continue;
+        }
+        const double coarse = share(i, j, k, 4, 2);
+        const double value = (coarse == 0.0 || coarse == 1.0) ? coarse : share(i, j, k, 16, 4);
+        c[index] = std::max(value, 0.0);
+      }
+    }
+  }
+  return c;
+}
+
+// c at the turning time t against the exact layer: L1 within A h / 4, centroid within h / 10.
+void expect_exact_at_turn(const mesher::CutCellGrid& grid, const Cylinder& cylinder,
+                          const std::vector<double>& c, const std::vector<double>& c0, double t) {
+  const std::vector<double> c_exact = exact_layer(grid, cylinder, 1.0, 0.25, t);
+  const double h = grid.spacing;
+  const double l1 = vof::test::l1_error(grid, c, c_exact);
+  const double l1_tolerance = 0.25 * h * vof::test::interface_area(grid, c_exact);
+  const Eigen::Vector3d start = vof::test::liquid_centroid(grid, c0);
+  const Eigen::Vector3d exact = vof::test::liquid_centroid(grid, c_exact);
+  const Eigen::Vector3d centroid = vof::test::liquid_centroid(grid, c);
+  std::cout << "cut-cell advection at the turn (t = " << t
+            << " s): L1 error against the exact layer measured " << l1 << " m^3 ("
+            << l1 / vof::liquid_volume(grid, c0)
+            << " of the liquid), tolerance A h / 4 = " << l1_tolerance << " m^3; centroid moved "
+            << (centroid - start).norm() / h << " h (exact " << (exact - start).norm() / h
+            << " h), error measured " << (centroid - exact).norm() / h << " h, tolerance 0.1 h\n";
+  EXPECT_LT(l1, l1_tolerance);
+  EXPECT_LT((centroid - exact).norm(), 0.1 * h);
+}
+
 TEST(VofCutCell, LiquidCarriedAlongACylinderWallKeepsVolumeAndBounds) {
   const int n = 24, nz = 12;
   const Cylinder cylinder{0.4375}; // 10.5 cells: no cut cell below 1e-2 of a cell
@@ -227,6 +319,9 @@ TEST(VofCutCell, LiquidCarriedAlongACylinderWallKeepsVolumeAndBounds) {
   double c_min = 1.0, c_max = 0.0, worst_drift = 0.0;
   std::size_t wet_cut_cells_max = 0;
   for (int step = 0; step < 2 * steps; ++step) {
+    if (step == steps) {
+      expect_exact_at_turn(grid, cylinder, c, c0, 0.4);
+    }
     vof::advect_volume_fraction(grid, step < steps ? u : u_back, dt, step, c, nullptr);
     const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
     c_min = std::min(c_min, *lo);
@@ -256,9 +351,11 @@ TEST(VofCutCell, LiquidCarriedAlongACylinderWallKeepsVolumeAndBounds) {
 // The same flow with small-cell merging (vof::SweepMerging, cells below half open): dt from the
 // merged Courant number, re-evaluated every step, forward for 0.4 s and back. Conservation and
 // bounds must hold as without merging. The return error is larger (a group shares one c in each
-// sweep: 0.074 against 0.014), hence the looser 0.1. On this grid cut cells down to 0.006 of a cell
-// have no non-small neighbour and keep setting dt, so the step count is printed, not required to
-// drop (on the benchmark tank it drops by a quarter, docs/vof_solver.md).
+// sweep: 0.074 of the liquid against 0.014); it is held to A h / 4 of the initial layer (A its
+// interface area, 0.079 of the liquid volume here: on average the interface back within a quarter
+// cell of where it started). On this grid cut cells down to 0.006 of a cell have no non-small
+// neighbour and keep setting dt, so the step count is printed; the larger step itself is asserted
+// on the grid of the next test.
 TEST(VofCutCell, MergingSmallCellsKeepsVolumeAndBoundsWithALargerStep) {
   const int n = 24, nz = 8;
   const Cylinder cylinder{0.4375};
@@ -282,6 +379,9 @@ TEST(VofCutCell, MergingSmallCellsKeepsVolumeAndBoundsWithALargerStep) {
   }
   const std::vector<double> c0 = c;
   const double volume0 = vof::liquid_volume(grid, c);
+  // The layer's top y = 0.25 is a grid plane (no interfacial cell): its area is the chord times L.
+  const double chord = 2.0 * std::sqrt(cylinder.radius * cylinder.radius - 0.25 * 0.25);
+  const double l1_tolerance = 0.25 * h * chord * nz * h;
   const int unmerged_steps =
       2 * static_cast<int>(
               std::ceil(0.4 / (0.5 * 0.01 / vof::max_sweep_courant_number(grid, u, 0.01))));
@@ -312,11 +412,55 @@ TEST(VofCutCell, MergingSmallCellsKeepsVolumeAndBoundsWithALargerStep) {
             << unmerged_steps << "); volume drift measured " << worst_drift
             << ", tolerance 1e-12; c range measured [" << c_min << ", " << c_max
             << "], tolerance [-1e-12, 1 + 1e-12]; return L1 error measured " << l1 / volume0
-            << " of the liquid volume, tolerance 0.1\n";
+            << " of the liquid volume, tolerance A h / 4 = " << l1_tolerance / volume0 << "\n";
   EXPECT_LE(worst_drift, 1e-12);
   EXPECT_GE(c_min, -1e-12);
   EXPECT_LE(c_max, 1.0 + 1e-12);
-  EXPECT_LT(l1 / volume0, 0.1);
+  EXPECT_LT(l1, l1_tolerance);
+}
+
+// The larger step of the merging: with every small cell (open fraction < 1/2) in a group, no group
+// is smaller than half a cell, and a group's end faces carry at most |u| h^2 dt each, so the merged
+// Courant number is at most twice the uncut-cell one, max |u_f| dt / h; unmerged, a cell of open
+// fraction a reaches up to 1 / a times it. On this cylinder (R = 9.84 h) every small cell has a
+// non-small neighbour across an open face.
+TEST(VofCutCell, MergingLimitsTheCourantNumberToTwiceTheUncutCellOne) {
+  const int n = 24, nz = 8;
+  const Cylinder cylinder{0.41};
+  const mesher::CutCellGrid grid = cylinder_grid(n, nz, cylinder);
+  const std::array<std::vector<double>, 3> u = wall_following_velocity(grid, cylinder, 1.0);
+  const double dt = 0.01;
+  double uncut = 0.0, smallest = 1.0;
+  for (int d = 0; d < 3; ++d) {
+    for (std::size_t f = 0; f < u[static_cast<std::size_t>(d)].size(); ++f) {
+      if (grid.open_area_fraction[static_cast<std::size_t>(d)][f] > 0.0) {
+        uncut = std::max(uncut, std::abs(u[static_cast<std::size_t>(d)][f]) * dt / grid.spacing);
+      }
+    }
+  }
+  for (const double a : grid.open_volume_fraction) {
+    smallest = a > 0.0 ? std::min(smallest, a) : smallest;
+  }
+  vof::SweepMerging merging = vof::make_sweep_merging(grid, 0.5);
+  std::vector<double> indicator(grid.cell_count(), 0.0); // all gas: one phase, every group forms
+  vof::update_sweep_merging(grid, indicator, merging);
+  std::size_t orphans = 0; // small cells with an open face along d but no group along d
+  for (int d = 0; d < 3; ++d) {
+    for (const vof::SweepMerging::SmallCell& small :
+         merging.small_cells[static_cast<std::size_t>(d)]) {
+      const bool open = small.aperture_low > 0.0 || small.aperture_high > 0.0;
+      orphans += open && merging.group_of_cell[static_cast<std::size_t>(d)][small.cell] < 0 ? 1 : 0;
+    }
+  }
+  ASSERT_EQ(orphans, 0u);
+  const double merged = vof::max_sweep_courant_number(grid, u, dt, &merging);
+  const double unmerged = vof::max_sweep_courant_number(grid, u, dt);
+  std::cout << "R = 9.84 h cylinder, smallest open fraction " << smallest
+            << ": uncut-cell Courant number " << uncut << ", unmerged " << unmerged
+            << ", merged measured " << merged << " (step " << unmerged / merged
+            << " times larger), tolerance <= 2 x uncut = " << 2.0 * uncut << "\n";
+  EXPECT_GT(unmerged, 2.0 * uncut); // the grid has cells that need the merging
+  EXPECT_LE(merged, 2.0 * uncut);
 }
 
 } // namespace

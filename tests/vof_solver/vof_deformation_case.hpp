@@ -7,6 +7,13 @@
 //   A = (0, -sin^2(pi x) sin^2(pi z) sin(2 pi y) / pi, sin^2(pi x) sin^2(pi y) sin(2 pi z) / pi)
 //   g(t)
 // (check: dA_z/dy = sin^2(pi x) sin(2 pi y) sin(2 pi z) and -dA_y/dz = the same, summing to u).
+//
+// At t = T / 2 (the largest stretch, no closed-form shape) the liquid centroid is checked against
+// its path: by Reynolds transport d/dt int x dV = int u dV over the liquid, so the centroid must
+// have moved by the time integral of the liquid-averaged analytic velocity (evaluated on the
+// computed c at every step, trapezoidal in time). That integral samples the analytic field, a code
+// path independent of the geometric face fluxes; it fails a scheme that does not move the liquid
+// or moves it at the wrong speed.
 
 #include "vof_test_fields.hpp"
 
@@ -29,6 +36,8 @@ struct DeformationResult {
   double sphere_volume = 0.0; ///< initial liquid volume, m^3
   int steps = 0;
   double seconds = 0.0;
+  double centroid_moved = 0.0;      ///< |x_c(T/2) - x_c(0)|, m
+  double centroid_path_error = 0.0; ///< |x_c(T/2) - x_c(0) - int_0^{T/2} <u> dt|, m
 };
 
 inline DeformationResult run_leveque_deformation(int cells_per_side, double courant,
@@ -50,7 +59,7 @@ inline DeformationResult run_leveque_deformation(int cells_per_side, double cour
   // dt from the per-sweep Courant number at g = 1 (the largest), and T / dt an integer.
   const double trial_dt = h;
   const double dt_limit = courant * trial_dt / max_sweep_courant_number(grid, u_peak, trial_dt);
-  const int steps = static_cast<int>(std::ceil(period / dt_limit));
+  const int steps = 2 * static_cast<int>(std::ceil(0.5 * period / dt_limit)); // T/2 a step end
   const double dt = period / steps;
 
   std::vector<double> c = c_exact;
@@ -58,10 +67,30 @@ inline DeformationResult run_leveque_deformation(int cells_per_side, double cour
   DeformationResult result;
   result.steps = steps;
   result.sphere_volume = volume0;
+  const PointField peak_velocity = [&](const Eigen::Vector3d& x) {
+    const double sx = std::sin(pi * x.x()), sy = std::sin(pi * x.y()), sz = std::sin(pi * x.z());
+    const double s2x = std::sin(2 * pi * x.x()), s2y = std::sin(2 * pi * x.y()),
+                 s2z = std::sin(2 * pi * x.z());
+    return Eigen::Vector3d(2.0 * sx * sx * s2y * s2z, -s2x * sy * sy * s2z, -s2x * s2y * sz * sz);
+  };
+  const Eigen::Vector3d centroid0 = liquid_centroid(grid, c);
+  Eigen::Vector3d path = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rate = liquid_average(grid, c, peak_velocity); // at g(0) = 1
   const auto start = std::chrono::steady_clock::now();
   for (int step = 0; step < steps; ++step) {
     const double g = std::cos(pi * (step + 0.5) * dt / period);
     advect_volume_fraction(grid, scaled(u_peak, g), dt, step, c, nullptr);
+    if (step < steps / 2) {
+      const Eigen::Vector3d next =
+          std::cos(pi * (step + 1) * dt / period) * liquid_average(grid, c, peak_velocity);
+      path += 0.5 * dt * (rate + next);
+      rate = next;
+      if (step + 1 == steps / 2) {
+        const Eigen::Vector3d moved = liquid_centroid(grid, c) - centroid0;
+        result.centroid_moved = moved.norm();
+        result.centroid_path_error = (moved - path).norm();
+      }
+    }
     const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
     result.c_min = std::min(result.c_min, *lo);
     result.c_max = std::max(result.c_max, *hi);

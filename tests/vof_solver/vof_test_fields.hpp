@@ -1,6 +1,6 @@
 #pragma once
 // Helpers of the VOF advection tests: discretely solenoidal face velocities from a vector
-// potential, and shape-error measures.
+// potential, shape-error measures, and the liquid's centroid and mean velocity.
 //
 // Face velocity from A (u = curl A): by Stokes the volume flux through a face is the circulation of
 // A around its four edges. Every edge integral (4-point Gauss-Legendre, deterministic) is shared by
@@ -8,8 +8,10 @@
 // to round-off whatever the quadrature error.
 
 #include "sloshkit/mesher/cut_cell_grid.hpp"
+#include "sloshkit/vof_solver/plic.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>
@@ -82,6 +84,67 @@ inline double l1_error(const mesher::CutCellGrid& grid, const std::vector<double
     sum += std::abs(c[n] - c_exact[n]) * grid.open_volume_fraction[n];
   }
   return sum * grid.cell_volume();
+}
+
+/// Interface area of c: the sum of its PLIC polygon areas (the polygon is in cell-local units),
+/// m^2.
+inline double interface_area(const mesher::CutCellGrid& grid, const std::vector<double>& c) {
+  const std::vector<InterfacePlane> planes = reconstruct_interface(grid, c);
+  double area = 0.0;
+  for (const InterfacePlane& plane : planes) {
+    if (plane.normal.isZero()) {
+      continue;
+    }
+    const std::vector<Eigen::Vector3d> polygon = plane_polygon(plane);
+    for (std::size_t v = 1; v + 1 < polygon.size(); ++v) {
+      area += 0.5 * (polygon[v] - polygon[0]).cross(polygon[v + 1] - polygon[0]).norm();
+    }
+  }
+  return area * grid.spacing * grid.spacing;
+}
+
+using PointField = std::function<Eigen::Vector3d(const Eigen::Vector3d&)>;
+
+/// The liquid average of `field`, sum over cells of (liquid volume) f / (liquid volume), m^3
+/// weights. Uncut interfacial cells are split into 2^3 sub-boxes weighted by the liquid fraction
+/// of their PLIC plane in each (exact liquid volume per cell, the field at the sub-box centres);
+/// pure and cut cells take f at the cell centre. With f(x) = x it is the liquid's centroid, with
+/// the velocity field the rate of that centroid (Reynolds transport: d/dt int x dV = int u dV).
+inline Eigen::Vector3d liquid_average(const mesher::CutCellGrid& grid, const std::vector<double>& c,
+                                      const PointField& field) {
+  const std::vector<InterfacePlane> planes = reconstruct_interface(grid, c);
+  const double h = grid.spacing;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double volume = 0.0;
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) {
+        const std::size_t n = grid.cell_index(i, j, k);
+        const double liquid = c[n] * grid.open_volume_fraction[n];
+        if (!(liquid > 0.0)) {
+          continue;
+        }
+        volume += liquid;
+        if (planes[n].normal.isZero() || grid.open_volume_fraction[n] < 1.0) {
+          sum += liquid * field(grid.cell_centre(i, j, k));
+          continue;
+        }
+        const Eigen::Vector3d lower = grid.origin + h * Eigen::Vector3d(i, j, k);
+        for (int s = 0; s < 8; ++s) {
+          const Eigen::Vector3d sub(0.5 * (s & 1), 0.5 * ((s >> 1) & 1), 0.5 * ((s >> 2) & 1));
+          const double fraction =
+              box_liquid_fraction(planes[n], sub, Eigen::Vector3d::Constant(0.5));
+          sum += 0.125 * fraction * field(lower + h * (sub + Eigen::Vector3d::Constant(0.25)));
+        }
+      }
+    }
+  }
+  return sum / volume;
+}
+
+inline Eigen::Vector3d liquid_centroid(const mesher::CutCellGrid& grid,
+                                       const std::vector<double>& c) {
+  return liquid_average(grid, c, [](const Eigen::Vector3d& x) { return x; });
 }
 
 /// Observed order of convergence between errors at spacings h and h/2.

@@ -1,7 +1,16 @@
-// Translation and solid-body rotation of a sphere in a closed box (issue 3, advection), and the
+// Translation and solid-body rotation of a sphere in a closed box, and the
 // thread-count independence of the advection. The box walls carry no flux (open area 0); the
 // velocity is uniform/rigid inside, so only the gas-filled wall cells see a non-zero divergence,
 // where c = c_c = 0 keeps c = 0 exactly.
+//
+// Both motions are also checked where the sphere has moved (the translated sphere; the rotation at
+// half a turn, 0.4 m = 12.8 h from its start): the L1 error against the exactly moved sphere and
+// the liquid centroid against the analytically moved one. Tolerances from what the scheme must
+// resolve, not from its error: L1 <= A h / 4 at half a turn (A = 4 pi R^2: the interface on average
+// within a quarter cell of the exact one; a rigid shift d gives L1 ~ A d / 2), the centroid within
+// h / 10 (advection moves the centroid with the flow; the error of a consistent scheme is
+// symmetric smearing, which does not move it). A velocity 10 % off misplaces the centroid by 1.3 h
+// (rotation) and 2.2 h (translation).
 
 #include "vof_test_fields.hpp"
 
@@ -15,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 namespace {
 
@@ -26,17 +36,24 @@ constexpr double pi = 3.14159265358979323846;
 struct Outcome {
   double l1_error, volume_change, c_min, c_max;
   int steps;
+  std::vector<double> c; ///< at the end
 };
 
-// Advects c0 for `duration` with the steady field u (CFL 0.5) and compares with c_exact.
+// Advects c0 for `duration` with the steady field u (CFL 0.5) and compares with c_exact; with
+// `halfway`, an even number of steps and c at duration / 2 stored there.
 Outcome advect(const mesher::CutCellGrid& grid, const std::array<std::vector<double>, 3>& u,
-               double duration, std::vector<double> c, const std::vector<double>& c_exact) {
+               double duration, std::vector<double> c, const std::vector<double>& c_exact,
+               std::vector<double>* halfway = nullptr) {
   const double dt_limit = 0.5 * grid.spacing / vof::max_sweep_courant_number(grid, u, grid.spacing);
-  const int steps = static_cast<int>(std::ceil(duration / dt_limit));
+  const int steps = halfway ? 2 * static_cast<int>(std::ceil(0.5 * duration / dt_limit))
+                            : static_cast<int>(std::ceil(duration / dt_limit));
   const double dt = duration / steps;
   const double volume0 = vof::liquid_volume(grid, c);
-  Outcome out{0.0, 0.0, 1.0, 0.0, steps};
+  Outcome out{0.0, 0.0, 1.0, 0.0, steps, {}};
   for (int step = 0; step < steps; ++step) {
+    if (halfway && step == steps / 2) {
+      *halfway = c;
+    }
     vof::advect_volume_fraction(grid, u, dt, step, c, nullptr);
     const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
     out.c_min = std::min(out.c_min, *lo);
@@ -44,6 +61,7 @@ Outcome advect(const mesher::CutCellGrid& grid, const std::array<std::vector<dou
   }
   out.l1_error = vof::test::l1_error(grid, c, c_exact);
   out.volume_change = std::abs(vof::liquid_volume(grid, c) - volume0) / volume0;
+  out.c = std::move(c);
   return out;
 }
 
@@ -51,6 +69,17 @@ std::vector<double> sphere(const mesher::CutCellGrid& grid, const Eigen::Vector3
                            double radius) {
   return vof::volume_fraction_from_level_set(
       grid, [&](const Eigen::Vector3d& x) { return (x - centre).norm() - radius; }, 4);
+}
+
+// The centroid of c against the exact centroid `exact` of the body that started at `start`.
+void expect_centroid(const char* name, const mesher::CutCellGrid& grid,
+                     const std::vector<double>& c, const Eigen::Vector3d& start,
+                     const Eigen::Vector3d& exact) {
+  const Eigen::Vector3d centroid = vof::test::liquid_centroid(grid, c);
+  const double error = (centroid - exact).norm() / grid.spacing;
+  std::cout << name << ": centroid moved " << (centroid - start).norm() << " m (exact "
+            << (exact - start).norm() << " m), error measured " << error << " h, tolerance 0.1 h\n";
+  EXPECT_LT(error, 0.1);
 }
 
 void print(const char* name, const Outcome& o, double l1_tolerance) {
@@ -70,10 +99,13 @@ TEST(VofTranslation, DiagonalTranslationOfASphereAt32Cubed) {
   }
   const double duration = 0.4;
   const Eigen::Vector3d start(0.3, 0.3, 0.3);
-  const Outcome o = advect(grid, u, duration, sphere(grid, start, 0.15),
-                           sphere(grid, start + duration * velocity, 0.15));
+  const std::vector<double> c0 = sphere(grid, start, 0.15);
+  const std::vector<double> c_end = sphere(grid, start + duration * velocity, 0.15);
+  const Outcome o = advect(grid, u, duration, c0, c_end);
   const double tolerance = 6e-4; // sphere volume 1.41e-2 m^3
   print("translation 32^3, R = 4.8 h, 0.4 m along (1,1,1)", o, tolerance);
+  const Eigen::Vector3d centroid0 = vof::test::liquid_centroid(grid, c0);
+  expect_centroid("translation 32^3", grid, o.c, centroid0, centroid0 + duration * velocity);
   EXPECT_LT(o.l1_error, tolerance);
   EXPECT_LE(o.volume_change, 1e-12);
   EXPECT_GE(o.c_min, -1e-12);
@@ -94,9 +126,23 @@ TEST(VofRotation, OneRevolutionAboutTheBodyDiagonalAt32Cubed) {
       vof::test::face_velocity_from_potential(grid, potential);
   const Eigen::Vector3d sphere_centre = centre + 0.2 * Eigen::Vector3d(1.0, -1.0, 0.0).normalized();
   const std::vector<double> c0 = sphere(grid, sphere_centre, 0.15);
-  const Outcome o = advect(grid, u, 1.0, c0, c0);
+  std::vector<double> c_half;
+  const Outcome o = advect(grid, u, 1.0, c0, c0, &c_half);
   const double tolerance = 1.5e-3;
   print("rotation 32^3, R = 4.8 h, one turn about (1,1,1)", o, tolerance);
+  // Half a turn about the axis through `centre`: r -> 2 (axis . r) axis - r.
+  auto half_turn = [&](const Eigen::Vector3d& x) {
+    const Eigen::Vector3d r = x - centre;
+    return Eigen::Vector3d(centre + 2.0 * axis.dot(r) * axis - r);
+  };
+  const double l1_half =
+      vof::test::l1_error(grid, c_half, sphere(grid, half_turn(sphere_centre), 0.15));
+  const double l1_half_tolerance = 0.25 * grid.spacing * 4.0 * pi * 0.15 * 0.15;
+  std::cout << "rotation 32^3, half a turn: L1 error against the rotated sphere measured "
+            << l1_half << " m^3, tolerance A h / 4 = " << l1_half_tolerance << " m^3\n";
+  EXPECT_LT(l1_half, l1_half_tolerance);
+  const Eigen::Vector3d centroid0 = vof::test::liquid_centroid(grid, c0);
+  expect_centroid("rotation 32^3, half a turn", grid, c_half, centroid0, half_turn(centroid0));
   EXPECT_LT(o.l1_error, tolerance);
   EXPECT_LE(o.volume_change, 1e-12);
   EXPECT_GE(o.c_min, -1e-12);

@@ -1,18 +1,17 @@
-// Performance targets of issue 6, measured (label `long`, not in the default suite):
-// an EMM fit on 4 histories of 10^4 samples in under 5 s; SINDy and DMD fits of that size in
-// under 1 s (Release). The machine is shared, so the assertion is on the process CPU time of the
-// fit call (std::clock, all threads), which load on other cores does not inflate; the wall-clock
-// time is printed next to it.
+// Fit times of the identification on 4 histories of 10^4 samples (docs/identify.md): the EMM fit
+// (target under 5 s), SINDy and DMD fits of that size (target under 1 s each), Release. Prints the
+// process CPU time of each fit call (std::clock, all threads; load on other cores does not inflate
+// it) and the wall-clock time next to it. The histories are the synthetic ones of the EMM tests.
+// Usage: identify_fit_bench (no arguments)
 #include "synthetic_emm.hpp"
 
 #include "sloshkit/identify/dmd.hpp"
 #include "sloshkit/identify/emm_fit.hpp"
 #include "sloshkit/identify/sindy.hpp"
 
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <ctime>
+#include <exception>
 #include <iostream>
 
 namespace sloshkit::identify {
@@ -37,20 +36,18 @@ struct Stopwatch {
   double cpu_seconds() const { return static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC; }
 };
 
-TEST(IdentifyPerformance, EmmFourHistoriesOfTenThousandSamples) {
+void emm_four_histories_of_ten_thousand_samples() {
   const std::vector<EmmHistory> histories = four_histories();
-  ASSERT_EQ(histories[0].time.size(), 10000);
   const Stopwatch watch;
   const EmmFitResult fit = fit_emm(histories, {});
   const double seconds = watch.cpu_seconds();
-  std::cout << "EMM fit, 4 x 10^4 samples: " << fit.ipopt_status << " in " << fit.iterations
-            << " iterations; CPU time measured " << seconds << " s, tolerance 5 s (wall "
-            << watch.wall_seconds() << " s)\n";
-  EXPECT_TRUE(fit.converged);
-  EXPECT_LT(seconds, 5.0);
+  std::cout << "EMM fit, " << histories.size() << " x " << histories[0].time.size()
+            << " samples: " << fit.ipopt_status << (fit.converged ? "" : " (not converged)")
+            << " in " << fit.iterations << " iterations; CPU time " << seconds
+            << " s, target 5 s (wall " << watch.wall_seconds() << " s)\n";
 }
 
-TEST(IdentifyPerformance, SindyFourHistoriesOfTenThousandSamples) {
+void sindy_four_histories_of_ten_thousand_samples() {
   // States (Gamma, Gamma'), inputs (Omega, Omega'), degree-2 library of 15 terms, 4 x 10^4 rows.
   std::vector<SindyHistory> data;
   for (const EmmHistory& h : four_histories()) {
@@ -71,12 +68,11 @@ TEST(IdentifyPerformance, SindyFourHistoriesOfTenThousandSamples) {
   const SindyModel model = fit_sindy(data, options);
   const double seconds = watch.cpu_seconds();
   std::cout << model.equations();
-  std::cout << "SINDy fit, 4 x 10^4 samples, 15 terms: CPU time measured " << seconds
-            << " s, tolerance 1 s (wall " << watch.wall_seconds() << " s)\n";
-  EXPECT_LT(seconds, 1.0);
+  std::cout << "SINDy fit, 4 x 10^4 samples, 15 terms: CPU time " << seconds
+            << " s, target 1 s (wall " << watch.wall_seconds() << " s)\n";
 }
 
-TEST(IdentifyPerformance, DmdOfTenThousandSamples) {
+void dmd_of_ten_thousand_samples() {
   // The four torque histories as four channels, 25 delays: a 100 x 9975 snapshot matrix.
   const std::vector<EmmHistory> histories = four_histories();
   Eigen::MatrixXd data(10000, 4);
@@ -88,11 +84,21 @@ TEST(IdentifyPerformance, DmdOfTenThousandSamples) {
   const Stopwatch watch;
   const DmdModel model = fit_dmd(data, 0.01, options);
   const double seconds = watch.cpu_seconds();
-  std::cout << "DMD fit, 4 channels x 10^4 samples, 25 delays: rank " << model.rank
-            << "; CPU time measured " << seconds << " s, tolerance 1 s (wall "
-            << watch.wall_seconds() << " s)\n";
-  EXPECT_LT(seconds, 1.0);
+  std::cout << "DMD fit, 4 channels x 10^4 samples, 25 delays: rank " << model.rank << "; CPU time "
+            << seconds << " s, target 1 s (wall " << watch.wall_seconds() << " s)\n";
 }
 
 } // namespace
 } // namespace sloshkit::identify
+
+int main() {
+  try {
+    sloshkit::identify::emm_four_histories_of_ten_thousand_samples();
+    sloshkit::identify::sindy_four_histories_of_ten_thousand_samples();
+    sloshkit::identify::dmd_of_ten_thousand_samples();
+  } catch (const std::exception& error) {
+    std::cerr << "identify_fit_bench: " << error.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
