@@ -120,6 +120,25 @@ sloshkit::vof::Stencil27 plane_stencil(const Eigen::Vector3d& n, const Eigen::Ve
   return s;
 }
 
+// The heights along the axis of the largest |n| are exact (each column's sum is the plane's mean
+// height over the column, which for a plane is its height at the column centre, so the centred
+// difference is exact) when the plane n . (x - p) = 0 stays inside every column of the 3x3x3 block
+// (|height| < 3/2 at the four corners of the column's cross-section).
+bool heights_are_exact(const Eigen::Vector3d& n, const Eigen::Vector3d& p) {
+  int axis = 0;
+  n.cwiseAbs().maxCoeff(&axis);
+  const int t1 = (axis + 1) % 3, t2 = (axis + 2) % 3;
+  for (const double x1 : {-1.5, -0.5, 0.5, 1.5}) {
+    for (const double x2 : {-1.5, -0.5, 0.5, 1.5}) {
+      const double height = p[axis] - (n[t1] * (x1 - p[t1]) + n[t2] * (x2 - p[t2])) / n[axis];
+      if (std::abs(height) >= 1.5) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 TEST(PlicPlane, MixedYoungsCentredIsExactForPlanesAndBeatsYoungs) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> component(-1.0, 1.0);
@@ -147,6 +166,43 @@ TEST(PlicPlane, MixedYoungsCentredIsExactForPlanesAndBeatsYoungs) {
             << myc_sum / count << " rad (max " << myc_worst << "), Youngs mean "
             << youngs_sum / count << " rad; tolerance: MYC mean < Youngs mean / 5\n";
   EXPECT_LT(myc_sum, 0.2 * youngs_sum);
+}
+
+// Where the heights are exact the centred candidate is the plane's normal, and MYC must return it
+// to round-off (Aulisa et al. 2007: the centred scheme reconstructs planes exactly when the
+// columns hold the whole transition). Planes n = (a, b, 1) up to axis order and signs, |a|, |b|
+// <= 0.4, through a point p with |p_i| <= 0.1: over the block (|x_i - p_i| <= 1.6) the plane
+// stays within 0.1 + 2 x 0.4 x 1.6 = 1.38 < 1.5 of the centre, so every plane qualifies (checked).
+TEST(PlicPlane, MixedYoungsCentredIsExactWhereTheHeightsAreExact) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> slope(-0.4, 0.4);
+  std::uniform_real_distribution<double> shift(-0.1, 0.1);
+  std::uniform_int_distribution<int> pick(0, 5);
+  double worst = 0.0;
+  int exact_heights = 0, planes = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const int axis = pick(rng) % 3;
+    Eigen::Vector3d n;
+    n[axis] = pick(rng) % 2 == 0 ? 1.0 : -1.0;
+    n[(axis + 1) % 3] = slope(rng);
+    n[(axis + 2) % 3] = slope(rng);
+    n /= n.lpNorm<1>();
+    const Eigen::Vector3d point(shift(rng), shift(rng), shift(rng));
+    const sloshkit::vof::Stencil27 s = plane_stencil(n, point);
+    if (s[13] < 1e-6 || s[13] > 1 - 1e-6) {
+      continue;
+    }
+    ++planes;
+    exact_heights += heights_are_exact(n, point) ? 1 : 0;
+    const Eigen::Vector3d myc = sloshkit::vof::mixed_youngs_centred_normal(s);
+    worst = std::max(worst, (myc - n).lpNorm<1>());
+  }
+  std::cout << planes << " planes, " << exact_heights
+            << " with exact heights; MYC normal (unit L1) error measured max " << worst
+            << ", tolerance 1e-12 (round-off)\n";
+  EXPECT_EQ(exact_heights, planes);
+  EXPECT_GE(planes, 400);
+  EXPECT_LT(worst, 1e-12);
 }
 
 } // namespace
