@@ -26,13 +26,14 @@ namespace sloshkit::vof {
 namespace {
 
 struct DropResult {
-  double velocity_end = 0.0;       // max|u| sqrt(rho_l D/sigma) at t_end
-  double velocity_peak = 0.0;      // max over the run
-  double pressure_jump = 0.0;      // mean p inside - mean p outside, Pa
-  double curvature_error = 0.0;    // max |kappa - 2/R| / (2/R) over interfacial cells at t = 0
-  double centroid_drift = 0.0;     // max over the run of |drop centroid - start| / h
-  int capillary_steps = 0;         // steps whose dt was set by the capillary limit
-  double capillary_dt_error = 0.0; // max |dt / sqrt((rho_l+rho_g) h^3/(2 pi sigma)) - 1| there
+  double velocity_end = 0.0;         // max|u| sqrt(rho_l D/sigma) at t_end
+  double velocity_peak = 0.0;        // max over the run
+  double pressure_jump = 0.0;        // mean p inside - mean p outside, Pa
+  double curvature_error = 0.0;      // max |kappa - 2/R| / (2/R) over interfacial cells at t = 0
+  double mean_curvature_error = 0.0; // |mean kappa / (2/R) - 1| over the same cells
+  double centroid_drift = 0.0;       // max over the run of |drop centroid - start| / h
+  int capillary_steps = 0;           // steps whose dt was set by the capillary limit
+  double capillary_dt_error = 0.0;   // max |dt / sqrt((rho_l+rho_g) h^3/(2 pi sigma)) - 1| there
   double time = 0.0;
   int steps = 0;
 };
@@ -89,12 +90,18 @@ DropResult run_drop(const Fluids& fluids, double diameter, double diameter_in_ce
   DropResult result;
   const double exact_curvature = (two_dimensional ? 1.0 : 2.0) / radius;
   const CurvatureField field = curvature(grid, c);
+  double curvature_sum = 0.0;
+  int curvature_cells = 0;
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (field.method[i] != CurvatureMethod::none) {
       result.curvature_error =
           std::max(result.curvature_error, std::abs(field.curvature[i] / exact_curvature - 1.0));
+      curvature_sum += field.curvature[i];
+      ++curvature_cells;
     }
   }
+  result.mean_curvature_error =
+      std::abs(curvature_sum / std::max(curvature_cells, 1) / exact_curvature - 1.0);
   FluidState state = solver.make_state(c);
   const double velocity_scale = std::sqrt(fluids.liquid_density * diameter / sigma);
   const FrameMotion zero_g;
@@ -173,7 +180,13 @@ void check_static_drop(double diameter_in_cells, double end_time_in_viscous_time
               two_dimensional ? "2-D" : "3-D",
               setup.on_corner ? "on a corner, symmetry planes" : "in the middle of the box",
               diameter_in_cells, r.steps, r.time, end_time_in_viscous_times);
-  std::printf("  initial max relative curvature error %.3e\n", r.curvature_error);
+  // The jump is sigma times the computed curvature, so the initial mean curvature must already be
+  // within the jump's tolerance of 2/R (1/R in 2-D). The max is printed: it is set by the few
+  // mixed-height cells, whose bias does not converge (curvature_sphere_test.cpp).
+  std::printf("  initial curvature over the interfacial cells: mean relative error measured %.3e, "
+              "tolerance %.3e (the jump's); max %.3e\n",
+              r.mean_curvature_error, tolerance.pressure, r.curvature_error);
+  EXPECT_LT(r.mean_curvature_error, tolerance.pressure);
   std::printf("  pressure jump %.6f vs the Laplace jump %.6f: relative error measured %.3e, "
               "tolerance %.3e\n",
               r.pressure_jump, exact_jump, jump_error, tolerance.pressure);
