@@ -1,7 +1,7 @@
-// Sessile drops in zero gravity (issue 4 validation 4; VALIDATION.md 2.3, the 3-D analogue of the
-// Gerris test suite's test/sessile): a drop on the bottom wall of a box, started as a spherical cap
-// of the wrong angle, relaxes to the spherical cap that meets the wall at the imposed static angle
-// theta. The cap of sphere radius R has
+// Sessile drops in zero gravity (the 3-D analogue of the Gerris test suite's test/sessile): a drop
+// on the bottom wall of a box, started as a spherical cap of the wrong angle, relaxes to the
+// spherical cap that meets the wall at the imposed static angle theta. The cap of sphere radius R
+// has
 //
 //   height H = R (1 - cos theta),  base radius a = R sin theta,  tan(theta / 2) = H / a,
 //   volume V = pi R^3 (2 - 3 cos theta + cos^3 theta) / 3.
@@ -11,13 +11,23 @@
 // volume pi R^3 f(theta) / 3 is compared with the liquid volume. rho = 1 both phases, sigma = 1,
 // mu = 0.1 (Ohnesorge number 0.1 on R), free-slip walls.
 //
-// Tolerances: the equilibrium has a uniform computed curvature, so the contact-cell curvature
-// error of the model (st_contact_curvature_test: 6 % at 40 deg on exact caps at R/h = 12, up to
-// 15 % in off-axis contact cells; 0.3 % at 90 deg, 0.9 % at 120 deg) shifts the relaxed angle.
-// Measured (numbers beside each test): 3.4-3.8 deg at 40 deg, 0.7 deg at 90 deg, 6.9 deg at
-// 120 deg; the tolerances are about 1.5 times those. At R/h = 8 the 90 deg drop is off by 8.7 deg
-// (too coarse for the contact cells). Default suite: 40 and 90 deg at R/h = 10; long: 40 deg at
-// R/h = 12 and 16, 120 deg at R/h = 10.
+// Tolerances, from the resolution rather than from this code's error: the relaxed drop must be
+// the exact cap to within a quarter cell in its height H and base radius a (the interface on
+// average within h / 4 of its place, as in the advection tests). Through theta = 2 atan(H / a)
+// that allows
+//
+//   delta theta = 2 cos^2(theta / 2) (1 + tan(theta / 2)) (h / 4) / a,   a = R sin(theta)
+//
+// (5.4 deg at 40 deg and R/h = 10, 4.5 at R/h = 12, 3.4 at 16; 2.9 deg at 90 deg; 2.3 deg at 120
+// deg), and through V = pi R^3 f(theta) / 3 with R within h / 4 a cap relation within 3 (h / 4) /
+// R. The contact-cell curvature error of the model (st_contact_curvature_test: 6 % at 40 deg on
+// exact caps at R/h = 12) is what shifts the relaxed angle. Measured (beside each test): 3.4-3.8
+// deg at 40 deg, 0.7 deg at 90 deg, 6.9 deg at 120 deg (the long 120 deg test fails its 2.3 deg).
+// The kinetic energy must fall below 0.05 of its peak by the end: the l = 2 shape mode of a free
+// drop decays as exp(-5 nu t / R^2) (Lamb 1932, sec. 355), nu = 0.1 m^2/s, so its energy by t = 3 s
+// is exp(-3) = 0.05 of the peak (the gas, as viscous as the liquid, only adds damping). At R/h = 8
+// the 90 deg drop is off by 8.7 deg (too coarse for the contact cells). Default suite: 40 and 90
+// deg at R/h = 10; long: 40 deg at R/h = 12 and 16, 120 deg at R/h = 10.
 
 #include "st_contact_fit.hpp"
 
@@ -134,10 +144,15 @@ SessileResult run_sessile(double theta, double initial_angle, int cells_per_radi
   return result;
 }
 
-void check_sessile(double theta_deg, double initial_deg, int cells_per_radius, double end_time,
-                   double angle_tolerance_deg, double volume_tolerance) {
-  const SessileResult r =
-      run_sessile(theta_deg * pi / 180, initial_deg * pi / 180, cells_per_radius, end_time);
+void check_sessile(double theta_deg, double initial_deg, int cells_per_radius, double end_time) {
+  const double theta = theta_deg * pi / 180;
+  const double quarter_cell = 0.25 / cells_per_radius; // h / 4 with R = 1
+  const double half = 0.5 * theta;
+  const double angle_tolerance_deg = 2.0 * std::cos(half) * std::cos(half) *
+                                     (1.0 + std::tan(half)) * quarter_cell / std::sin(theta) * 180 /
+                                     pi;
+  const double volume_tolerance = 3.0 * quarter_cell;
+  const SessileResult r = run_sessile(theta, initial_deg * pi / 180, cells_per_radius, end_time);
   const double angle_error = std::abs(r.angle * 180 / pi - theta_deg);
   std::printf("  contact angle from 2 atan(H/a): %.2f deg vs %.0f deg: error measured %.2f deg, "
               "tolerance %.2f deg\n",
@@ -149,32 +164,33 @@ void check_sessile(double theta_deg, double initial_deg, int cells_per_radius, d
   EXPECT_LT(angle_error, angle_tolerance_deg);
   EXPECT_LT(r.volume_error, volume_tolerance);
   EXPECT_LT(r.run.volume_drift, 1e-10);
-  std::printf("  kinetic energy end / peak measured %.3e, tolerance 1e-1\n",
+  std::printf("  kinetic energy end / peak measured %.3e, tolerance 5e-2\n",
               r.run.kinetic_energy_end / r.run.kinetic_energy_peak);
-  EXPECT_LT(r.run.kinetic_energy_end, 0.1 * r.run.kinetic_energy_peak);
+  EXPECT_LT(r.run.kinetic_energy_end, 0.05 * r.run.kinetic_energy_peak);
 }
 
 #ifndef SLOSHKIT_ST_LONG
 // Measured: 3.39 deg, 1.44e-2 (29 s on a loaded machine).
 TEST(SessileDrop, FortyDegreesFromAHemisphere) {
-  check_sessile(40.0, 90.0, 10, 3.0, 6.0, 5e-2);
+  check_sessile(40.0, 90.0, 10, 3.0);
 }
 // Measured: 0.71 deg, 2.0e-3.
 TEST(SessileDrop, NinetyDegreesFromASixtyDegreeCap) {
-  check_sessile(90.0, 60.0, 10, 3.0, 3.0, 3e-2);
+  check_sessile(90.0, 60.0, 10, 3.0);
 }
 #else
 // Measured: 3.84 deg, 1.23e-2.
 TEST(SessileDrop, FortyDegreesFromAHemisphereAtROverH12) {
-  check_sessile(40.0, 90.0, 12, 4.0, 6.0, 5e-2);
+  check_sessile(40.0, 90.0, 12, 4.0);
 }
-// Measured: 6.88 deg, 7.0e-2 (the overhanging cap: its contact cells see the fewest heights).
+// Measured: 6.88 deg, 7.0e-2 (the overhanging cap: its contact cells see the fewest heights);
+// fails its 2.3 deg.
 TEST(SessileDrop, HundredTwentyDegreesFromAHemisphere) {
-  check_sessile(120.0, 90.0, 10, 3.0, 9.0, 1e-1);
+  check_sessile(120.0, 90.0, 10, 3.0);
 }
 // Not yet measured (R/h = 16).
 TEST(SessileDrop, FortyDegreesFromAHemisphereAtROverH16) {
-  check_sessile(40.0, 90.0, 16, 4.0, 4.0, 3e-2);
+  check_sessile(40.0, 90.0, 16, 4.0);
 }
 #endif
 
