@@ -1,5 +1,5 @@
-// Height-function curvature of a sphere (issue 4; VALIDATION.md 3.a gives the Gerris/Basilisk
-// 2-D figures: relative curvature error rms 3.1e-3 / max 1.3e-2 at D/h = 12.8 and 4.9e-4 / 3.0e-3
+// Height-function curvature of a sphere (the Gerris/Basilisk curvature test gives the 2-D
+// figures: relative curvature error rms 3.1e-3 / max 1.3e-2 at D/h = 12.8 and 4.9e-4 / 3.0e-3
 // at D/h = 25.6). kappa = 2/R for a liquid sphere of radius R; volume fractions by sub-cell
 // integration (leaves of R/320), sphere centres offset from the grid by fixed irrational amounts.
 // The cells with a full 3x3 block of heights converge at second order; the few cells fitted by
@@ -72,7 +72,13 @@ Errors sphere_curvature_error(double radius_in_cells, bool inverted) {
 
 TEST(CurvatureSphere, HeightFunctionCurvatureConvergesForSpheresAndBubbles) {
   const double radii[3] = {5.0, 10.0, 20.0};
-  // Tolerances: rms / max relative error per resolution, and observed orders of the rms error.
+  // The accuracy demand is the observed order (>= 1.5 for the rms and the height-function max,
+  // below). The magnitudes are regression guards at about 1.25 times today's error (rms 5.3e-2,
+  // 1.6e-2, 3.9e-3; max 0.135, 0.152, 0.102; height-function max 4.9e-2, 2.0e-2, 4.1e-3), not an
+  // accuracy bound: the independent reference, the Gerris/Basilisk 2-D figures above (rms 3.1e-3,
+  // max 1.3e-2 at D/h 12.8), is 3-5 times smaller, and before the pinned mixed-height fit this
+  // code had rms 1.7e-2, 5.3e-3, 1.5e-3 and max 9.5e-2, 3.4e-2, 1.5e-2 (that fit trades them for
+  // the static drop's stability, docs/vof_solver.md).
   const double rms_tolerance[3] = {6.5e-2, 2e-2, 5e-3};
   const double max_tolerance[3] = {0.18, 0.18, 0.13};
   const double max_heights_tolerance[3] = {6e-2, 2.5e-2, 5e-3};
