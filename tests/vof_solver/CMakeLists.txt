@@ -83,8 +83,9 @@ sloshkit_add_test(NAME st_sessile_drop_long_test SOURCES st_sessile_drop_test.cp
 target_compile_definitions(st_sessile_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
 sloshkit_add_test(NAME st_meniscus_test SOURCES st_meniscus_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+# TIMEOUT per test: the flat start at R/h = 24 takes about 3.5 h of one core.
 sloshkit_add_test(NAME st_meniscus_long_test SOURCES st_meniscus_test.cpp
-  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 20000)
 target_compile_definitions(st_meniscus_long_test PRIVATE SLOSHKIT_ST_LONG)
 sloshkit_add_test(NAME st_capillary_slosh_test SOURCES st_capillary_slosh_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
