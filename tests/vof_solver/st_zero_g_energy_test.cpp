@@ -1,5 +1,5 @@
-// Energy budget of zero-g capillary relaxation in the SPICEsat tank (issue 4 validation 6, the
-// default-suite part; the 20 s run is st_contact_spicesat_long_test).
+// Energy budget of zero-g capillary relaxation in the SPICEsat tank (the default-suite part; the
+// 20 s run is st_contact_spicesat_long_test).
 //
 // Physically the total energy E = K + sigma (A_lg - cos(theta) A_wet) cannot grow: dE/dt =
 // -(viscous dissipation) (interface_energy.hpp). Discretely three things are measured on the "both
@@ -53,6 +53,10 @@ TEST(ZeroGEnergy, BothEndsRelaxationReleasesEnergy) {
   const test::ZeroGRun run =
       test::run_zero_g(spec, end_time, test::env_or("ST_ZG_PRINT", 0.05), true);
   const double sigma_area = spec.surface_tension * run.initial.interface_area;
+  // Not an energy accuracy bound: twice the noise of the geometric area measure (6.5 % of sigma
+  // A_lg), about ten times the peak kinetic energy, so checks 1 and 2 only catch gross energy
+  // creation. The energy accounting of the flow itself is check 3 (1 % of max W_sigma), which does
+  // not use the area; a tighter check 1 needs an area measure without the cut-cell swings.
   const double tolerance = 0.15 * sigma_area;
   const double e0 = run.initial.surface_energy;
   double energy_excess = -1e300, work_excess = -1e300, max_work = 0.0, peak_kinetic = 0.0;
