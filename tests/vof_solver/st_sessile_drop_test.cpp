@@ -170,11 +170,11 @@ void check_sessile(double theta_deg, double initial_deg, int cells_per_radius, d
 }
 
 #ifndef SLOSHKIT_ST_LONG
-// Measured: 3.39 deg, 1.44e-2 (29 s on a loaded machine).
+// Measured: 3.76 deg, 1.55e-2, kinetic energy ratio 7.0e-7 (9 s of one core).
 TEST(SessileDrop, FortyDegreesFromAHemisphere) {
   check_sessile(40.0, 90.0, 10, 3.0);
 }
-// Measured: 0.71 deg, 2.0e-3.
+// Measured: 0.45 deg, 4.8e-3, kinetic energy ratio 4.6e-2.
 TEST(SessileDrop, NinetyDegreesFromASixtyDegreeCap) {
   check_sessile(90.0, 60.0, 10, 3.0);
 }
@@ -183,8 +183,8 @@ TEST(SessileDrop, NinetyDegreesFromASixtyDegreeCap) {
 TEST(SessileDrop, FortyDegreesFromAHemisphereAtROverH12) {
   check_sessile(40.0, 90.0, 12, 4.0);
 }
-// Measured: 6.88 deg, 7.0e-2 (the overhanging cap: its contact cells see the fewest heights);
-// fails its 2.3 deg.
+// Measured: 6.43 deg, 6.78e-2, kinetic energy ratio 6.4e-3 (the overhanging cap: its contact
+// cells see the fewest heights); fails its 2.26 deg.
 TEST(SessileDrop, HundredTwentyDegreesFromAHemisphere) {
   check_sessile(120.0, 90.0, 10, 3.0);
 }
