@@ -21,7 +21,7 @@
 // (5.4 deg at 40 deg and R/h = 10, 4.5 at R/h = 12, 3.4 at 16; 2.9 deg at 90 deg; 2.3 deg at 120
 // deg), and through V = pi R^3 f(theta) / 3 with R within h / 4 a cap relation within 3 (h / 4) /
 // R. The contact-cell curvature error of the model (st_contact_curvature_test: 6 % at 40 deg on
-// exact caps at R/h = 12) is what shifts the relaxed angle. Measured (beside each test): 3.4-3.8
+// exact caps at R/h = 12) is what shifts the relaxed angle. Measured (beside each test): 3.8-5.0
 // deg at 40 deg, 0.7 deg at 90 deg, 6.9 deg at 120 deg (the long 120 deg test fails its 2.3 deg).
 // The kinetic energy must fall below 0.05 of its peak by the end: the l = 2 shape mode of a free
 // drop decays as exp(-5 nu t / R^2) (Lamb 1932, sec. 355), nu = 0.1 m^2/s, so its energy by t = 3 s
@@ -179,7 +179,7 @@ TEST(SessileDrop, NinetyDegreesFromASixtyDegreeCap) {
   check_sessile(90.0, 60.0, 10, 3.0);
 }
 #else
-// Measured: 3.84 deg, 1.23e-2.
+// Measured: 5.00 deg, 1.16e-2, kinetic energy ratio 1.3e-5 (1152 steps, 26 s): fails its 4.47 deg.
 TEST(SessileDrop, FortyDegreesFromAHemisphereAtROverH12) {
   check_sessile(40.0, 90.0, 12, 4.0);
 }
@@ -188,7 +188,9 @@ TEST(SessileDrop, FortyDegreesFromAHemisphereAtROverH12) {
 TEST(SessileDrop, HundredTwentyDegreesFromAHemisphere) {
   check_sessile(120.0, 90.0, 10, 3.0);
 }
-// Not yet measured (R/h = 16).
+// Measured: 4.37 deg, 7.1e-3, kinetic energy ratio 9.7e-7 (2048 steps, 65 s): fails its 3.35 deg.
+// The 40 deg angle error does not fall with h (3.76, 5.00, 4.37 deg at R/h 10, 12, 16): the
+// contact-cell curvature at 40 deg (st_contact_curvature_test) is the suspect.
 TEST(SessileDrop, FortyDegreesFromAHemisphereAtROverH16) {
   check_sessile(40.0, 90.0, 16, 4.0);
 }
