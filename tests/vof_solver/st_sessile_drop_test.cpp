@@ -22,7 +22,7 @@
 // deg), and through V = pi R^3 f(theta) / 3 with R within h / 4 a cap relation within 3 (h / 4) /
 // R. The contact-cell curvature error of the model (st_contact_curvature_test: 6 % at 40 deg on
 // exact caps at R/h = 12) is what shifts the relaxed angle. Measured (beside each test): 3.8-5.0
-// deg at 40 deg, 0.7 deg at 90 deg, 6.9 deg at 120 deg (the long 120 deg test fails its 2.3 deg).
+// deg at 40 deg, 0.45 deg at 90 deg, 6.4 deg at 120 deg (the long tests fail their bounds).
 // The kinetic energy must fall below 0.05 of its peak by the end: the l = 2 shape mode of a free
 // drop decays as exp(-5 nu t / R^2) (Lamb 1932, sec. 355), nu = 0.1 m^2/s, so its energy by t = 3 s
 // is exp(-3) = 0.05 of the peak (the gas, as viscous as the liquid, only adds damping). At R/h = 8
