@@ -24,7 +24,7 @@ sloshkit_add_test(NAME ns_conservation_test SOURCES ns_conservation_test.cpp
 # vof_solver tests.
 # Pressure Poisson solver (docs/pressure_poisson.md).
 sloshkit_add_test(NAME poisson_box_test SOURCES poisson_box_test.cpp
-  LIBS sloshkit::vof_solver LABELS validation)
+  LIBS sloshkit::vof_solver LABELS validation sanitize)
 sloshkit_add_test(NAME poisson_cut_cell_test SOURCES poisson_cut_cell_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME poisson_density_ratio_test SOURCES poisson_density_ratio_test.cpp
@@ -86,8 +86,9 @@ sloshkit_add_test(NAME ns_contact_line_load_test SOURCES ns_contact_line_load_te
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME st_meniscus_test SOURCES st_meniscus_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+# TIMEOUT per test: the flat start at R/h = 24 takes about 3.5 h of one core.
 sloshkit_add_test(NAME st_meniscus_long_test SOURCES st_meniscus_test.cpp
-  LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
+  LIBS sloshkit::vof_solver LABELS long TIMEOUT 20000)
 target_compile_definitions(st_meniscus_long_test PRIVATE SLOSHKIT_ST_LONG)
 sloshkit_add_test(NAME st_capillary_slosh_test SOURCES st_capillary_slosh_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
