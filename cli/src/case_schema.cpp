@@ -605,8 +605,9 @@ std::vector<Parameter> declare_case_schema() {
   s.push_back(integer(
       "run.coupling_iterations", [](auto& c) -> auto& { return c.run.coupling_iterations; }, "",
       closed(0.0, 50.0), defaults(std::int64_t{1}),
-      "extra rigid-body/plant passes per coupling step (0: explicit slosh load, first order; 1: "
-      "trapezoidal, second order; more converge the added-mass coupling of the pendulum plant)"));
+      "extra rigid-body/plant passes per coupling step (0: one pass, the slosh load at t + dt "
+      "extrapolated from the last two steps, second order; 1: trapezoidal, second order; more "
+      "converge the added-mass coupling of the pendulum plant)"));
 
   // [output]
   s.push_back(path(
