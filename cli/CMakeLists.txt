@@ -49,6 +49,8 @@ target_link_libraries(slosh PRIVATE sloshkit::case_file sloshkit::mesher sloshki
 
 # Operations: batch runner, sweeps, sizing and reports (a library so the tests can reach it).
 add_library(sloshkit_cli_ops STATIC
+  src/case_pads.cpp
+  src/report/pad_map.cpp
   src/cmd_batch.cpp
   src/cmd_sizing.cpp
   src/cmd_report.cpp

@@ -26,6 +26,7 @@
 // gas) and replaces the liquid above; run.cfl is the flow solver's advective Courant limit,
 // run.dt_max the coupling step (the flow solver sub-cycles within it).
 #include "batch/case_status.hpp"
+#include "case_pads.hpp"
 #include "checkpoint_file.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
@@ -151,30 +152,7 @@ coupling::DryBody add_rigid_liquid(coupling::DryBody dry, const FrozenLiquid& li
   return dry;
 }
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kPascalPerPsi = 6894.757293168;
-
-/// The pads of [pads] on the case's tank (InputError when a strip leaves its wall part).
-std::vector<vof::PadPatch> pads_of_case(const Case& the_case, const mesher::Tank& tank) {
-  const PadsSpec& p = the_case.pads;
-  vof::PadLayout layout;
-  layout.pads_per_strip = p.pads_per_strip;
-  layout.size = p.size;
-  layout.wall_strips = p.wall_strips;
-  layout.wall_first_angle = p.wall_first_angle_deg * kPi / 180.0;
-  layout.wall_axial_start = p.wall_axial_start;
-  layout.wall_pitch = p.wall_pitch;
-  layout.cap_strips = p.cap_strips;
-  layout.cap_angle = p.cap_angle_deg * kPi / 180.0;
-  layout.cap_pitch = p.cap_pitch;
-  try {
-    return vof::make_pad_layout(tank, layout);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(the_case.file.string() + ": [pads]: " + e.what() +
-                     " (the defaults are the SPICEsat layout: adjust [pads] to the tank, or set "
-                     "pads.enabled = false)");
-  }
-}
 
 /// The CFD plant of the case: the tank's cut-cell grid, the initial liquid fraction, the fluids,
 /// and the pads of [pads] when enabled.

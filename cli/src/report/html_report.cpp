@@ -3,6 +3,8 @@
 // (psi), |Omega_s'| = |I_sat^-1 Gamma_s| (rad/s^2) and |Omega_s| (rad/s).
 #include "report/html_report.hpp"
 
+#include "report/pad_map.hpp"
+
 #include "report/svg_plot.hpp"
 
 #include <toml++/toml.h>
@@ -220,6 +222,9 @@ CaseData load_case_data(const fs::path& case_dir, const sizing::SensorSuite& sui
   }
   d.history = try_history(case_dir / "out" / "history.csv", d.notes);
   d.pads = try_history(case_dir / "out" / "pads.csv", d.notes);
+  if (d.pads) {
+    d.pad_map = load_pad_map(case_dir, *d.pads, d.notes);
+  }
   for (const char* overlay : {"out/emm_history.csv", "reference/history.csv"}) {
     if (!d.overlay) {
       d.overlay = try_history(case_dir / overlay, d.notes);
@@ -304,7 +309,8 @@ std::string case_report_html(const CaseData& d) {
     html << "<h2>Pad pressure</h2>\n"
          << svg_heat_map(d.pads->columns[0], rows, labels,
                          "Pad pressure relative to tare (rows: pads, in file order)", "psi",
-                         1.0 / sizing::kPascalPerPsi);
+                         1.0 / sizing::kPascalPerPsi)
+         << d.pad_map;
   }
   if (d.sizing) {
     html << "<h2>Sensor sizing</h2>\n" << sizing_table(*d.sizing);

@@ -30,6 +30,7 @@ struct CaseData {
   std::string overlay_source;
   std::optional<sizing::SloshSignals> signals;
   std::optional<sizing::SizingReport> sizing;
+  std::string pad_map; ///< SVG of the pads at the peak time (pad_map.hpp), empty if none
   std::optional<LiquidPictures> liquid;    ///< out/vtk/interface.pvd drawn, if the case has it
   std::optional<double> peak_pad_pressure; ///< Pa
   std::map<std::string, double>

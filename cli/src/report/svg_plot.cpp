@@ -62,6 +62,18 @@ std::vector<std::size_t> thin(const std::vector<double>& y, std::size_t buckets)
 
 } // namespace
 
+std::string diverging_colour(double value, double peak) {
+  const double s = std::clamp(value / peak, -1.0, 1.0);
+  const int fade = static_cast<int>(255.0 * (1.0 - std::abs(s)));
+  char text[16];
+  if (s >= 0.0) {
+    std::snprintf(text, sizeof text, "#ff%02x%02x", fade, fade);
+  } else {
+    std::snprintf(text, sizeof text, "#%02x%02xff", fade, fade);
+  }
+  return text;
+}
+
 std::string html_escape(const std::string& text) {
   std::string escaped;
   for (const char c : text) {
@@ -207,17 +219,7 @@ std::string svg_heat_map(const std::vector<double>& time,
       << "\" font-family=\"sans-serif\" font-size=\"11\" shape-rendering=\"crispEdges\">\n"
       << "<text x=\"" << left << "\" y=\"16\" font-size=\"13\" font-weight=\"bold\">"
       << html_escape(title) << "</text>\n";
-  const auto colour = [peak](double v) {
-    const double s = std::clamp(v / peak, -1.0, 1.0);
-    const int fade = static_cast<int>(255.0 * (1.0 - std::abs(s)));
-    char text[16];
-    if (s >= 0.0) {
-      std::snprintf(text, sizeof text, "#ff%02x%02x", fade, fade);
-    } else {
-      std::snprintf(text, sizeof text, "#%02x%02xff", fade, fade);
-    }
-    return std::string(text);
-  };
+  const auto colour = [peak](double v) { return diverging_colour(v, peak); };
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (std::size_t c = 0; c < columns; ++c) {
       const std::size_t begin = c * samples / columns;

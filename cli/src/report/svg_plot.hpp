@@ -34,6 +34,10 @@ std::string svg_heat_map(const std::vector<double>& time,
                          const std::vector<std::string>& row_labels, const std::string& title,
                          const std::string& unit, double display_scale);
 
+/// A diverging colour for `value` on the scale [-peak, peak]: white at 0, red at +peak, blue at
+/// -peak (clamped beyond), as "#rrggbb".
+std::string diverging_colour(double value, double peak);
+
 /// Ticks covering [low, high]: about `target` nice round values.
 std::vector<double> nice_ticks(double low, double high, int target);
 
