@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -70,12 +71,16 @@ TEST(CfdPlant, FullTankUnderTranslationalAcceleration) {
   EXPECT_LT(std::abs(plant.diagnostics().volume_error), 1e-12);
 }
 
+// Water in the lower half of a box grid (cells in index order), air above.
+std::vector<double> lower_half_full(const mesher::CutCellGrid& grid) {
+  std::vector<double> c(grid.cell_count(), 0.0);
+  std::fill(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(c.size() / 2), 1.0);
+  return c;
+}
+
 TEST(CfdPlant, CheckpointRoundTrip) {
   mesher::CutCellGrid grid = mesher::make_box_grid(Eigen::Vector3i(4, 4, 4), 0.01);
-  std::vector<double> c(grid.cell_count(), 0.0);
-  for (std::size_t n = 0; n < c.size() / 2; ++n) {
-    c[n] = 1.0;
-  }
+  const std::vector<double> c = lower_half_full(grid);
   CfdPlant plant(vof::FlowSolver(grid, water_air()), c);
   vof::FrameMotion m;
   m.origin_acceleration = Eigen::Vector3d(0.1, 0.2, 0.0);
@@ -95,13 +100,10 @@ TEST(CfdPlant, CheckpointRoundTrip) {
 }
 
 TEST(CfdPlant, FlowStepStatisticsCountTheAcceptedSteps) {
-  // Water sloshing in a box under a lateral a_O: the advective limit binds once it moves. Three
-  // accepted coupling steps of 0.02 s, each tried twice (as with one coupling iteration).
+  // Water sloshing in a box under a lateral a_O. Three accepted coupling steps of 0.02 s, each
+  // tried twice (as with one coupling iteration).
   mesher::CutCellGrid grid = mesher::make_box_grid(Eigen::Vector3i(6, 6, 6), 0.01);
-  std::vector<double> c(grid.cell_count(), 0.0);
-  for (std::size_t n = 0; n < c.size() / 2; ++n) {
-    c[n] = 1.0;
-  }
+  const std::vector<double> c = lower_half_full(grid);
   CfdPlant plant(vof::FlowSolver(grid, water_air()), c);
   vof::FrameMotion m;
   m.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
