@@ -10,7 +10,7 @@ target_link_libraries(poisson_bench PRIVATE sloshkit::vof_solver OpenMP::OpenMP_
 add_executable(vof_step_bench vof_step_bench.cpp)
 target_link_libraries(vof_step_bench PRIVATE sloshkit::vof_solver OpenMP::OpenMP_CXX sloshkit_warnings)
 
-# geometric VOF advection (branch vof-advection)
+# Geometric VOF advection (PLIC, split sweeps) on the standard advection tests: docs/vof_advection.md.
 add_executable(vof_advection_bench vof_advection_bench.cpp)
 target_link_libraries(vof_advection_bench PRIVATE sloshkit::vof_solver OpenMP::OpenMP_CXX sloshkit_warnings)
 

@@ -65,7 +65,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 void run(const CutCellGrid& grid, const Variant& variant, int threads, int steps) {
   omp_set_num_threads(threads);
   const double bottom = grid.origin.y() + (grid.cells.y() * grid.spacing - 0.09) * 0.5;
-  const double level0 = bottom + 0.0590387; // 70 % fill, VALIDATION.md sec. 6
+  const double level0 = bottom + 0.0590387; // 70 % fill, docs/benchmarks.md sec. 6
   const auto start = std::chrono::steady_clock::now();
   PressurePoissonSolver solver(grid, variant.options);
   const double analysis = seconds_since(start);

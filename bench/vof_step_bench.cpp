@@ -4,7 +4,7 @@
 // by phase (VOF, momentum, Poisson), the median step, Poisson iterations, the active dt limit and
 // cells x steps per second, for each spacing and thread count.
 //
-// With --zero-g (issue 4's benchmark): the SPICEsat case in orbit instead, zero g, 70 % water in
+// With --zero-g: the SPICEsat case in orbit instead, zero g, 70 % water in
 // the "both ends" state (gas slab across the middle), sigma = 0.0728 N/m, contact angle 40 deg,
 // starting from rest: the capillary force, the curvature and the contact-angle model are in the
 // step.

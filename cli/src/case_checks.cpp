@@ -1,8 +1,9 @@
 // The rules between keys of a case: what a single key's type and range cannot say. Each rule is
 // written once, as its sentence for the documentation (`slosh schema --markdown`) next to the
-// check that enforces it. Tank geometry (ASME flanged and dished head, VALIDATION.md section 6):
-// with R = D/2, crown radius L = dish_factor D and knuckle radius r = knuckle_factor D, the head
-// exists only for r < R <= L, and its depth h = L - sqrt((L - r)^2 - (R - r)^2) then stays below R.
+// check that enforces it. Tank geometry (ASME flanged and dished head, docs/benchmarks.md section
+// 6): with R = D/2, crown radius L = dish_factor D and knuckle radius r = knuckle_factor D, the
+// head exists only for r < R <= L, and its depth h = L - sqrt((L - r)^2 - (R - r)^2) then stays
+// below R.
 #include "case_loading.hpp"
 #include "sloshkit/cli/case_schema.hpp"
 #include "sloshkit/cli/input_error.hpp"

@@ -3,7 +3,7 @@
 // it is required), allowed range and help text. Rules that involve several parameters (knuckle
 // radius below the dish radius, grid fine enough for the tank, files required by a kind...) are in
 // case_checks.cpp. Reference values: the SPICEsat paper (Fogel, Mishra & Burlion, AIAA 2023-1878)
-// as summarised in DESIGN.md.
+// as summarised in docs/equations.md.
 #include "sloshkit/cli/case_schema.hpp"
 
 #include <cstddef>

@@ -11,8 +11,8 @@
 
 namespace sloshkit::cli {
 
-/// The EMM model file of COMMON.md: model = "four_coefficient", tables [x], [y], [z] with
-/// A_s, B_s, C_s, K_s (an absent axis has no slosh).
+/// The EMM model file (docs/coupling.md, `slosh run`): model = "four_coefficient", tables [x], [y],
+/// [z] with A_s, B_s, C_s, K_s (an absent axis has no slosh).
 coupling::EmmModel read_emm_model(const std::filesystem::path& file);
 
 /// The pendulum plant's spring-mass model, from either of two files with model = "spring_mass":

@@ -1,6 +1,7 @@
 // The CFD slosh plant (cfd_plant.hpp): sub-cycled FlowSolver steps under linearly interpolated
-// frame motion, time-averaged loads turned into slosh loads with loads_from_total (DESIGN.md,
-// "Frames and equations"), and the fluid's mass properties and momentum from the cells and faces:
+// frame motion, time-averaged loads turned into slosh loads with loads_from_total
+// (docs/equations.md, "Frames and equations"), and the fluid's mass properties and momentum from
+// the cells and faces:
 //   m = sum m_c,  r_c = sum m_c r_c / m,  J = sum m_c (|r|^2 I - r r^T)  (cell centres, about O),
 //   P = w x (m r_c) + sum_f M_f u_f e_d,  L_O = J w + sum_f M_f r_f x (u_f e_d),
 // with the solver's masses m_c = (rho_g + (rho_l - rho_g) c) a_v h^3 and M_f = (m_L + m_R) / 2.

@@ -1,5 +1,5 @@
-// Bang-stop-bang slews and torque tables (DESIGN.md, "Manoeuvres"; the SPICEsat paper's slew
-// profile: +T for t_dur, coast for t_dwell, -T for t_dur).
+// Bang-stop-bang slews and torque tables (docs/equations.md, "Manoeuvres and controllers"; the
+// SPICEsat paper's slew profile: +T for t_dur, coast for t_dwell, -T for t_dur).
 #include "sloshkit/coupling/manoeuvre.hpp"
 
 #include <algorithm>

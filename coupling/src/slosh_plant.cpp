@@ -1,4 +1,4 @@
-// Conversions between total and slosh loads (DESIGN.md, "Frames and equations"):
+// Conversions between total and slosh loads (docs/equations.md, "Frames and equations"):
 //   F_s = F + m_l (a_O + w' x r_c0 + w x (w x r_c0)),
 //   Gamma_s = M_O + J_l0 w' + w x (J_l0 w) + m_l r_c0 x a_O.
 #include "sloshkit/coupling/slosh_plant.hpp"

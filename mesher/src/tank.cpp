@@ -1,7 +1,8 @@
 // Tank geometry: head profiles, exact volumes and the signed distance to the wall.
-// Closed forms: VALIDATION.md section 6 (torispherical head; knuckle torus + spherical cap), the
-// ellipsoid/sphere volumes 2/3 pi R^2 b. The signed distance is computed in the meridian half-plane
-// (rho, s): for a surface of revolution the nearest wall point of x lies in x's own meridian plane.
+// Closed forms: docs/benchmarks.md section 6 (torispherical head; knuckle torus + spherical cap),
+// the ellipsoid/sphere volumes 2/3 pi R^2 b. The signed distance is computed in the meridian
+// half-plane (rho, s): for a surface of revolution the nearest wall point of x lies in x's own
+// meridian plane.
 
 #include "sloshkit/mesher/tank.hpp"
 

@@ -1,8 +1,8 @@
 // Slosh-induced sensor signals from a history (see slosh_signals.hpp for the equations). The slosh
 // torque Gamma_s is what the liquid adds to the rigid satellite with its frozen liquid
-// (I_sat Omega' + ... = Gamma_rw + Gamma_s + Gamma_d, DESIGN.md), so Omega_s' = I_sat^-1 Gamma_s is
-// the part of the measured angular acceleration the gyro must resolve, and its time integral the
-// part of the measured rate.
+// (I_sat Omega' + ... = Gamma_rw + Gamma_s + Gamma_d, docs/equations.md), so Omega_s' = I_sat^-1
+// Gamma_s is the part of the measured angular acceleration the gyro must resolve, and its time
+// integral the part of the measured rate.
 #include "sloshkit/sizing/slosh_signals.hpp"
 
 #include <Eigen/Cholesky>

@@ -1,5 +1,5 @@
 // `slosh mesh cases/spicesat` end to end: the shipped case meshes, the numbers it reports match the
-// exact SPICEsat tank geometry (VALIDATION.md section 6: head depth 15.240385 mm, volume
+// exact SPICEsat tank geometry (docs/benchmarks.md section 6: head depth 15.240385 mm, volume
 // 941 939.952 mm^3, 70 % = 659.358 mL), and every output file is written and readable.
 
 #include "case_test_support.hpp"

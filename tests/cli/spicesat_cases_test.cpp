@@ -1,8 +1,9 @@
-// The seven SPICEsat reference cases (cases/spicesat-x ... -xyz, issue 5 "cases/"): each loads
+// The seven SPICEsat reference cases (cases/spicesat-x ... -xyz): each loads
 // and validates (load_case: every key against the schema and the cross-key rules; no run), holds
-// the reference values of the issue (tank, placement, fluid, initial state, spacecraft, the
-// bang-stop-bang command, grid, duration), its pads fit the tank (8 strips of 16 pads on the exact
-// surface), it has a README, and cases/spicesat-reference.txt lists all seven for `slosh batch`.
+// the SPICEsat reference values (docs/equations.md, "Reference tank": tank, placement, fluid,
+// initial state, spacecraft, the bang-stop-bang command, grid, duration), its pads fit the tank (8
+// strips of 16 pads on the exact surface), it has a README, and cases/spicesat-reference.txt lists
+// all seven for `slosh batch`.
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/mesher_inputs.hpp"
 #include "sloshkit/vof_solver/pad_pressures.hpp"

@@ -1,5 +1,5 @@
-# coupling tests: unit (fast API checks) and validation (analytic answers, VALIDATION.md section 5
-# and DESIGN.md "Frames and equations").
+# coupling tests: unit (fast API checks) and validation (analytic answers, docs/benchmarks.md section 5
+# and docs/equations.md "Frames and equations").
 sloshkit_add_test(NAME coupling_unit_test
   SOURCES manoeuvre_test.cpp sensors_test.cpp history_test.cpp checkpoint_test.cpp
   LIBS sloshkit::coupling LABELS unit)

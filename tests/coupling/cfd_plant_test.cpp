@@ -1,11 +1,11 @@
-// Validation of the CFD slosh plant (coupling/cfd_plant.hpp; issue 5, validation tests 1 and 4):
+// Validation of the CFD slosh plant (coupling/cfd_plant.hpp):
 //  * a full closed tank under a prescribed translational acceleration a_O moves as a rigid body:
 //    the wall force is F = -m_l a_O and the slosh torque Gamma_s = M_O + m_l r_c0 x a_O vanishes;
 //  * a free-floating spacecraft with a partly filled tank, wheels spun up and no external torque:
 //    the total angular momentum of structure, wheels and fluid (the fluid's own, from its faces)
-//    is conserved by the partitioned coupled step to 1e-6 (issue 5), with the plant's default
-//    momentum-balance loads; the wall-integrated loads are printed beside (their O(h) mismatch with
-//    the discrete momentum shows there).
+//    is conserved by the partitioned coupled step to 1e-6 (the demand of docs/coupling.md), with
+//    the plant's default momentum-balance loads; the wall-integrated loads are printed beside
+//    (their O(h) mismatch with the discrete momentum shows there).
 #include "sloshkit/coupling/cfd_plant.hpp"
 #include "sloshkit/coupling/controller.hpp"
 #include "sloshkit/coupling/coupled_simulation.hpp"
@@ -189,7 +189,7 @@ TEST(CfdPlant, FreeFloatingAngularMomentum) {
   const double coarse_half_dt = free_floating_drift(6, 0.005, 8, 0.3);
   const double wall = free_floating_drift(6, 0.01, 8, 0.3, CfdLoadEstimate::wall_integral);
   std::printf("CFD plant, free-floating spacecraft, 0.3 s: measured max |L - L0| / |L0| %.3e (2 cm "
-              "cells), %.3e (1 cm), %.3e (2 cm, dt / 2); tolerance 1e-6 (issue 5); with the "
+              "cells), %.3e (1 cm), %.3e (2 cm, dt / 2); tolerance 1e-6; with the "
               "wall-integrated loads instead %.3e (2 cm, not asserted)\n",
               coarse, fine, coarse_half_dt, wall);
   EXPECT_LT(coarse, 1e-6);

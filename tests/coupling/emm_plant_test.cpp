@@ -1,8 +1,9 @@
 // Validation of the EMM plant Gamma_s'' = -A_s Omega - B_s Omega' - C_s Gamma_s' - K_s Gamma_s
-// (issue 5, validation test 5): driven in prescribed-motion mode by the body rate of the SPICEsat
-// bang-stop-bang slew (I_sat = 0.058 kg m^2, +/-0.006 N m, 30-36 s and 46-52 s), compared with the
-// closed-form solution of the linear ODE assembled interval by interval (particular solution for a
-// linear input plus the damped homogeneous solution, Gamma_s and Gamma_s' continuous).
+// (docs/equations.md, "Equivalent mechanical model") driven in prescribed-motion mode by the body
+// rate of the SPICEsat bang-stop-bang slew (I_sat = 0.058 kg m^2, +/-0.006 N m, 30-36 s and
+// 46-52 s), compared with the closed-form solution of the linear ODE assembled interval by interval
+// (particular solution for a linear input plus the damped homogeneous solution, Gamma_s and
+// Gamma_s' continuous).
 #include "sloshkit/coupling/coupled_simulation.hpp"
 #include "sloshkit/coupling/emm_plant.hpp"
 

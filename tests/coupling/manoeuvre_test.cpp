@@ -17,7 +17,8 @@ TEST(Manoeuvre, AxisSets) {
 }
 
 TEST(Manoeuvre, SpicesatBangStopBang) {
-  // Issue 5: +0.006 N m from 30 s to 36 s, 0 until 46 s, -0.006 N m until 52 s, then 0.
+  // The SPICEsat reference command: +0.006 N m from 30 s to 36 s, 0 until 46 s, -0.006 N m
+  // until 52 s, then 0.
   const BangStopBang b{0.006, 6.0, 10.0, 30.0, parse_axis_set("xz")};
   b.validate();
   EXPECT_EQ(b.at(29.999), Eigen::Vector3d::Zero());

@@ -1,4 +1,4 @@
-// Validation of the wall pressure pads (vof_solver/pad_pressures.hpp; issue 5, "Pad pressures"):
+// Validation of the wall pressure pads (vof_solver/pad_pressures.hpp):
 // the SPICEsat tank, full of water, starts at rest in zero g (the tare); then a translational
 // acceleration a_O is switched on. The liquid stays at rest as a rigid body and the pressure is
 // hydrostatic, p(x) = p_0 - rho a_O . x, so each pad relative to its tare, less the mean over the

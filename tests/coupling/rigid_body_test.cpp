@@ -1,4 +1,4 @@
-// Validation of the spacecraft dynamics (DESIGN.md "Frames and equations", issue 5 test 4):
+// Validation of the spacecraft dynamics (docs/equations.md "Frames and equations"):
 //  * torque-free axisymmetric body with constant wheel momentum on the symmetry axis: the
 //    transverse rate turns at lambda = ((I3 - I1) w3 + h)/I1 (exact); RK4 shows order 4;
 //  * free-floating spacecraft (full inertia tensor, dry CoM off O, wheels spun up, PD control

@@ -1,4 +1,4 @@
-// Unit tests of the sensors: gyro noise level (DESIGN.md: Epson M-G364, 0.09 deg/sqrt(h) at
+// Unit tests of the sensors: gyro noise level (docs/equations.md: Epson M-G364, 0.09 deg/sqrt(h) at
 // 100 Hz -> 0.015 deg/s), bias random walk growth, quantisation, determinism, sample timing, and
 // the accelerometer's specific force at its mounting point.
 #include "sloshkit/coupling/sensors.hpp"

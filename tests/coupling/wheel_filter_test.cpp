@@ -1,6 +1,6 @@
 // Validation of the reaction-wheel filter H(s) = (1.2 s + 0.76)/(s^2 + 2.4 s + 0.76) and its exact
-// discretisation (VALIDATION.md section 5): step response, poles, DC gain, impulse response, the
-// first-order-hold (ramp) propagation against closed forms, and the torque/momentum limits.
+// discretisation (docs/benchmarks.md section 5): step response, poles, DC gain, impulse response,
+// the first-order-hold (ramp) propagation against closed forms, and the torque/momentum limits.
 #include "sloshkit/coupling/reaction_wheels.hpp"
 #include "sloshkit/coupling/second_order_lti.hpp"
 
@@ -48,7 +48,7 @@ TEST(WheelFilter, StepResponseMatchesPublishedValues) {
     worst_exact = std::max(worst_exact, std::abs(y - exact_step(times[i])));
   }
   std::printf(
-      "wheel step response vs VALIDATION.md table: measured max |dy| %.3e, tolerance 1e-6\n",
+      "wheel step response vs the published table: measured max |dy| %.3e, tolerance 1e-6\n",
       worst);
   std::printf("wheel step response vs closed form: measured max |dy| %.3e, tolerance 1e-12\n",
               worst_exact);

@@ -1,4 +1,4 @@
-// Validation 4 and 5 of issue 6: DMD on damped standing and travelling waves (noise-free and noisy)
+// DMD on damped standing and travelling waves (noise-free and noisy)
 // and DMDc recovering the discrete A and B of a linear system.
 #include "sloshkit/identify/dmd.hpp"
 

@@ -1,4 +1,4 @@
-// Validation 1 of issue 6: the four-coefficient EMM recovered from synthetic bang-stop-bang
+// The four-coefficient EMM recovered from synthetic bang-stop-bang
 // histories (A = 0.02, B = 0.05, C = 0.1885, K = 3.553), two manoeuvres fitted jointly.
 #include "synthetic_emm.hpp"
 

@@ -1,4 +1,4 @@
-// Validation 2 and 3 of issue 6: SINDy on the Lorenz system and SINDy with control on a forced
+// SINDy on the Lorenz system and SINDy with control on a forced
 // damped oscillator (derivatives exact, by finite differences, and the weak form on noisy data).
 #include "rate_product_system.hpp"
 

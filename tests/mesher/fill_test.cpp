@@ -1,5 +1,5 @@
-// Fill levels and initial liquid fractions against VALIDATION.md section 6 (70 % SPICEsat levels)
-// and exact volumes; the per-cell fractions must reproduce the target liquid volume.
+// Fill levels and initial liquid fractions against docs/benchmarks.md section 6 (70 % SPICEsat
+// levels) and exact volumes; the per-cell fractions must reproduce the target liquid volume.
 
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/fill.hpp"

@@ -1,5 +1,5 @@
-// Tank geometry against VALIDATION.md section 6 (ASME F&D head, SPICEsat tank) and the cross-check
-// values for other heads; signed distance and bad-input messages.
+// Tank geometry against docs/benchmarks.md section 6 (ASME F&D head, SPICEsat tank) and the
+// cross-check values for other heads; signed distance and bad-input messages.
 
 #include "sloshkit/mesher/tank.hpp"
 
@@ -40,7 +40,8 @@ std::string message_of(const TankSpec& spec) {
 TEST(MesherTank, SpicesatHeadAndVolumeMatchValidation) {
   const Tank tank(spicesat_spec());
   const HeadGeometry& head = tank.head(TankEnd::lower);
-  // VALIDATION.md section 6 quotes 6-9 digits; tolerance = half a unit of the last quoted digit.
+  // docs/benchmarks.md section 6 quotes 6-9 digits; tolerance = half a unit of the last quoted
+  // digit.
   expect_relative("head depth [mm]", head.depth / mm, 15.240385, 0.5e-6 / 15.24);
   expect_relative("tangency height z_t [mm]", head.knuckle_height / mm, 4.771890, 0.5e-6 / 4.77);
   expect_relative("tangency radius rho_t [mm]", head.knuckle_crown_radius / mm, 42.127660,

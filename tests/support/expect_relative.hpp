@@ -1,5 +1,5 @@
 #pragma once
-// Relative-error check that prints the measured value and its tolerance (VALIDATION.md: every
+// Relative-error check that prints the measured value and its tolerance (docs/benchmarks.md: every
 // validation test prints "measured X, tolerance Y").
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# geometric VOF (branch vof-advection)
+# geometric VOF
 sloshkit_add_test(NAME plic_plane_test SOURCES plic_plane_test.cpp LIBS sloshkit::vof_solver LABELS unit)
 sloshkit_add_test(NAME vof_deformation_test SOURCES vof_deformation_test.cpp LIBS sloshkit::vof_solver
   LABELS validation)
@@ -8,7 +8,7 @@ sloshkit_add_test(NAME vof_cut_cell_test SOURCES vof_cut_cell_test.cpp LIBS slos
   LABELS validation)
 sloshkit_add_test(NAME vof_deformation_long_test SOURCES vof_deformation_long_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 3000)
-# Navier-Stokes step (branch vof-core)
+# Navier-Stokes step
 sloshkit_add_test(NAME ns_hydrostatic_test SOURCES ns_hydrostatic_test.cpp LIBS sloshkit::vof_solver
   LABELS validation)
 sloshkit_add_test(NAME ns_time_step_test SOURCES ns_time_step_test.cpp LIBS sloshkit::vof_solver
@@ -50,7 +50,7 @@ sloshkit_add_test(NAME vof_zalesak_test SOURCES vof_zalesak_test.cpp LIBS sloshk
 sloshkit_add_test(NAME poisson_density_ratio_long_test SOURCES poisson_density_ratio_test.cpp
   LIBS sloshkit::vof_solver LABELS long)
 target_compile_definitions(poisson_density_ratio_long_test PRIVATE SLOSHKIT_POISSON_LONG)
-# surface tension (branch surface-tension)
+# surface tension
 sloshkit_add_test(NAME st_static_drop_test SOURCES st_static_drop_test.cpp LIBS sloshkit::vof_solver
   OpenMP::OpenMP_CXX LABELS validation)
 sloshkit_add_test(NAME st_static_drop_long_test SOURCES st_static_drop_test.cpp

@@ -1,8 +1,8 @@
-// Validations 4 and 5 of issue 3.
-// 4. Liquid volume under sloshing driven by a lateral acceleration, in an upright cylinder and in
+// Conservation of liquid volume and the bounds of the volume fraction (docs/benchmarks.md 3.d).
+// 1. Liquid volume under sloshing driven by a lateral acceleration, in an upright cylinder and in
 //    the SPICEsat tank: the split VOF sweeps conserve the liquid to round-off when the face
 //    velocity is discretely divergence free.
-// 5. Density-ratio stress (830): a water blob thrown through air in a closed box under gravity
+// 2. Density-ratio stress (830): a water blob thrown through air in a closed box under gravity
 //    stays bounded, and the fluid's total momentum obeys
 //      P(t) - P(0) = sum over steps of (F_body - F_wall) dt
 //    (F_wall = the load on the walls) to 1e-10 relative: the consistent transport neither creates

@@ -2,9 +2,9 @@
 // frame origin O, in a frame that spins (w), spins up (w') and accelerates (a_O), under gravity.
 // a(r) = g - a_O - w' x r - w x (w x r) evaluated on the faces: its centripetal part is a discrete
 // gradient, so with w' = 0 the liquid stays at rest, and the wall load must be the inertial load of
-// the frozen liquid, F = sum_c m_c a(x_c), M_O = sum_c x_c x m_c a(x_c) (DESIGN.md, the rigid part
-// of F_s and Gamma_s). With w' != 0 the Euler term is not a gradient and drives the liquid: then
-// the momentum balance still closes (wall load vs momentum-balance estimate).
+// the frozen liquid, F = sum_c m_c a(x_c), M_O = sum_c x_c x m_c a(x_c) (docs/equations.md, the
+// rigid part of F_s and Gamma_s). With w' != 0 the Euler term is not a gradient and drives the
+// liquid: then the momentum balance still closes (wall load vs momentum-balance estimate).
 
 #include "sloshkit/mesher/cut_cell_grid.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"

@@ -1,4 +1,4 @@
-// Validation 2 of issue 3: a partly filled tank at rest under 9.81 m/s^2 stays at rest and the
+// Hydrostatics: a partly filled tank at rest under 9.81 m/s^2 stays at rest and the
 // wall force equals the weight of the fluid (liquid plus gas).
 // Balanced force: rho_f g on each face beside (1/rho_f) grad p with the same rho_f, so the discrete
 // hydrostatic pressure is an exact equilibrium; the warm-started pressure solve keeps it.

@@ -1,4 +1,4 @@
-// Inertial oscillation (issue 5, validation test 2): in a frame spinning at constant w, a uniform
+// Inertial oscillation (docs/benchmarks.md section 4): in a frame spinning at constant w, a uniform
 // velocity u0 perpendicular to w obeys du/dt = -2 w x u and turns about w at 2 |w|,
 //   u(t) = R(-2 w t) u0   (rotation about w by the angle -2 |w| t).
 // The flow solver's domain is a closed box (no periodic boundaries), in which a uniform flow is

@@ -1,8 +1,9 @@
-// Wall-integrated against momentum-balance loads (issue 5, validation test 6) on a sloshing case:
-// the first lateral mode of the 1-g upright cylinder of ns_slosh_case.hpp (R = 45 mm, h/R = 1,
-// water/air, free slip, 12 cells per radius, 1.5 periods), O on the axis at the bottom. The wall
-// loads (vof::WallLoads: pressure on the cut walls, wall shear, wall-layer momentum) are one
-// estimate; the other is the rate of the fluid's discrete momentum and angular momentum about O,
+// Wall-integrated against momentum-balance loads (docs/equations.md, "Frames and equations") on a
+// sloshing case: the first lateral mode of the 1-g upright cylinder of ns_slosh_case.hpp (R = 45
+// mm, h/R = 1, water/air, free slip, 12 cells per radius, 1.5 periods), O on the axis at the
+// bottom. The wall loads (vof::WallLoads: pressure on the cut walls, wall shear, wall-layer
+// momentum) are one estimate; the other is the rate of the fluid's discrete momentum and angular
+// momentum about O,
 //   F = sum_c m_c g - (P^{n+1} - P^n) / dt,  M_O = sum_c r_c x m_c g - (L^{n+1} - L^n) / dt,
 // with the weight of c^{n+1} (the solver applies the body force with the step-end masses),
 //   P = sum_f M_f u_f e_f,  L = sum_f M_f r_f x u_f e_f   (faces with a velocity unknown),

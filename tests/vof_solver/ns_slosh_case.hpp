@@ -1,6 +1,6 @@
-// Case of validation 3 of issue 3 (ns_slosh_test): 1-g lateral
+// The case of ns_slosh_test: 1-g lateral
 // slosh in an upright cylinder (R = 45 mm, h/R = 1, water/air, free slip) started from the first
-// antisymmetric mode, eta = A0 J1(xi1 r/R)/J1(xi1) cos(theta). Reference (VALIDATION.md 1.1):
+// antisymmetric mode, eta = A0 J1(xi1 r/R)/J1(xi1) cos(theta). Reference (docs/benchmarks.md 1.1):
 // omega1^2 = g xi1/R tanh(xi1 h/R) -> f1 = 3.109 Hz; the lateral wall force of the mode is F0 = m1
 // (xi1^2 - 1) g A0 / (2 R) with the modal mass m1 = m_F 2 tanh(xi1 h/R) / (xi1 (xi1^2 - 1) h/R)
 // (equivalently rho pi R^2 g A0 tanh(xi1 h/R)/xi1, the liquid's centre-of-mass acceleration;

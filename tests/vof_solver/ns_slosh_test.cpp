@@ -1,4 +1,4 @@
-// Validation 3 of issue 3: the first slosh mode of an upright cylinder at the demanded 16 cells
+// The first slosh mode of an upright cylinder at the demanded 16 cells
 // per radius (f1 within 1 % of 3.109 Hz, wall-force amplitude within 5 % of the modal-mass
 // formula), and at 8 cells per radius with the tolerances justified in docs/vof_solver.md (the
 // frequency error falls about 4.5x per halving of h; 2 % still catches an inconsistent face

@@ -1,8 +1,8 @@
-// Solid-body rotation (issue 5, validation test 3): a closed upright cylinder, partly filled, spun
-// at constant w about its axis with gravity along the axis. Started with a flat surface at rest in
-// the rotating frame (solid-body rotation with the tank), the liquid adjusts (inertia-gravity
-// waves, viscous spin-down through the Ekman layers, time scale H / sqrt(nu w)) and comes to rest
-// in the rotating frame with the paraboloid surface
+// Solid-body rotation (docs/benchmarks.md section 4): a closed upright cylinder, partly filled,
+// spun at constant w about its axis with gravity along the axis. Started with a flat surface at
+// rest in the rotating frame (solid-body rotation with the tank), the liquid adjusts
+// (inertia-gravity waves, viscous spin-down through the Ekman layers, time scale H / sqrt(nu w))
+// and comes to rest in the rotating frame with the paraboloid surface
 //   z_s(r) = z0 + w^2 r^2 / (2 g),   z0 from the liquid volume,
 // (the centrifugal potential -w^2 r^2 / 2 plus g z constant on the free surface). Measured: the
 // surface height of every column of full cells (the liquid depth sum_k c_k h of the column) against

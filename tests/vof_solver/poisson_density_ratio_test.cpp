@@ -37,7 +37,7 @@ constexpr double air_density = 1.204;
 
 double level_for_70_percent(const CutCellGrid& grid) {
   const double bottom = grid.origin.y() + 0.5 * (grid.cells.y() * grid.spacing - 0.09);
-  return bottom + 0.0590387; // VALIDATION.md sec. 6
+  return bottom + 0.0590387; // docs/benchmarks.md sec. 6
 }
 
 double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {

@@ -4,8 +4,8 @@
 // s^3 sample points inside the cell, open-area fraction = fraction of s^2 points inside the face;
 // convex domains only: a cell or face whose 4^3 (4^2) lattice of points including the corners is
 // inside is fully open, all outside is closed), good to O(1/s^2) per cell; used for the
-// manufactured-solution sphere. make_spicesat_tank_grid: the SPICEsat tank (DESIGN.md "Reference
-// tank", VALIDATION.md sec. 6) from the mesher's exact cut-cell builder.
+// manufactured-solution sphere. make_spicesat_tank_grid: the SPICEsat tank (docs/equations.md
+// "Reference tank", docs/benchmarks.md sec. 6) from the mesher's exact cut-cell builder.
 
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/cut_cell_grid.hpp"

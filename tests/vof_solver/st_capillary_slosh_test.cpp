@@ -1,4 +1,4 @@
-// Capillary slosh of a flat meniscus in zero g (issue 4 validation 5; VALIDATION.md 2.1): a
+// Capillary slosh of a flat meniscus in zero g (docs/benchmarks.md 2.1): a
 // circular cylinder R = 45 mm filled with water to h = 2 R under air, contact angle 90 deg,
 // free-slip walls. With theta = 90 deg the equilibrium surface is flat and, with a freely sliding
 // contact line (d eta / dr = 0 at the wall), the modes are Bessel modes; at Bo = 0 the first
@@ -9,9 +9,9 @@
 //
 // Started from eta = a J1(xi r / R) cos(phi), a = 0.1 R, the liquid centroid x_c(t) follows
 // a cos(omega t); the period is the time between its first and third zero crossings. The 90 deg
-// ghost heights give the free contact line the theory assumes. Tolerance 3 % (issue 4); the
-// discrete mode is slower by the O(h^2) curvature error and the inertia of the air (0.1 %).
-// Default suite R/h = 8; SLOSHKIT_ST_LONG R/h = 16.
+// ghost heights give the free contact line the theory assumes. Tolerance 3 %
+// (docs/contact_angle.md); the discrete mode is slower by the O(h^2) curvature error and the
+// inertia of the air (0.1 %). Default suite R/h = 8; SLOSHKIT_ST_LONG R/h = 16.
 
 #include "ns_test_grids.hpp"
 #include "st_contact_fit.hpp"

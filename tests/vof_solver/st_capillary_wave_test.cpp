@@ -1,4 +1,4 @@
-// Capillary wave against Prosperetti's initial-value solution (issue 4 validation 2; VALIDATION.md
+// Capillary wave against Prosperetti's initial-value solution (docs/benchmarks.md
 // 3.b; Popinet & Zaleski 1999, Popinet 2009, Basilisk src/test/capwave.c): wavelength 1, initial
 // interface y = 1 + 0.01 cos(2 pi x), rho1 = rho2 = 1, sigma = 1, mu1 = mu2 = 0.0182571749236
 // (La = 3000), zero gravity, run to t = 2.2426211256 (omega0 t = 24.98). Error: the RMS over all
@@ -106,7 +106,7 @@ WaveResult run_capillary_wave(int points_per_wavelength) {
 }
 
 #ifndef SLOSHKIT_ST_LONG
-// The reference itself against the Gerris table test/capwave/prosperetti (VALIDATION.md 3.b):
+// The reference itself against the Gerris table test/capwave/prosperetti (docs/benchmarks.md 3.b):
 // |a|/a0 at omega0 t = 3.38877, 6.84533, ... (alternating sign, starting negative).
 TEST(CapillaryWave, ProsperettiReferenceMatchesTheGerrisTable) {
   const test::ProsperettiWave exact(2.0 * pi, viscosity, 1.0, 1.0, 1.0);
@@ -118,7 +118,7 @@ TEST(CapillaryWave, ProsperettiReferenceMatchesTheGerrisTable) {
     const double sign = n % 2 == 0 ? -1.0 : 1.0;
     worst = std::max(worst, std::abs(a - sign * table[n]));
   }
-  std::printf("Prosperetti reference: omega0 = %.10f (VALIDATION.md 11.1366559937), a(0)/a0 = "
+  std::printf("Prosperetti reference: omega0 = %.10f (published 11.1366559937), a(0)/a0 = "
               "%.12f; max deviation from the Gerris table measured %.3e, tolerance 2e-6\n",
               exact.omega0(), exact.amplitude(0.0), worst);
   EXPECT_NEAR(exact.omega0(), 11.1366559937, 1e-9);
@@ -143,7 +143,8 @@ TEST(CapillaryWave, MatchesProsperettiAt32PointsPerWavelength) {
   check_wave(32, 0.01);
 }
 #else
-// VALIDATION.md's further demand: <= 0.004 at 64 points per wavelength, observed order >= 1.5.
+// The further demand of docs/benchmarks.md 3.b: <= 0.004 at 64 points per wavelength, observed
+// order >= 1.5.
 TEST(CapillaryWave, ConvergesAt64PointsPerWavelength) {
   const WaveResult coarse = run_capillary_wave(32);
   const WaveResult fine = run_capillary_wave(64);

@@ -1,8 +1,8 @@
-// The SPICEsat tank in zero g from the "both ends" state (issue 4 validation 6): 70 % water, the
+// The SPICEsat tank in zero g from the "both ends" state: 70 % water, the
 // gas as a slab across the middle of the straight part, static contact angle 40 deg on the cut
 // walls, sigma = 0.0728 N/m, no-slip walls, 20 s of relaxation. There is no analytic end state (the
-// equilibrium position of the bubble is not unique, VALIDATION.md 2.3); the checks are those of a
-// robust run and of its energy budget (st_zero_g_energy_test.cpp for the definitions):
+// equilibrium position of the bubble is not unique, docs/benchmarks.md 2.3); the checks are those
+// of a robust run and of its energy budget (st_zero_g_energy_test.cpp for the definitions):
 //   - no blow-up (FlowSolver::step throws SolverError on non-finite or runaway values),
 //   - liquid volume kept to 1e-12 relative over the run,
 //   - kinetic energy decaying: the mean over the last fifth of the run below half its peak,

@@ -1,5 +1,5 @@
 // Curvature at the contact line on a cut (embedded) wall, unit test of height_function.hpp with
-// contact_angle.hpp: the exact zero-g meniscus of VALIDATION.md 2.3 in the upright cut-cell
+// contact_angle.hpp: the exact zero-g meniscus of docs/benchmarks.md 2.3 in the upright cut-cell
 // cylinder (radius R, contact angle theta measured in the liquid) is the spherical cap of radius
 // R_m = R / cos(theta), so every interfacial cell, the contact cells on the cut side wall
 // included, must get kappa = div n = -2 / R_m (n out of the liquid points into the cap's sphere)
@@ -77,7 +77,7 @@ CutWallCurvature cut_wall_curvature(int cells_per_radius, double theta) {
 }
 
 TEST(CutWallCurvature, ExactMeniscusCapHasUniformCurvatureAtTheCutWall) {
-  // Measured (session 3): mean |error| 4.50e-1 / 3.81e-1, mean kappa / exact 0.843 / 0.941 at R/h
+  // Measured: mean |error| 4.50e-1 / 3.81e-1, mean kappa / exact 0.843 / 0.941 at R/h
   // = 12 / 24, with the neighbour fill limited to pure cut cells open >= 0.3 (height_function.cpp:
   // filling all of them gave 7.6e-2 / 1.79e-1 and 0.937 / 0.945 here, but a gas jet in the SPICEsat
   // zero-g test). Without the completion of the cut cells (c summed as a fraction of the cube) the

@@ -1,4 +1,4 @@
-// Oscillating drop, 3-D, mode l = 2 (issue 4 validation 3; VALIDATION.md 3.c): Shin & Juric 2002
+// Oscillating drop, 3-D, mode l = 2 (docs/benchmarks.md 3.c): Shin & Juric 2002
 // (JCP 180:427) setup, R = 1, rho_i = 10, rho_o = 0.1, mu_i = 5e-2, mu_o = 5e-4, sigma = 10, zero
 // gravity, r(theta) = R (1 + 0.05 P2(cos theta)). Reference: Lamb, Hydrodynamics sec. 275, with
 // both densities,
@@ -129,7 +129,7 @@ TEST(OscillatingDrop, RayleighLambFrequencyAtDOverH12) {
   check_oscillation(12, 3e-2);
 }
 
-// The issue's demand: within 2 % at D/h >= 25 (330 steps on 26^3 cells).
+// The demand of docs/benchmarks.md 3.c: within 2 % at D/h >= 25 (330 steps on 26^3 cells).
 TEST(OscillatingDrop, RayleighLambFrequencyAtDOverH26) {
   check_oscillation(26, 2e-2);
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Prosperetti's initial-value solution for a small-amplitude capillary wave between two viscous
 // fluids of equal kinematic viscosity nu (Prosperetti 1981, Phys. Fluids 24:1217, eq. 21-23; the
-// form used by Gerris test/capwave and Basilisk src/test/capwave.c, VALIDATION.md 3.b):
+// form used by Gerris test/capwave and Basilisk src/test/capwave.c, docs/benchmarks.md 3.b):
 //
 //   a(t)/a0 = 4 (1-4b) nu^2 k^4 / (8 (1-4b) nu^2 k^4 + w0^2) erfc(sqrt(nu k^2 t))
 //           + sum_i z_i / Z_i  w0^2 / (z_i^2 - nu k^2)  exp((z_i^2 - nu k^2) t) erfc(z_i sqrt t),

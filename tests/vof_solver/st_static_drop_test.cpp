@@ -1,15 +1,15 @@
-// Static drop and parasitic currents, 3-D and 2-D (issue 4 validation 1; VALIDATION.md 3.a):
+// Static drop and parasitic currents, 3-D and 2-D (docs/benchmarks.md 3.a):
 // Popinet 2009 (JCP 228:5838) / Basilisk src/test/spurious.c. A drop D = 0.8 in a unit box
 // (free-slip walls), in its middle or centred on a corner, rho = 1 in both phases, sigma = 1, mu =
 // sqrt(D / La) with La = 12000, runs to t = D^2 / mu. With balanced-force surface tension and
 // height-function curvature the parasitic velocity max|u| sqrt(D / sigma) stays small and the
 // pressure jump is sigma kappa_numerical, so its error is the curvature error: 2 sigma / R within
 // the measured curvature accuracy. Also checked: the drop centroid stays put (the translation mode
-// that made D/h = 12.8 unstable in session 1) and the capillary bound sets dt. Default suite: D/h
-// = 12.8 to 0.1 D^2/mu and D/h = 25.6 to 0.01 D^2/mu in the middle of the box, and the 2-D drop on
-// a corner (the published setup) at D/h = 25.6 to D^2/mu; with SLOSHKIT_ST_LONG: the 3-D drop on a
-// corner at D/h = 25.6 to D^2/mu (the issue's demand: < 1e-9 and 1 %; ~25000 steps, ~15 min of one
-// core).
+// that made D/h = 12.8 unstable before the height-function fix of docs/vof_solver.md) and the
+// capillary bound sets dt. Default suite: D/h = 12.8 to 0.1 D^2/mu and D/h = 25.6 to 0.01 D^2/mu in
+// the middle of the box, and the 2-D drop on a corner (the published setup) at D/h = 25.6 to
+// D^2/mu; with SLOSHKIT_ST_LONG: the 3-D drop on a corner at D/h = 25.6 to D^2/mu (the demand of
+// docs/benchmarks.md 3.a: < 1e-9 and 1 %; ~25000 steps, ~15 min of one core).
 
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/height_function.hpp"
@@ -59,7 +59,7 @@ Eigen::Vector3d drop_centroid(const mesher::CutCellGrid& grid, const std::vector
 // drop centred on a corner of the box, so the free-slip walls through its centre are symmetry
 // planes and the box holds a quarter (2-D) or an eighth (3-D) of it: the published setup
 // (Basilisk spurious.c puts the circle on the origin of its unit square, Gerris on a corner with
-// symmetry; VALIDATION.md 3.a). The symmetry planes forbid the translation mode that a drop in
+// symmetry; docs/benchmarks.md 3.a). The symmetry planes forbid the translation mode that a drop in
 // the middle of the box has (docs/vof_solver.md).
 struct DropSetup {
   bool two_dimensional = false;
@@ -243,14 +243,14 @@ TEST(StaticDrop, BalancedForceKeepsTheDropAtRestAtDOverH12_8) {
   check_static_drop(12.8, 0.1, {4e-2, 1e-5, 5e-2, 1e-2});
 }
 
-// The issue's resolution D/h = 25.6, shortened to t = 0.01 D^2/mu (252 steps; the full run is the
+// The demanded resolution D/h = 25.6, shortened to t = 0.01 D^2/mu (252 steps; the full run is the
 // long test).
 TEST(StaticDrop, PressureJumpAtDOverH25_6Shortened) {
   check_static_drop(25.6, 0.01, {1e-2, 5e-3, 1e-2, 1e-2});
 }
 
-// The issue's 2-D case in the published setup (spurious.c: the circle on a corner, symmetry
-// planes through its centre), D/h = 25.6, to t = D^2/mu (25150 steps, ~30 s).
+// The 2-D case of docs/benchmarks.md 3.a in the published setup (spurious.c: the circle on a
+// corner, symmetry planes through its centre), D/h = 25.6, to t = D^2/mu (25150 steps, ~30 s).
 TEST(StaticDrop, TwoDimensionalParasiticCurrentsDecayByTheViscousTimeAtDOverH25_6) {
   // 1024 cells: one thread. A parallel region costs more than its work on so small a grid, and
   // under ctest (OMP_WAIT_POLICY=passive) each of the step's regions sleeps and wakes: 4 min
@@ -261,8 +261,8 @@ TEST(StaticDrop, TwoDimensionalParasiticCurrentsDecayByTheViscousTimeAtDOverH25_
   omp_set_num_threads(threads);
 }
 #else
-// The issue's 3-D case in the published setup (an eighth of the sphere on a corner of the box),
-// D/h = 25.6, to t = D^2/mu.
+// The 3-D case of docs/benchmarks.md 3.a in the published setup (an eighth of the sphere on a
+// corner of the box), D/h = 25.6, to t = D^2/mu.
 TEST(StaticDrop, ParasiticCurrentsDecayByTheViscousTimeAtDOverH25_6) {
   check_static_drop(25.6, 1.0, {1e-2, 1e-9, 1e-2, 1e-2}, {false, true});
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Body acceleration of the fluid in the body frame B, evaluated on the MAC faces (internal).
 //
-//   a(r, u) = g - [a_O + w' x r + w x (w x r)] - 2 w x u        (DESIGN.md, "Frames and equations")
+//   a(r, u) = g - [a_O + w' x r + w x (w x r)] - 2 w x u        (docs/equations.md)
 //
 // r is the position from the origin O of B (the grid lives in B coordinates, so r = x). The
 // position-dependent part is evaluated at each face centre and enters the momentum equation as

@@ -3,8 +3,8 @@
 //   rho (du/dt + div(u u)) = -grad p + div(mu (grad u + grad u^T)) + rho a(r, u)
 //                            + sigma kappa grad c,  div u = 0,
 //   dc/dt + div(c u) = 0,   rho = rho_g + (rho_l - rho_g) c,   a = g - [a_O + w' x r + w x (w x r)
-//   + 2 w x u]   (DESIGN.md "Frames and equations"); the capillary force in balanced-force form
-//   with height-function curvature (surface_tension.hpp; Francois et al. 2006, Popinet 2009).
+//   + 2 w x u]   (docs/equations.md "Frames and equations"); the capillary force in balanced-force
+//   form with height-function curvature (surface_tension.hpp; Francois et al. 2006, Popinet 2009).
 //
 // MAC grid: c, p at cell centres, the normal velocity on faces (FAVOR cut cells: apertures weight
 // the face fluxes, open-volume fractions the cell balances; Hirt & Sicilian 1985). The step

@@ -63,7 +63,7 @@ constexpr double pure_tolerance = 1e-6;
 /// Pure cut cells open less than this keep the plain column value (c a) instead of the neighbour
 /// fill of CompletedCells: their closed part is most of the cube, and the neighbour's plane
 /// extended across it is an extrapolation over up to a cell that the column then reads as liquid.
-/// Measured (session 3): filling every pure cut cell gave a gas jet of 16.5 u_cap between two pure
+/// Measured: filling every pure cut cell gave a gas jet of 16.5 u_cap between two pure
 /// gas cut cells (open 0.18) under the meniscus foot in the SPICEsat zero-g test; from 0.3 up the
 /// jet is gone (2.7 u_cap) and the 40 deg meniscus keeps its accuracy (radius 2.1 %, jump 1.1 %;
 /// 0.5: 3.4 %, 1.7 %; no neighbour fill: 3.5 %, 2.5 %).

@@ -79,7 +79,7 @@ void compute_cell_masses(const mesher::CutCellGrid& grid, const std::vector<doub
 void compute_face_masses(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                          const std::vector<double>& cell_mass, FaceArray& face_mass) {
   // This runs four times a step: one parallel region for the three directions, and rows of faces
-  // without a branch per face, which vectorise: open is 0 or 1 and the cell masses are finite and
+  // without an if per face, which vectorise: open is 0 or 1 and the cell masses are finite and
   // >= 0, so open * mean is the mean or +0. Faces on the box boundary are never open; the others
   // have both cells inside the grid.
   const Eigen::Vector3i& cells = grid.cells;

@@ -98,7 +98,7 @@ void edge_viscosity_along(const mesher::CutCellGrid& grid, const std::vector<dou
         at_boundary(i);
       }
       // Inside: the excluded cells hold 1/mu = 0, so adding all four gives the same sum, and with
-      // no cell counted the sum is 0 and 0 / (0 + 1) = 0 (no branch per edge: the loop
+      // no cell counted the sum is 0 and 0 / (0 + 1) = 0 (no if per edge: the loop
       // vectorises).
       for (int i = first; i < end; ++i) {
         const std::size_t corner = row_corner + static_cast<std::size_t>(i);

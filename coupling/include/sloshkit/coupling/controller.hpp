@@ -1,6 +1,7 @@
 #pragma once
-// Attitude controllers (DESIGN.md, "Manoeuvres ... Controllers"). Each returns the commanded wheel
-// torque Gamma_cmd (body frame, N m) at its sample instants; the command is held until the next.
+// Attitude controllers (docs/equations.md, "Manoeuvres and controllers"). Each returns the
+// commanded wheel torque Gamma_cmd (body frame, N m) at its sample instants; the command is held
+// until the next.
 //  * OpenLoopController: Gamma_cmd = profile(t) (bang-stop-bang, torque table, ...).
 //  * AttitudePidController: Gamma_cmd = -k_p theta - k_d Omega - k_i int theta dt, theta the
 //    rotation vector of q_d^-1 q (body frame). Gains by pole placement on I_sat s^2 + k_d s + k_p

@@ -1,5 +1,6 @@
 #pragma once
-// Commanded-torque profiles (DESIGN.md, "Manoeuvres"): the SPICEsat bang-stop-bang slew
+// Commanded-torque profiles (docs/equations.md, "Manoeuvres and controllers"): the SPICEsat
+// bang-stop-bang slew
 //   Gamma(t) = +T on [t0, t0 + t_dur),  0 on [t0 + t_dur, t0 + t_dur + t_dwell),
 //              -T on [t0 + t_dur + t_dwell, t0 + 2 t_dur + t_dwell),  0 otherwise,
 // applied with the same T on every axis of the chosen set (x, y, z, xy, xz, yz, xyz), and torque

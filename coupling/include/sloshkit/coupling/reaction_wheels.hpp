@@ -1,12 +1,11 @@
 #pragma once
-// Three reaction wheels along the body axes (DESIGN.md, "Reaction wheel"): per axis the delivered
-// torque is the commanded torque through H(s) = (1.2 s + 0.76)/(s^2 + 2.4 s + 0.76), then limited
-// to |Gamma| <= torque_limit (BCT XACT-50: 0.006 N m) and cut to zero on an axis whose wheel
-// momentum is at its limit and would grow further. The command is held constant over a step (the
-// controller is digital), so the filter is propagated exactly with a zero-order hold.
-// An ideal wheel (no filter) delivers the limited command itself.
-// Sign convention (docs/rigid_body.md): Gamma_rw is the torque on the structure, dh_w/dt =
-// -Gamma_rw.
+// Three reaction wheels along the body axes (docs/equations.md, "Reaction wheel"): per axis the
+// delivered torque is the commanded torque through H(s) = (1.2 s + 0.76)/(s^2 + 2.4 s + 0.76), then
+// limited to |Gamma| <= torque_limit (BCT XACT-50: 0.006 N m) and cut to zero on an axis whose
+// wheel momentum is at its limit and would grow further. The command is held constant over a step
+// (the controller is digital), so the filter is propagated exactly with a zero-order hold. An ideal
+// wheel (no filter) delivers the limited command itself. Sign convention (docs/rigid_body.md):
+// Gamma_rw is the torque on the structure, dh_w/dt = -Gamma_rw.
 
 #include "sloshkit/coupling/second_order_lti.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
-// Motion sensors of the SPICEsat MSS (DESIGN.md, "Sensors and sizing"), each sampled at its own
-// rate with timestamps and deterministic seeded noise.
+// Motion sensors of the SPICEsat MSS (docs/equations.md, "Sensors and sizing"), each sampled at its
+// own rate with timestamps and deterministic seeded noise.
 //  * Gyro (Farrenkopf model; Crassidis & Junkins, "Optimal Estimation of Dynamic Systems",
 //    2nd ed. 2012, section 7.2.1, discrete form):
 //      w_m(k+1) = w(k+1) + (beta(k+1) + beta(k))/2 + sqrt(sigma_v^2/dt + sigma_u^2 dt/12) N_v

@@ -3,8 +3,8 @@
 // Implementations: EmmPlant (per-axis equivalent mechanical model), SpringMassPlant (classical
 // spring-mass / pendulum analogue) and, as a thin adapter over vof_solver, the CFD plant.
 //
-// Loads follow DESIGN.md, "Frames and equations": F and M_O are the fluid's force on the tank and
-// moment about O; the slosh part is what remains after removing the liquid frozen at rest,
+// Loads follow docs/equations.md, "Frames and equations": F and M_O are the fluid's force on the
+// tank and moment about O; the slosh part is what remains after removing the liquid frozen at rest,
 //   F_s     = F   + m_l (a_O + w' x r_c0 + w x (w x r_c0))
 //   Gamma_s = M_O + J_l0 w' + w x (J_l0 w) + m_l r_c0 x a_O.
 // A plant computes one pair and the helpers below give the other.

@@ -8,8 +8,9 @@
 //   c)^2) depth h = L - c, z_t = r sin(phi_t), phi_t = pi/2 - asin(a / (L - r)) V_head = pi [a^2
 //   z_t + a (z_t sqrt(r^2 - z_t^2) + r^2 asin(z_t / r)) + r^2 z_t - z_t^3 / 3]
 //            + pi H^2 (3 L - H) / 3,  H = h - z_t
-// (ASME BPVC VIII-1 UG-32 flanged-and-dished head; closed form derived in VALIDATION.md section 6.)
-// Ellipsoidal head of depth b: rho = R sqrt(1 - (z / b)^2), V = 2/3 pi R^2 b; hemisphere b = R.
+// (ASME BPVC VIII-1 UG-32 flanged-and-dished head; closed form derived in docs/benchmarks.md
+// section 6.) Ellipsoidal head of depth b: rho = R sqrt(1 - (z / b)^2), V = 2/3 pi R^2 b;
+// hemisphere b = R.
 
 #include <Eigen/Core>
 

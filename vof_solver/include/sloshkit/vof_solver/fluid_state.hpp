@@ -1,6 +1,7 @@
 #pragma once
 // The two-phase fluid state on the MAC cut-cell grid, the fluid properties and the solver options.
-// Mixture rules (DESIGN.md): rho = c rho_l + (1 - c) rho_g, mu = c mu_l + (1 - c) mu_g per cell.
+// Mixture rules per cell (docs/equations.md): rho = c rho_l + (1 - c) rho_g, mu = c mu_l +
+// (1 - c) mu_g.
 
 #include "sloshkit/vof_solver/pressure_poisson.hpp"
 

@@ -1,5 +1,6 @@
 #pragma once
-// Motion of the body frame B in which the fluid is solved (DESIGN.md, "Frames and equations").
+// Motion of the body frame B in which the fluid is solved (docs/equations.md, "Frames and
+// equations").
 
 #include <Eigen/Core>
 

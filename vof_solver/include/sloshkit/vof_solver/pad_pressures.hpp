@@ -1,5 +1,5 @@
 #pragma once
-// Pressure pads on the tank wall (the SPICEsat liquid sensing suite, DESIGN.md "Sensors and
+// Pressure pads on the tank wall (the SPICEsat liquid sensing suite, docs/equations.md "Sensors and
 // sizing"): square patches defined on the exact tank surface, each read as the area-weighted mean
 // of the wall pressure over the cut-cell wall patches whose centroids fall inside it,
 //   p_pad = sum_c A_c p_w,c / sum_c A_c,   p_w,c = p_c + rho_c a(x_c) . (x_w,c - x_c),
