@@ -174,8 +174,8 @@ class CoupledSimulation {
   SimulationSummary summary_;
 };
 
-/// History CSV (COMMON conventions): header of `name [unit]` columns, one row per sample, full
-/// double precision. Columns: time, q_w..q_z, omega_*, omega_dot_*, gamma_cmd_*, gamma_rw_*,
+/// History CSV (docs/coupling.md, "Outputs"): header of `name [unit]` columns, one row per sample,
+/// full double precision. Columns: time, q_w..q_z, omega_*, omega_dot_*, gamma_cmd_*, gamma_rw_*,
 /// h_w_*, force_*, moment_*, force_s_*, gamma_s_*, liquid_com_*, volume_error,
 /// kinetic_energy_rigid, kinetic_energy_slosh, angular_momentum_*.
 void write_history_csv(std::ostream& out, const std::vector<HistoryRow>& rows);

@@ -91,7 +91,7 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
 Eigen::VectorXd simulate_emm(EmmKind kind, const Eigen::VectorXd& parameters,
                              const EmmHistory& history, bool fit_initial_state = false);
 
-// The model file the coupling's EMM plant reads (TOML; format in the project's COMMON conventions).
+// The model file the coupling's EMM plant reads (TOML; format in docs/coupling.md, `slosh run`).
 struct EmmAxisModel {
   std::string axis; // "x", "y" or "z"
   EmmFitResult fit;

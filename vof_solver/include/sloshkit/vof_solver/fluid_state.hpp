@@ -17,7 +17,7 @@ struct Fluids {
   double gas_density = 1.204;         ///< rho_g, kg/m^3 (air at 20 C)
   double liquid_viscosity = 1.002e-3; ///< mu_l, Pa s
   double gas_viscosity = 1.82e-5;     ///< mu_g, Pa s
-  double surface_tension = 0.0;       ///< sigma, N/m (used by the surface-tension issue; 0 = none)
+  double surface_tension = 0.0;       ///< sigma, N/m (capillary force and contact angle; 0 = none)
   double contact_angle = 1.5707963267948966; ///< static angle measured in the liquid, rad
 };
 
