@@ -53,3 +53,16 @@ find_package(ZLIB REQUIRED)
 sloshkit_add_test(NAME cli_report_browser_test SOURCES report_browser_test.cpp
   LIBS sloshkit::vof_solver sloshkit::case_file ZLIB::ZLIB LABELS validation TIMEOUT 300
   RUNS_SLOSH)
+
+# Faults through the slosh binary: kill -9 of a run and of a batch then resumed (outputs byte for
+# byte against uninterrupted ones), a full tmpfs (skipped where mounting is not permitted).
+sloshkit_add_test(NAME cli_fault_test SOURCES fault_test.cpp LABELS unit TIMEOUT 120 RUNS_SLOSH)
+
+# A short seeded mutation run over the case loader and the CSV readers (docs/robustness.md gives
+# the long one); fails on an undocumented exception or an input slower than 1 s.
+file(GLOB fuzz_case_seeds ${PROJECT_SOURCE_DIR}/cases/*/case.toml
+  ${PROJECT_SOURCE_DIR}/cases/*/base/case.toml)
+file(GLOB fuzz_csv_seeds ${PROJECT_SOURCE_DIR}/fuzz/seeds/*.csv)
+add_test(NAME cli_mutation_fuzz_short COMMAND mutation_fuzz --count 2000 --seed 20
+  ${fuzz_case_seeds} ${fuzz_csv_seeds})
+set_tests_properties(cli_mutation_fuzz_short PROPERTIES LABELS unit TIMEOUT 60)
