@@ -254,6 +254,7 @@ int main(int argc, char** argv) {
   double slowest = 0.0;
   long long slowest_index = 0;
   long long case_inputs = 0;
+  long long fed = 0;
   int status = 0;
   for (long long i = 0; i < count && status == 0; ++i) {
     const Seed& seed = seeds[static_cast<std::size_t>(i % static_cast<long long>(seeds.size()))];
@@ -265,8 +266,8 @@ int main(int argc, char** argv) {
     std::string failure;
     try {
       if (seed.is_case) {
-        sloshkit::fuzz::feed_case_text(seed.case_directory, input);
         ++case_inputs;
+        sloshkit::fuzz::feed_case_text(seed.case_directory, input);
       } else {
         sloshkit::fuzz::feed_csv_text(input);
       }
@@ -274,6 +275,7 @@ int main(int argc, char** argv) {
       failure = std::string("an undocumented exception: ") + e.what();
     }
     input_started_ns = 0;
+    ++fed;
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (seconds > slowest) {
       slowest = seconds;
