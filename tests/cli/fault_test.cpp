@@ -26,13 +26,7 @@
 namespace {
 
 using namespace sloshkit::cli::testing;
-using sloshkit::test_support::CommandResult;
-using sloshkit::test_support::read_file;
-using sloshkit::test_support::run_slosh;
-using sloshkit::test_support::source_path;
-using sloshkit::test_support::start_slosh;
-using sloshkit::test_support::wait_exit_code;
-using sloshkit::test_support::write_file;
+using namespace sloshkit::test_support;
 namespace fs = std::filesystem;
 
 /// The outputs a restart or a resumed batch must reproduce exactly (summary.json holds wall times).
@@ -89,8 +83,11 @@ std::vector<pid_t> children_of(pid_t parent) {
 }
 
 // 100 s of EMM plant (1e4 steps, under a second) with a checkpoint every 5 s; each seed kills the
-// run with SIGKILL at a uniformly drawn instant after its first checkpoint, so the restart starts
-// from whichever checkpoint was last completed, and a kill may land while one is being written.
+// run with SIGKILL at a drawn instant after its first checkpoint, so the restart starts from
+// whichever checkpoint was last completed, and a kill may land while one is being written. The
+// instants are stratified (seed k draws uniformly in the k-th third of the first 60 % of the
+// uninterrupted run's wall time) so that early, middle and late kills are all exercised and the
+// run has not ended before the kill.
 TEST(CliFaults, KilledRunRestartsToTheUninterruptedOutputs) {
   const ScratchDirectory scratch;
   const std::string run_keys = "checkpoint_interval = 5.0";
@@ -99,13 +96,13 @@ TEST(CliFaults, KilledRunRestartsToTheUninterruptedOutputs) {
   ASSERT_EQ(run_slosh({"run", whole.string(), "--quiet"}).exit_code, 0);
   const double whole_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  for (const unsigned seed : {1u, 2u, 3u}) {
+  for (const unsigned seed : {0u, 1u, 2u}) {
     const fs::path killed =
         write_emm_case(scratch.path() / ("killed" + std::to_string(seed)), "100.0", run_keys);
-    // Within the first 60 % of the uninterrupted run's wall time, so the kill lands mid-run.
     std::mt19937 random(seed);
-    const int delay_ms =
-        std::uniform_int_distribution<int>(0, static_cast<int>(0.6 * whole_ms))(random);
+    const double third_ms = 0.2 * whole_ms;
+    const int delay_ms = static_cast<int>(
+        third_ms * (seed + std::uniform_real_distribution<double>(0.0, 1.0)(random)));
     const pid_t pid = start_slosh({"run", killed.string(), "--quiet"}, scratch.path() / "log.txt");
     ASSERT_TRUE(wait_for_file(killed / "out" / "checkpoint.txt"));
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
