@@ -7,16 +7,24 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::filesystem::path directory = [] {
-    const std::filesystem::path d = std::filesystem::temp_directory_path() /
-                                    ("sloshkit-fuzz-case-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
+  // Removed at exit; never destroyed, so that the exit handler may use it.
+  static const std::filesystem::path* const directory = [] {
+    auto* d = new std::filesystem::path(sloshkit::fuzz::scratch_root() /
+                                        ("sloshkit-fuzz-case-" + std::to_string(::getpid())));
+    std::filesystem::create_directories(*d);
     return d;
   }();
-  sloshkit::fuzz::feed_case_text(directory, std::string(reinterpret_cast<const char*>(data), size));
+  static const int cleanup_registered = std::atexit([] {
+    std::error_code ignored;
+    std::filesystem::remove_all(*directory, ignored);
+  });
+  (void)cleanup_registered;
+  sloshkit::fuzz::feed_case_text(*directory,
+                                 std::string(reinterpret_cast<const char*>(data), size));
   return 0;
 }

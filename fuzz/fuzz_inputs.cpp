@@ -12,6 +12,11 @@
 
 namespace sloshkit::fuzz {
 
+std::filesystem::path scratch_root() {
+  return std::filesystem::is_directory("/dev/shm") ? std::filesystem::path("/dev/shm")
+                                                   : std::filesystem::temp_directory_path();
+}
+
 void feed_case_text(const std::filesystem::path& case_directory, const std::string& text) {
   std::ofstream(case_directory / "case.toml", std::ios::binary | std::ios::trunc) << text;
   try {

@@ -10,6 +10,10 @@
 
 namespace sloshkit::fuzz {
 
+/// Where the drivers put their scratch files: /dev/shm where it exists (a file rewritten at every
+/// input is flushed each time on a journalling disk), else the temporary directory.
+std::filesystem::path scratch_root();
+
 /// Writes `text` as `<case_directory>/case.toml` and loads the case.
 void feed_case_text(const std::filesystem::path& case_directory, const std::string& text);
 

@@ -213,12 +213,8 @@ int main(int argc, char** argv) {
   if (count <= 0 || seeds.empty()) {
     return usage();
   }
-  // In memory where possible: a file rewritten 1e5 times on a journalling disk is flushed each
-  // time.
-  const fs::path scratch_root =
-      fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
-  const fs::path scratch =
-      scratch_root / ("sloshkit-mutation-fuzz-" + std::to_string(std::random_device{}()));
+  const fs::path scratch = sloshkit::fuzz::scratch_root() /
+                           ("sloshkit-mutation-fuzz-" + std::to_string(std::random_device{}()));
   const fs::path current_input = scratch / "input.txt";
   fs::create_directories(scratch);
   for (std::size_t s = 0; s < seeds.size(); ++s) {
