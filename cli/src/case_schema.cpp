@@ -594,8 +594,9 @@ std::vector<Parameter> declare_case_schema() {
       "run.dt_max", [](auto& c) -> auto& { return c.run.dt_max; }, "s", positive(),
       defaults(1.0e-3), "largest time step; the CFL and capillary limits may take smaller ones"));
   s.push_back(real(
-      "run.cfl", [](auto& c) -> auto& { return c.run.cfl; }, "", {0.0, false, 1.0, true},
-      defaults(0.3), "Courant number limit of the advection"));
+      "run.cfl", [](auto& c) -> auto& { return c.run.cfl; }, "", {0.0, false, 0.5, true},
+      defaults(0.3),
+      "Courant number limit of the advection (the split VOF sweeps stay bounded up to 0.5)"));
   s.push_back(integer(
       "run.threads", [](auto& c) -> auto& { return c.run.threads; }, "", closed(0.0, 1024.0),
       defaults(std::int64_t{0}), "OpenMP threads; 0: the OpenMP default (OMP_NUM_THREADS)"));

@@ -150,6 +150,21 @@ std::vector<Probe> probes() {
          return std::vector<std::string>{"run", d.string(), "--quiet"};
        },
        2, "rate.csv: a loop of symbolic links"},
+      {"Courant number above the split sweeps' bound",
+       [](const fs::path& d) {
+         write_file(d / "case.toml",
+                    edited_text(minimal_case_toml(), {{"[run]\n", "[run]\ncfl = 0.7\n"}}));
+         return std::vector<std::string>{"check", d.string()};
+       },
+       2, "run.cfl = 0.7"},
+      {"pad strip off the cylinder, found by check",
+       [](const fs::path& d) {
+         write_file(d / "case.toml",
+                    edited_text(minimal_case_toml(),
+                                {{"[run]\n", "[pads]\nwall_pitch = 0.02\n\n[run]\n"}}));
+         return std::vector<std::string>{"check", d.string()};
+       },
+       2, "[pads]: "},
       {"a value 100 kB long",
        [](const fs::path& d) {
          write_file(d / "case.toml",
