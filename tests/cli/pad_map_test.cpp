@@ -5,6 +5,8 @@
 // the largest negative full blue, zero white).
 #include "report/pad_map.hpp"
 
+#include "support/spicesat_tank.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,13 +18,7 @@
 namespace sloshkit::cli::report {
 namespace {
 
-mesher::Tank spicesat_tank() {
-  mesher::TankSpec spec;
-  spec.inside_diameter = 0.09;
-  spec.straight_length = 0.1295;
-  spec.axis = mesher::TankAxis::x;
-  return mesher::Tank(spec);
-}
+using test_support::spicesat_tank;
 
 TEST(PadMap, PadsLieOnTheirPartOfTheUnrolledWall) {
   const mesher::Tank tank = spicesat_tank();

@@ -14,6 +14,8 @@
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/pad_pressures.hpp"
 
+#include "support/spicesat_tank.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,14 +25,7 @@
 namespace sloshkit::vof {
 namespace {
 
-mesher::Tank spicesat_tank() {
-  mesher::TankSpec spec;
-  spec.inside_diameter = 0.09;
-  spec.straight_length = 0.1295;
-  spec.axis = mesher::TankAxis::x;
-  spec.centre = Eigen::Vector3d(0.0, 0.15, 0.0);
-  return mesher::Tank(spec);
-}
+using test_support::spicesat_tank;
 
 TEST(PadPressures, LayoutLiesOnTheExactSurface) {
   const mesher::Tank tank = spicesat_tank();
