@@ -21,18 +21,20 @@ foreach(ops_test batch_test report_test)
 endforeach()
 
 # The identification campaign on a tiny EMM-plant plan (in process, the cases run by slosh).
+# TIMEOUT: about 11 s in Release, 160 s in the ASan/UBSan Debug build.
 sloshkit_add_test(NAME cli_campaign_test SOURCES campaign_test.cpp
-  LIBS sloshkit_campaign tomlplusplus::tomlplusplus LABELS unit TIMEOUT 120 RUNS_SLOSH)
+  LIBS sloshkit_campaign tomlplusplus::tomlplusplus LABELS unit TIMEOUT 600 RUNS_SLOSH)
 
 # The SPICEsat reference cases load and validate (no run); their pads fit the tank.
 sloshkit_add_test(NAME cli_spicesat_cases_test SOURCES spicesat_cases_test.cpp
   LIBS sloshkit::case_file sloshkit::vof_solver LABELS unit)
 target_compile_definitions(cli_spicesat_cases_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The bad-input and fault catalogue through the slosh binary. TIMEOUT: the probes take seconds; a
-# probe that hangs fails on the limit.
+# The bad-input and fault catalogue through the slosh binary. TIMEOUT: a probe that hangs fails on
+# the limit; the probes take seconds in Release, 42 s together in the ASan/UBSan Debug build, and
+# the stop-signal restart about 310 s there.
 sloshkit_add_test(NAME cli_bad_input_catalogue_test SOURCES bad_input_catalogue_test.cpp
-  LABELS unit TIMEOUT 60 RUNS_SLOSH)
+  LABELS unit TIMEOUT 900 RUNS_SLOSH)
 
 # `slosh spectrum` through the binary: JSON against the library, SVG, exit status 2 on bad input.
 sloshkit_add_test(NAME cli_spectrum_command_test SOURCES spectrum_command_test.cpp
