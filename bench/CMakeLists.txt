@@ -22,3 +22,7 @@ target_link_libraries(vof_step_bench_limits PRIVATE sloshkit::vof_solver sloshki
 add_executable(identify_fit_bench identify_fit_bench.cpp)
 target_include_directories(identify_fit_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/identify)
 target_link_libraries(identify_fit_bench PRIVATE sloshkit::identify sloshkit_warnings)
+
+# The grid-convergence table of the CFD slosh loads (bench/grid_convergence.sh): docs/grid_convergence.md.
+add_executable(grid_convergence_table grid_convergence_table.cpp)
+target_link_libraries(grid_convergence_table PRIVATE sloshkit::identify nlohmann_json::nlohmann_json sloshkit_warnings)

@@ -8,6 +8,7 @@ add_library(sloshkit_identify
   src/emm_fit.cpp
   src/emm_model_file.cpp
   src/feature_library.cpp
+  src/low_pass.cpp
   src/narx.cpp
   src/scoring.cpp
   src/sindy.cpp

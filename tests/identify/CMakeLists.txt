@@ -6,6 +6,8 @@ sloshkit_add_test(NAME identify_dmd_test SOURCES dmd_test.cpp LIBS sloshkit::ide
   LABELS validation)
 sloshkit_add_test(NAME identify_spectrum_test SOURCES spectrum_test.cpp LIBS sloshkit::identify
   LABELS validation)
+sloshkit_add_test(NAME identify_low_pass_test SOURCES low_pass_test.cpp LIBS sloshkit::identify
+  LABELS unit)
 sloshkit_add_test(NAME identify_dataset_test SOURCES dataset_test.cpp LIBS sloshkit::identify
   LABELS unit)
 # White-box: the private collocation class behind the EMM fit.
