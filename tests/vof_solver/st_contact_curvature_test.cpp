@@ -92,8 +92,7 @@ TEST(ContactAngle, ExactCapHasUniformCurvatureAtTheContactLine) {
 }
 
 // A known defect, kept as its failing check: at 40 deg the ghost heights of the shallow cap are
-// 2.7 times less accurate than the interior (docs/contact_angle.md, "Limits"). This contact-cell
-// error is what forces the high-frequency part of the CFD slosh loads (docs/coupling.md). Run with
+// 2.7 times less accurate than the interior (docs/contact_angle.md, "Limits"). Run with
 // --gtest_also_run_disabled_tests; enable it when the contact-cell curvature is fixed.
 TEST(ContactAngle, DISABLED_ExactCapHasUniformCurvatureAtTheContactLineAt40Degrees) {
   expect_contact_cells_as_accurate_as_the_interior(40.0);
