@@ -19,6 +19,7 @@
 #include "sloshkit/vof_solver/checkpoint.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -244,21 +245,22 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
   long substeps = 0;
   std::vector<double> mass = cell_masses(grid, fluids, state.volume_fraction);
   FluidMomenta momenta = fluid_momenta(grid, mass, state, start.angular_velocity);
-  // Sub-steps come in pairs. The solver alternates the VOF sweep order (x y z, then z y x:
-  // second order over a pair, vof_advection.hpp), so with an odd number of sub-steps successive
-  // coupling steps would end on alternating orders, and the first-order splitting error of an
-  // unpaired step would show as a period-2 oscillation of P, amplified by 1/dt in -dP/dt. The
-  // first step of a pair takes at most half the remainder, the second at most the first's dt
-  // (their own stability limits may cut either); the last pair halves the remainder and ends
-  // at dt, up to a round-off below 1e-12 dt.
-  double pair_first_dt = 0.0;
+  // Each flow sub-step is second order on its own (Strang-split sweeps), so the coupling step is
+  // taken in as few sub-steps as the solver's stability limits allow: the first tries the whole
+  // step; once a limit has cut one, the remainder is split evenly at that sub-step's length, so
+  // no sliver of a step is left at the end. The last sub-step ends at dt up to a round-off below
+  // 1e-12 dt.
+  double stable_dt = std::numeric_limits<double>::infinity();
   trial_statistics_ = FlowStepStatistics{};
   while (dt - t > 1e-12 * dt) {
     const vof::FrameMotion motion = interpolate(start, end, t / dt);
-    const bool second_of_pair = substeps % 2 == 1;
-    const double dt_max = second_of_pair ? std::min(pair_first_dt, dt - t) : 0.5 * (dt - t);
+    const double remainder = dt - t;
+    const double dt_max =
+        stable_dt < remainder ? remainder / std::ceil(remainder / stable_dt - 1e-9) : remainder;
     const vof::StepReport report = solver_.step(state, motion, dt_max);
-    pair_first_dt = report.dt;
+    if (report.active_limit != vof::TimeStepLimit::caller_maximum) {
+      stable_dt = report.dt;
+    }
     trial_statistics_.steps += 1;
     trial_statistics_.time += report.dt;
     trial_statistics_.min_dt = std::min(trial_statistics_.min_dt, report.dt);

@@ -49,12 +49,11 @@ TEST(CfdPlant, FullTankUnderTranslationalAcceleration) {
     const vof::FrameMotion to = n % 2 == 0 ? b : a;
     plant.trial_step(from, to, dt);
     plant.accept();
-    // The mean loads over the step of F(t) = -m a_O(t): the plant takes one pair of equal flow
-    // sub-steps (no limit binds in a full tank at rest), each with the motion at its start, t and
-    // t + dt/2. Both estimates (momentum balance and wall integral) must give it.
-    ASSERT_EQ(plant.last_substeps(), 2) << "the test expects one pair of flow steps per step";
-    const Eigen::Vector3d mean_acceleration =
-        0.75 * from.origin_acceleration + 0.25 * to.origin_acceleration;
+    // The mean loads over the step of F(t) = -m a_O(t): the plant takes the step in one flow
+    // sub-step (no stability limit binds in a full tank at rest), which holds the motion at its
+    // start t. Both estimates (momentum balance and wall integral) must give it.
+    ASSERT_EQ(plant.last_substeps(), 1) << "the test expects one flow step per coupling step";
+    const Eigen::Vector3d mean_acceleration = from.origin_acceleration;
     const Eigen::Vector3d expected = -frozen.mass * mean_acceleration;
     const double scale = frozen.mass * mean_acceleration.norm() * (cells.cast<double>() * h).norm();
     for (const SloshLoads& loads : {plant.last_mean_loads(), plant.last_wall_loads()}) {

@@ -43,11 +43,12 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
   ASSERT_TRUE(fs::is_regular_file(out / "history.csv"));
   const nlohmann::json summary = nlohmann::json::parse(read_file(out / "summary.json"));
   EXPECT_EQ(summary["plant"], "cfd");
-  // The flow steps: 3 s of 10 ms coupling steps in pairs of sub-steps, one plant pass per step
-  // (coupling_iterations = 0); the step lengths add up to the run, each step has one binding limit.
+  // The flow steps: 3 s of 10 ms coupling steps, each in one or more sub-steps, one plant pass per
+  // step (coupling_iterations = 0); the step lengths add up to the run, each step has one binding
+  // limit.
   const nlohmann::json& flow = summary["flow_solver"];
   const long flow_steps = flow["steps"].get<long>();
-  EXPECT_GE(flow_steps, 600);
+  EXPECT_GE(flow_steps, 300);
   EXPECT_EQ(flow["computed_steps"].get<long>(), flow_steps);
   EXPECT_NEAR(flow["mean_dt_s"].get<double>() * static_cast<double>(flow_steps), 3.0, 1e-9);
   EXPECT_LE(flow["min_dt_s"].get<double>(), flow["mean_dt_s"].get<double>());

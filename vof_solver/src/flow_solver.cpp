@@ -11,10 +11,9 @@
 // (Arrufat et al. 2021 JCP 439:110377, Algorithm 1, with explicit viscosity):
 //   0. dt = min(dt_max, advective CFL, viscous, body-force, capillary limits)
 //   1. F_visc(u^n, mu(c^n)), a_f(u^n) on the faces
-//   2. three split sweeps d (Weymouth & Yue 2010, order rotating with the step index): advect c
-//   and,
-//      with the same mass fluxes, the face momentum (momentum_transport.hpp) -> c^{n+1}, M^{n+1},
-//      u~
+//   2. split sweeps x(dt/2) y(dt/2) z(dt) y(dt/2) x(dt/2) (Weymouth & Yue 2010, in Strang's
+//      symmetric sequence): advect c and, with the same mass fluxes, the face momentum
+//      (momentum_transport.hpp) -> c^{n+1}, M^{n+1}, u~
 //   3. u* = u~ + dt (F_visc / M^{n+1} + a_f + beta_f sigma kappa_f (c_R - c_L) / h) with kappa
 //      from c^{n+1}   (balanced-force: a_f and the capillary term beside grad p / rho_f)
 //   4. projection: sum_f a_f h beta_f (p_nb - p_c) = sum_f a_f h^2 u*_out / dt, beta_f = 2 /
@@ -260,9 +259,8 @@ StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double 
   detail::AdvectionResult advection;
   try {
     advection =
-        detail::advect_fluid(grid, s.mac, s.merging, s.indicator, fluids,
-                             sweep_order(static_cast<int>(state.step_index)), dt,
-                             state.face_velocity, s.c, s.velocity, s.face_mass, s.advection);
+        detail::advect_fluid(grid, s.mac, s.merging, s.indicator, fluids, dt, state.face_velocity,
+                             s.c, s.velocity, s.face_mass, s.advection);
   } catch (const std::invalid_argument& error) {
     throw SolverError(std::string("VOF sweep failed: ") + error.what(), state.step_index,
                       state.time, dt);

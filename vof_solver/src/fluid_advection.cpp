@@ -21,16 +21,18 @@ double seconds_since(Clock::time_point start) {
 
 AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                              const SweepMerging& merging, const std::vector<double>& indicator,
-                             const Fluids& fluids, const std::array<int, 3>& order, double dt,
-                             const FaceArray& velocity_step_start, std::vector<double>& c,
-                             FaceArray& velocity, FaceArray& face_mass, AdvectionWork& work) {
+                             const Fluids& fluids, double dt, const FaceArray& velocity_step_start,
+                             std::vector<double>& c, FaceArray& velocity, FaceArray& face_mass,
+                             AdvectionWork& work) {
   const double h = grid.spacing;
   AdvectionResult result;
-  for (int d : order) {
+  for (const SplitSweep& sweep : strang_sweeps) {
+    const int d = sweep.direction;
     const auto ud = static_cast<std::size_t>(d);
+    const double sweep_dt = sweep.fraction * dt;
     const Clock::time_point vof_start = Clock::now();
     // dt came from max_sweep_courant_number of velocity_step_start (choose_time_step).
-    advect_sweep_within_courant_limit(grid, d, velocity_step_start[ud], dt, indicator, c,
+    advect_sweep_within_courant_limit(grid, d, velocity_step_start[ud], sweep_dt, indicator, c,
                                       work.liquid_flux, &merging);
     result.vof_seconds += seconds_since(vof_start);
 
@@ -39,7 +41,7 @@ AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry&
     const std::vector<double>& u = velocity_step_start[ud];
     const std::vector<unsigned char>& open = mac.open[ud];
     work.mass_flux.resize(work.liquid_flux.size());
-    const double area_dt = h * h * dt;
+    const double area_dt = h * h * sweep_dt;
     const auto faces = static_cast<std::ptrdiff_t>(work.liquid_flux.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t n = 0; n < faces; ++n) {

@@ -1,7 +1,8 @@
 #pragma once
-// Advection phase of the flow step (internal): the three split VOF sweeps of c (Weymouth & Yue
-// 2010; vof_advection.hpp) and, with the same mass fluxes, the mass-momentum consistent transport
-// of the face momentum (Arrufat et al. 2021; momentum_transport.hpp).
+// Advection phase of the flow step (internal): the split VOF sweeps of c (Weymouth & Yue 2010;
+// vof_advection.hpp) in Strang's symmetric sequence, and, with the same mass fluxes, the
+// mass-momentum consistent transport of the face momentum (Arrufat et al. 2021;
+// momentum_transport.hpp).
 
 #include "mac_geometry.hpp"
 #include "momentum_transport.hpp"
@@ -13,6 +14,22 @@
 #include <vector>
 
 namespace sloshkit::vof::detail {
+
+/// One split sweep: along `direction` over the fraction `fraction` of the step.
+struct SplitSweep {
+  int direction;
+  double fraction;
+};
+
+/// Strang splitting (Strang 1968, SIAM J. Numer. Anal. 5:506): x and y over half the step on
+/// either side of z over the whole step. The sequence is symmetric, so every step is second order
+/// in its splitting error on its own; each direction's fractions sum to one, so the
+/// Weymouth-Yue divergence terms still add up to div u = 0 and the liquid volume is conserved.
+/// With the three sweeps x y z / z y x alternating between steps instead, second order needs the
+/// steps in pairs, and an unpaired step's first-order error shows as a period-2 oscillation of the
+/// fluid momentum.
+inline constexpr std::array<SplitSweep, 5> strang_sweeps{
+    {{0, 0.5}, {1, 0.5}, {2, 1.0}, {1, 0.5}, {0, 0.5}}};
 
 /// Work arrays of the phase, kept across steps to avoid reallocation.
 struct AdvectionWork {
@@ -31,14 +48,14 @@ struct AdvectionResult {
 
 /// Advances c (c^n in, c^{n+1} out; `indicator` its cell-centred indicator, `merging` updated
 /// with it) and the face velocity (u^n in `velocity` and in
-/// `velocity_step_start`, u~ out) through the sweeps in `order`; `face_mass` holds M^n on entry and
+/// `velocity_step_start`, u~ out) through strang_sweeps; `face_mass` holds M^n on entry and
 /// M^{n+1} on return, `cell_mass` of `work` the cell masses of c^{n+1}. Throws
 /// std::invalid_argument when a sweep is rejected (Courant number above 0.5, flow into closed
 /// cells or through the domain boundary).
 AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                              const SweepMerging& merging, const std::vector<double>& indicator,
-                             const Fluids& fluids, const std::array<int, 3>& order, double dt,
-                             const FaceArray& velocity_step_start, std::vector<double>& c,
-                             FaceArray& velocity, FaceArray& face_mass, AdvectionWork& work);
+                             const Fluids& fluids, double dt, const FaceArray& velocity_step_start,
+                             std::vector<double>& c, FaceArray& velocity, FaceArray& face_mass,
+                             AdvectionWork& work);
 
 } // namespace sloshkit::vof::detail
