@@ -15,7 +15,9 @@ include(SloshkitDependencies)
 
 enable_testing()
 
-# Data flows mesher -> vof_solver <-> coupling -> identify; the slosh command sits on top.
+# Data flows mesher -> vof_solver <-> coupling -> identify; the slosh command sits on top. The
+# table reader (numeric CSV with units) sits below them all.
+add_subdirectory(table)
 add_subdirectory(mesher)
 add_subdirectory(vof_solver)
 add_subdirectory(coupling)

@@ -17,5 +17,5 @@ add_library(sloshkit_coupling
 )
 add_library(sloshkit::coupling ALIAS sloshkit_coupling)
 target_include_directories(sloshkit_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sloshkit_coupling PUBLIC sloshkit::vof_solver Eigen3::Eigen
+target_link_libraries(sloshkit_coupling PUBLIC sloshkit::vof_solver sloshkit::table Eigen3::Eigen
   PRIVATE sloshkit_warnings)

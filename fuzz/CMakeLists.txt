@@ -3,7 +3,7 @@
 
 add_library(sloshkit_fuzz_inputs STATIC fuzz_inputs.cpp)
 target_link_libraries(sloshkit_fuzz_inputs PUBLIC sloshkit::case_file sloshkit::coupling
-  sloshkit::identify sloshkit::sizing PRIVATE sloshkit_warnings)
+  sloshkit::identify PRIVATE sloshkit_warnings)
 
 # The seeded mutation loop (no libFuzzer needed).
 add_executable(mutation_fuzz mutation_fuzz.cpp)

@@ -4,7 +4,6 @@
 #include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/coupling/manoeuvre.hpp"
 #include "sloshkit/identify/dataset.hpp"
-#include "sloshkit/sizing/history.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -32,21 +31,18 @@ void feed_csv_text(const std::string& text) {
     (void)identify::read_history_csv(in, "fuzz.csv");
   } catch (const std::invalid_argument&) {
   }
-  try {
-    std::istringstream in(text);
-    (void)sizing::read_history_csv(in, "fuzz.csv");
-  } catch (const std::invalid_argument&) {
-  }
-  try {
-    std::istringstream in(text);
-    coupling::VectorTable rows = coupling::read_vector_table_csv(in, "fuzz.csv");
-    const coupling::TorqueTable table(std::move(rows.times), std::move(rows.values));
-    const double first = table.times().front();
-    const double last = table.times().back();
-    (void)table.at(first);
-    (void)table.at(0.5 * (first + last));
-    (void)table.at(last);
-  } catch (const std::invalid_argument&) {
+  for (const coupling::VectorTableKind& kind : {coupling::kTorqueTable, coupling::kRateTable}) {
+    try {
+      std::istringstream in(text);
+      coupling::VectorTable rows = coupling::read_vector_table_csv(in, "fuzz.csv", kind);
+      const coupling::TorqueTable table(std::move(rows.times), std::move(rows.values));
+      const double first = table.times().front();
+      const double last = table.times().back();
+      (void)table.at(first);
+      (void)table.at(0.5 * (first + last));
+      (void)table.at(last);
+    } catch (const std::invalid_argument&) {
+    }
   }
 }
 

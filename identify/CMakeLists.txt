@@ -17,4 +17,4 @@ add_library(sloshkit_identify
 )
 add_library(sloshkit::identify ALIAS sloshkit_identify)
 target_include_directories(sloshkit_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sloshkit_identify PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT sloshkit_warnings)
+target_link_libraries(sloshkit_identify PUBLIC Eigen3::Eigen sloshkit::table PRIVATE PkgConfig::IPOPT sloshkit_warnings)

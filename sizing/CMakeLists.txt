@@ -1,7 +1,6 @@
 # sizing: sensor sizing checks (gyro, accelerometer, pressure pads) against the slosh signals in a
 # case's histories, and the data budget of an experiment campaign (the SPICEsat paper's sensing suites).
 add_library(sloshkit_sizing
-  src/history.cpp
   src/sensor_suite.cpp
   src/gyro_noise.cpp
   src/margin.cpp
@@ -11,5 +10,5 @@ add_library(sloshkit_sizing
 )
 add_library(sloshkit::sizing ALIAS sloshkit_sizing)
 target_include_directories(sloshkit_sizing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sloshkit_sizing PUBLIC Eigen3::Eigen
+target_link_libraries(sloshkit_sizing PUBLIC Eigen3::Eigen sloshkit::table
   PRIVATE tomlplusplus::tomlplusplus sloshkit_warnings)

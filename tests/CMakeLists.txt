@@ -43,7 +43,7 @@ function(sloshkit_add_test)
   endif()
 endfunction()
 
-foreach(module mesher vof_solver coupling identify sizing cli)
+foreach(module table mesher vof_solver coupling identify sizing cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

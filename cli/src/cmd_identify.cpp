@@ -21,6 +21,7 @@
 #include "sloshkit/identify/scoring.hpp"
 #include "sloshkit/identify/sindy.hpp"
 #include "sloshkit/identify/svg_plot.hpp"
+#include "sloshkit/table/units.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -31,9 +32,11 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sloshkit::cli {
@@ -72,7 +75,8 @@ struct IdentifyOptions {
   std::string dmd_variant = "exact";
   double dt = 0.0;
   double min_frequency = 0.0;
-  double split_time = std::numeric_limits<double>::quiet_NaN();
+  double split_time = std::numeric_limits<double>::quiet_NaN(); // NaN: no --split-time
+  bool split_time_given = false;
   std::string output;
 };
 
@@ -95,18 +99,62 @@ std::string fixed(double value, int digits) {
   return s.str();
 }
 
-// Reads one history; resamples it at --dt, or, when its steps are not uniform (the coupling
-// shortens its last step to land on end_time), at its median step, which keeps every sample of a
-// uniform part unchanged. Such resampling is recorded in `notes`.
+// The columns a model reads from every history and the quantity each must hold (units.hpp);
+// std::nullopt: a SINDy or DMD column, used in the unit it is given in. Column defaults follow
+// the coupling's history: omega_<axis>, omega_dot_<axis> (if present), gamma_s_<axis>.
+std::vector<std::pair<std::string, std::optional<table::Quantity>>>
+model_columns(const IdentifyOptions& options, const table::NumericTable& history) {
+  std::vector<std::pair<std::string, std::optional<table::Quantity>>> columns{
+      {options.time, table::Quantity::time}};
+  if (options.model == "four_coefficient" || options.model == "spring_mass") {
+    for (const std::string& axis : options.axes) {
+      if (axis != "x" && axis != "y" && axis != "z") {
+        continue; // refused with its message by run_emm
+      }
+      columns.emplace_back(options.rate.empty() ? "omega_" + axis : options.rate,
+                           table::Quantity::rate);
+      columns.emplace_back(options.torque.empty() ? "gamma_s_" + axis : options.torque,
+                           table::Quantity::torque);
+      const std::string derivative =
+          options.rate_derivative.empty() ? "omega_dot_" + axis : options.rate_derivative;
+      if (!options.rate_derivative.empty() || history.find(derivative) >= 0) {
+        columns.emplace_back(derivative, table::Quantity::angular_acceleration);
+      }
+    }
+  } else {
+    for (const auto* names : {&options.states, &options.inputs, &options.channels}) {
+      for (const std::string& name : *names) {
+        columns.emplace_back(name, std::nullopt);
+      }
+    }
+  }
+  return columns;
+}
+
+// Reads one history: checks and converts to SI the units of the columns the model reads (notes
+// say which columns and conversions), requires increasing time; resamples it at --dt, or, when
+// its steps are not uniform (the coupling shortens its last step to land on end_time), at its
+// median step, which keeps every sample of a uniform part unchanged. Such resampling is recorded
+// in `notes`.
 id::Dataset load_history(const std::string& path, const IdentifyOptions& options,
                          std::vector<std::string>& notes) {
   std::ifstream in(path);
   if (!in) {
     throw InputError("cannot open history file '" + path + "'");
   }
-  id::Dataset data = id::read_history_csv(in, path);
-  data.column_index(options.time);
-  id::require_increasing_time(data, options.time);
+  table::NumericTable history = table::read_numeric_csv(in, path);
+  std::vector<table::ColumnReading> readings;
+  for (const auto& [name, quantity] : model_columns(options, history)) {
+    if (quantity) {
+      readings.push_back(table::convert_column(history, name, *quantity));
+    } else {
+      const std::string& unit = history.units[history.index(name)];
+      readings.push_back({name, unit, unit, 1.0});
+    }
+  }
+  table::require_increasing(history, options.time);
+  notes.push_back("`" + path + "`: columns used " + table::describe(readings));
+  const id::Dataset data = id::dataset_of(history);
   if (options.dt > 0.0) {
     return id::resample_uniform(data, options.time, options.dt);
   }
@@ -122,6 +170,20 @@ id::Dataset load_history(const std::string& path, const IdentifyOptions& options
                     " s (linear interpolation; set --dt to choose)");
   }
   return uniform;
+}
+
+// --split-time T must be a finite time inside the history: first time < T < last time.
+void check_split_time(const IdentifyOptions& options, const id::Dataset& data) {
+  if (!std::isfinite(options.split_time)) {
+    throw InputError("--split-time " + fixed(options.split_time, 6) +
+                     ": the split time must be a finite number of seconds");
+  }
+  const Eigen::VectorXd t = data.column(options.time);
+  if (!(options.split_time > t(0) && options.split_time < t(t.size() - 1))) {
+    throw InputError("--split-time " + fixed(options.split_time, 6) + " s lies outside " +
+                     data.source + "'s time range; allowed: " + fixed(t(0), 6) + " s < T < " +
+                     fixed(t(t.size() - 1), 6) + " s");
+  }
 }
 
 double step_of(const Eigen::VectorXd& t) {
@@ -186,7 +248,8 @@ Histories load_histories(const IdentifyOptions& options) {
   Histories h;
   for (const std::string& path : options.train) {
     id::Dataset data = load_history(path, options, h.notes);
-    if (std::isfinite(options.split_time)) {
+    if (options.split_time_given) {
+      check_split_time(options, data);
       auto [before, after] = id::split_at_time(data, options.time, options.split_time);
       before.source = path + " (t < " + fixed(options.split_time, 6) + " s)";
       after.source = path + " (t >= " + fixed(options.split_time, 6) + " s)";
@@ -620,8 +683,9 @@ void add_identify_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--train", options->train, "Training history CSVs")->required()->expected(1, -1);
   cmd->add_option("--test", options->test, "Held-out history CSVs")->expected(0, -1);
-  cmd->add_option("--split-time", options->split_time,
-                  "Also split every training history: fit t < T, test t >= T [s]");
+  CLI::Option* split_time =
+      cmd->add_option("--split-time", options->split_time,
+                      "Also split every training history: fit t < T, test t >= T [s]");
   cmd->add_option("--output,-o", options->output, "Output directory")->required();
   cmd->add_option("--time", options->time, "Time column name")->capture_default_str();
   cmd->add_option("--dt", options->dt, "Resample every history uniformly at this step [s]")
@@ -684,7 +748,10 @@ void add_identify_command(CLI::App& app) {
                   "DMD: exact, forward_backward, "
                   "total_least_squares")
       ->check(CLI::IsMember({"exact", "forward_backward", "total_least_squares"}));
-  cmd->callback([options] { run_identify(*options); });
+  cmd->callback([options, split_time] {
+    options->split_time_given = split_time->count() > 0;
+    run_identify(*options);
+  });
 }
 
 } // namespace sloshkit::cli

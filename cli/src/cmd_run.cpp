@@ -74,15 +74,22 @@ struct RunOptions {
 // ---------------------------------------------------------------------------------------------
 // Tables (CSV); the model files (TOML) are read in model_file.cpp.
 
-coupling::VectorTable read_table_file(const fs::path& file, const std::string& what) {
+/// Reads the table of `kind` named by the case key `what` and says on stdout which columns it
+/// used and how it converted their units.
+coupling::VectorTable read_table_file(const fs::path& file, const std::string& what,
+                                      const coupling::VectorTableKind& kind) {
   std::ifstream in(file);
   if (!in) {
     throw InputError("cannot open " + what + " file " + file.string());
   }
   try {
-    return coupling::read_vector_table_csv(in, file.string());
+    coupling::VectorTable rows = coupling::read_vector_table_csv(in, file.string(), kind);
+    std::cout << "table    " << what << " = " << file.string() << ": " << rows.columns << "\n";
+    return rows;
   } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
+    const std::string p = kind.prefix;
+    throw InputError(std::string(e.what()) + " (" + what + ", a " + kind.name + ": time, " + p +
+                     "_x, " + p + "_y, " + p + "_z)");
   }
 }
 
@@ -218,7 +225,8 @@ controller_of_case(const Case& the_case, const Eigen::Matrix3d& inertia, double 
     return std::make_unique<coupling::OpenLoopController>([slew](double t) { return slew.at(t); });
   }
   case ExcitationKind::table: {
-    coupling::VectorTable rows = read_table_file(e.table_file, "excitation.table_file");
+    coupling::VectorTable rows =
+        read_table_file(e.table_file, "excitation.table_file", coupling::kTorqueTable);
     try {
       const coupling::TorqueTable table(std::move(rows.times), std::move(rows.values));
       return std::make_unique<coupling::OpenLoopController>(
@@ -422,8 +430,8 @@ void run_case(const RunOptions& options) {
     config.controller_period = controller_period;
   }
   if (the_case.excitation.kind == ExcitationKind::prescribed_rate) {
-    coupling::VectorTable rows =
-        read_table_file(the_case.excitation.table_file, "excitation.table_file");
+    coupling::VectorTable rows = read_table_file(the_case.excitation.table_file,
+                                                 "excitation.table_file", coupling::kRateTable);
     try {
       config.prescribed_rate.emplace(std::move(rows.times), std::move(rows.values));
     } catch (const std::invalid_argument& e) {

@@ -31,14 +31,14 @@ struct SizingArguments {
   bool print_sensors = false;
 };
 
-sizing::History read_history_file(const fs::path& path) {
+table::NumericTable read_history_file(const fs::path& path) {
   std::ifstream in(path);
   if (!in) {
     throw CLI::RuntimeError(
         "slosh sizing: cannot read " + path.string() + " (run the case first: slosh run CASE)", 2);
   }
   try {
-    return sizing::read_history_csv(in, path.string());
+    return table::read_numeric_csv(in, path.string());
   } catch (const std::invalid_argument& error) {
     throw CLI::RuntimeError(std::string("slosh sizing: ") + error.what(), 2);
   }
@@ -67,12 +67,12 @@ void run_sizing(const SizingArguments& arguments) {
   const std::string inertia_note = report::apply_case_spacecraft(case_dir, suite);
   const fs::path history_path =
       arguments.history.empty() ? case_dir / "out" / "history.csv" : fs::path(arguments.history);
-  const sizing::History history = read_history_file(history_path);
+  const table::NumericTable history = read_history_file(history_path);
   sizing::SloshSignals signals;
   try {
     signals = sizing::slosh_signals(history, suite);
   } catch (const std::invalid_argument& error) {
-    throw CLI::RuntimeError("slosh sizing: " + history_path.string() + ": " + error.what(), 2);
+    throw CLI::RuntimeError(std::string("slosh sizing: ") + error.what(), 2);
   }
   const sizing::SizingReport report = sizing::size_sensors(case_dir.filename().string(), signals,
                                                            suite, peak_pad_pressure(case_dir));
@@ -81,7 +81,7 @@ void run_sizing(const SizingArguments& arguments) {
   budget.link_rate = arguments.link_rate;
   std::ostringstream markdown;
   markdown << "# Sensor sizing: " << report.case_name << "\n\nHistory: " << history_path.string()
-           << " (" << history.row_count() << " samples)"
+           << " (" << history.row_count() << " samples; columns " << signals.columns << ")"
            << (inertia_note.empty() ? std::string() : "; " + inertia_note) << "\n\n";
   sizing::write_sizing_markdown(markdown, report);
   markdown << "\n## Data budget (per experiment and per campaign)\n\n";

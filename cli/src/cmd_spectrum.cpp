@@ -10,6 +10,7 @@
 #include "sloshkit/identify/dataset.hpp"
 #include "sloshkit/identify/spectrum.hpp"
 #include "sloshkit/identify/svg_plot.hpp"
+#include "sloshkit/table/units.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -145,8 +146,11 @@ void run_spectrum(const SpectrumArguments& arguments) {
   if (!in) {
     throw InputError("cannot open history file '" + arguments.history + "'");
   }
-  const id::Dataset history = id::read_history_csv(in, arguments.history);
-  history.column_index("time");
+  // The frequencies need time in s: its unit is checked and converted (time [ms] -> s).
+  table::NumericTable rows = table::read_numeric_csv(in, arguments.history);
+  const table::ColumnReading time_reading =
+      table::convert_column(rows, "time", table::Quantity::time);
+  const id::Dataset history = id::dataset_of(rows);
   if (!(arguments.from < arguments.to)) {
     throw InputError("--from " + number(arguments.from) + " s must be before --to " +
                      number(arguments.to) + " s");
@@ -216,6 +220,9 @@ void run_spectrum(const SpectrumArguments& arguments) {
   std::cout << "history   " << arguments.history << ": " << time.size()
             << " samples, t = " << number(time(0), 6) << " .. " << number(time(time.size() - 1), 6)
             << " s, dt = " << number(time_step, 6) << " s\n"
+            << (time_reading.unit == time_reading.si_unit
+                    ? std::string()
+                    : "converted " + table::describe(time_reading) + "\n")
             << "spectrum  Hann window, mean removed, resolution " << number(resolution)
             << " Hz, cut-off " << number(arguments.spectrum.cutoff_frequency) << " Hz\n";
   std::cout << std::left << std::setw(14) << "column" << std::setw(6) << "unit" << std::setw(12)

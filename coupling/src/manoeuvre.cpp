@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace sloshkit::coupling {
@@ -97,38 +96,29 @@ Eigen::Vector3d TorqueTable::at(double time) const {
   return torques_[i] + fraction * (torques_[i + 1] - torques_[i]);
 }
 
-VectorTable read_vector_table_csv(std::istream& in, const std::string& what) {
-  VectorTable table;
-  std::string line;
-  int line_number = 0;
-  bool header_allowed = true;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) {
-      continue;
-    }
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream fields(line);
-    double t = 0.0;
-    Eigen::Vector3d value;
-    std::string rest;
-    if (!(fields >> t >> value.x() >> value.y() >> value.z()) || (fields >> rest)) {
-      if (header_allowed) {
-        header_allowed = false;
-        continue;
-      }
-      throw std::invalid_argument(what + ": line " + std::to_string(line_number) +
-                                  " is not four numbers (time and x, y, z components)");
-    }
-    header_allowed = false;
-    table.times.push_back(t);
-    table.values.push_back(value);
+VectorTable read_vector_table_csv(std::istream& in, const std::string& source,
+                                  const VectorTableKind& kind) {
+  table::NumericTable rows = table::read_numeric_csv(in, source);
+  std::vector<table::ColumnReading> readings{
+      table::convert_column(rows, "time", table::Quantity::time)};
+  table::require_increasing(rows, "time");
+  std::array<const std::vector<double>*, 3> components{};
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    const std::string name = std::string(kind.prefix) + "_" + "xyz"[axis];
+    readings.push_back(table::convert_column(rows, name, kind.quantity));
+    components[axis] = &rows.column(name);
   }
-  return table;
+  VectorTable out;
+  out.times = rows.column("time");
+  for (std::size_t row = 0; row < rows.row_count(); ++row) {
+    out.values.emplace_back((*components[0])[row], (*components[1])[row], (*components[2])[row]);
+  }
+  out.columns = table::describe(readings);
+  return out;
 }
 
-TorqueTable read_torque_table_csv(std::istream& in) {
-  VectorTable rows = read_vector_table_csv(in, "torque table");
+TorqueTable read_torque_table_csv(std::istream& in, const std::string& source) {
+  VectorTable rows = read_vector_table_csv(in, source, kTorqueTable);
   return TorqueTable(std::move(rows.times), std::move(rows.values));
 }
 

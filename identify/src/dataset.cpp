@@ -1,6 +1,6 @@
-// History CSV reading and writing, column selection, resampling and train/test splits.
-// Linear interpolation is used for resampling because it never overshoots (no new extrema in the
-// torque), and histories are sampled far above the slosh frequency.
+// History datasets: conversion from a read table, CSV writing, column selection, resampling and
+// train/test splits. Linear interpolation is used for resampling because it never overshoots (no
+// new extrema in the torque), and histories are sampled far above the slosh frequency.
 #include "sloshkit/identify/dataset.hpp"
 
 #include <algorithm>
@@ -15,28 +15,6 @@
 
 namespace sloshkit::identify {
 namespace {
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) {
-    return "";
-  }
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return text.substr(first, last - first + 1);
-}
-
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream stream(line);
-  while (std::getline(stream, field, ',')) {
-    fields.push_back(trim(field));
-  }
-  if (!line.empty() && line.back() == ',') {
-    fields.emplace_back();
-  }
-  return fields;
-}
 
 std::string available_columns(const Dataset& data) {
   std::string list;
@@ -75,75 +53,22 @@ std::string Dataset::unit(const std::string& name) const {
   return units[static_cast<std::size_t>(column_index(name))];
 }
 
-Dataset read_history_csv(std::istream& in, const std::string& source) {
+Dataset dataset_of(const table::NumericTable& table) {
   Dataset data;
-  data.source = source;
-  std::string line;
-  if (!std::getline(in, line) || trim(line).empty()) {
-    throw std::invalid_argument(source +
-                                ": empty file; expected a header of `name [unit]` columns");
-  }
-  for (const std::string& field : split_fields(line)) {
-    const auto open = field.find('[');
-    std::string name = trim(field.substr(0, open));
-    std::string unit;
-    if (open != std::string::npos) {
-      const auto close = field.find(']', open);
-      if (close == std::string::npos) {
-        throw std::invalid_argument(source + ": header field '" + field +
-                                    "' opens '[' without ']'; write `name [unit]`");
-      }
-      unit = trim(field.substr(open + 1, close - open - 1));
-    }
-    if (name.empty()) {
-      throw std::invalid_argument(source +
-                                  ": header has an empty column name; write `name [unit]`");
-    }
-    if (data.has_column(name)) {
-      throw std::invalid_argument(source + ": column '" + name + "' appears twice in the header");
-    }
-    data.names.push_back(name);
-    data.units.push_back(unit);
-  }
-  const std::size_t columns = data.names.size();
-  std::vector<double> flat;
-  long line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (trim(line).empty()) {
-      continue;
-    }
-    const std::vector<std::string> fields = split_fields(line);
-    if (fields.size() != columns) {
-      throw std::invalid_argument(source + ": line " + std::to_string(line_number) + " has " +
-                                  std::to_string(fields.size()) + " fields, the header has " +
-                                  std::to_string(columns));
-    }
-    for (std::size_t j = 0; j < columns; ++j) {
-      const char* begin = fields[j].c_str();
-      char* end = nullptr;
-      const double value = std::strtod(begin, &end);
-      if (end == begin || *end != '\0') {
-        throw std::invalid_argument(source + ": line " + std::to_string(line_number) +
-                                    ", column '" + data.names[j] + "': '" + fields[j] +
-                                    "' is not a number");
-      }
-      if (!std::isfinite(value)) {
-        throw std::invalid_argument(source + ": line " + std::to_string(line_number) +
-                                    ", column '" + data.names[j] + "' is " + fields[j] +
-                                    "; histories must be finite (drop or repair the sample)");
-      }
-      flat.push_back(value);
-    }
-  }
-  const auto rows = static_cast<Eigen::Index>(flat.size() / columns);
-  data.values.resize(rows, static_cast<Eigen::Index>(columns));
-  for (Eigen::Index i = 0; i < rows; ++i) {
-    for (Eigen::Index j = 0; j < data.values.cols(); ++j) {
-      data.values(i, j) = flat[static_cast<std::size_t>(i) * columns + static_cast<std::size_t>(j)];
-    }
+  data.source = table.source;
+  data.names = table.names;
+  data.units = table.units;
+  data.values.resize(static_cast<Eigen::Index>(table.row_count()),
+                     static_cast<Eigen::Index>(table.columns.size()));
+  for (std::size_t j = 0; j < table.columns.size(); ++j) {
+    data.values.col(static_cast<Eigen::Index>(j)) = Eigen::Map<const Eigen::VectorXd>(
+        table.columns[j].data(), static_cast<Eigen::Index>(table.row_count()));
   }
   return data;
+}
+
+Dataset read_history_csv(std::istream& in, const std::string& source) {
+  return dataset_of(table::read_numeric_csv(in, source));
 }
 
 void write_history_csv(std::ostream& out, const Dataset& data) {

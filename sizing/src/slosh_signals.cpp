@@ -5,6 +5,8 @@
 // integral the part of the measured rate.
 #include "sloshkit/sizing/slosh_signals.hpp"
 
+#include "sloshkit/table/units.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
@@ -24,29 +26,28 @@ Eigen::Vector3d peak_per_axis(const std::vector<Eigen::Vector3d>& series) {
   return peak;
 }
 
-SloshSignals slosh_signals(const History& history, const SensorSuite& suite) {
+SloshSignals slosh_signals(const table::NumericTable& given, const SensorSuite& suite) {
+  table::NumericTable history = given; // converted to SI column by column
+  std::vector<table::ColumnReading> readings{
+      table::convert_column(history, "time", table::Quantity::time)};
+  table::require_increasing(history, "time");
   const std::vector<double>& time = history.column("time");
-  const std::array<const char*, 3> torque_names = {"gamma_s_x", "gamma_s_y", "gamma_s_z"};
-  const std::array<const char*, 3> force_names = {"force_s_x", "force_s_y", "force_s_z"};
   std::array<const std::vector<double>*, 3> torque{};
   std::array<const std::vector<double>*, 3> force{};
   bool has_force = true;
   for (int axis = 0; axis < 3; ++axis) {
-    torque[static_cast<std::size_t>(axis)] =
-        &history.column(torque_names[static_cast<std::size_t>(axis)]);
-    int f = history.find(force_names[static_cast<std::size_t>(axis)]);
-    if (f < 0) {
-      f = history.find(std::string("f_s_") + "xyz"[axis]);
+    const std::string suffix(1, "xyz"[axis]);
+    readings.push_back(
+        table::convert_column(history, "gamma_s_" + suffix, table::Quantity::torque));
+    torque[static_cast<std::size_t>(axis)] = &history.column("gamma_s_" + suffix);
+    std::string force_name = "force_s_" + suffix;
+    if (history.find(force_name) < 0) {
+      force_name = "f_s_" + suffix;
     }
-    has_force = has_force && f >= 0;
-    force[static_cast<std::size_t>(axis)] =
-        f >= 0 ? &history.columns[static_cast<std::size_t>(f)] : nullptr;
-  }
-  for (std::size_t row = 1; row < time.size(); ++row) {
-    if (!(time[row] > time[row - 1])) {
-      throw std::invalid_argument("history time must increase: row " + std::to_string(row + 1) +
-                                  " has t = " + std::to_string(time[row]) + " s after " +
-                                  std::to_string(time[row - 1]) + " s");
+    has_force = has_force && history.find(force_name) >= 0;
+    if (history.find(force_name) >= 0) {
+      readings.push_back(table::convert_column(history, force_name, table::Quantity::force));
+      force[static_cast<std::size_t>(axis)] = &history.column(force_name);
     }
   }
   const Eigen::Matrix3d& inertia = suite.spacecraft.inertia;
@@ -59,6 +60,7 @@ SloshSignals slosh_signals(const History& history, const SensorSuite& suite) {
   }
 
   SloshSignals signals;
+  signals.columns = table::describe(readings);
   signals.time = time;
   const std::size_t rows = time.size();
   signals.rate_disturbance.resize(rows);
@@ -91,7 +93,7 @@ SloshSignals slosh_signals(const History& history, const SensorSuite& suite) {
   return signals;
 }
 
-double peak_pad_pressure(const History& pads) {
+double peak_pad_pressure(const table::NumericTable& pads) {
   double peak = 0.0;
   for (std::size_t c = 1; c < pads.columns.size(); ++c) {
     for (const double p : pads.columns[c]) {

@@ -39,6 +39,33 @@ fs::path emm_case(const fs::path& directory, Edits edits) {
   return directory;
 }
 
+/// The EMM case driven by the torque table `table` (written as torque.csv), or with
+/// `rate_table` by the prescribed rate of that table (rate.csv).
+fs::path table_case(const fs::path& directory, const std::string& table, bool rate_table = false) {
+  const std::string file = rate_table ? "rate.csv" : "torque.csv";
+  emm_case(directory, {{"kind = \"bang_stop_bang\"",
+                        std::string("kind = \"") + (rate_table ? "prescribed_rate" : "table") +
+                            "\"\ntable_file = \"" + file + "\""}});
+  write_file(directory / file, table);
+  return directory;
+}
+
+const std::string kTorqueHeader = "time [s],torque_x [N m],torque_y [N m],torque_z [N m]\n";
+
+/// `slosh identify` of a 5-sample history whose header is `header` (time, omega_x, gamma_s_x),
+/// with `options` after the training file.
+std::vector<std::string> identify_history(const fs::path& directory, const std::string& header,
+                                          std::vector<std::string> options) {
+  write_file(directory / "h.csv",
+             header + "\n0,0,0\n0.5,0.01,1e-4\n1,0.02,0\n1.5,0.01,-1e-4\n2,0,0\n");
+  std::vector<std::string> arguments{"identify", "--train", (directory / "h.csv").string(), "-o",
+                                     (directory / "identify").string()};
+  arguments.insert(arguments.end(), options.begin(), options.end());
+  return arguments;
+}
+
+const std::string kHistoryHeader = "time [s],omega_x [rad/s],gamma_s_x [N m]";
+
 /// The minimal SPICEsat-tank case on a 6 mm grid with its heads replaced by `heads`.
 fs::path mesh_case(const fs::path& directory, const std::string& heads) {
   write_file(directory / "case.toml",
@@ -174,6 +201,89 @@ std::vector<Probe> probes() {
          return std::vector<std::string>{"check", d.string()};
        },
        2, " characters left out ...] "},
+      {"torque table without a header",
+       [](const fs::path& d) {
+         return std::vector<std::string>{"run", table_case(d, "0,0,0,0\n1,0.006,0,0\n2,0,0,0\n"),
+                                         "--quiet"};
+       },
+       2, "torque.csv:1: no header: the first line is numbers, not column names"},
+      {"torque table time in hours",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             table_case(d, "time [h],torque_x [N m],torque_y [N m],torque_z [N m]\n0,0,0,0\n"
+                           "1,0,0,0\n"),
+             "--quiet"};
+       },
+       2,
+       "torque.csv: column 'time' has the unit 'h', not a unit of a time that sloshkit knows; "
+       "allowed for a time: s, ms, min"},
+      {"rate columns in a torque table",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             table_case(d, "time [s],omega_x [rad/s],omega_y [rad/s],omega_z [rad/s]\n0,0,0,0\n"
+                           "1,0,0,0\n"),
+             "--quiet"};
+       },
+       2,
+       "torque.csv: no column 'torque_x'; columns present: time, omega_x, omega_y, omega_z "
+       "(excitation.table_file, a torque table: time, torque_x, torque_y, torque_z)"},
+      {"torque column in rad/s",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             table_case(d, "time [s],torque_x [rad/s],torque_y [N m],torque_z [N m]\n0,0,0,0\n"
+                           "1,0,0,0\n"),
+             "--quiet"};
+       },
+       2,
+       "torque.csv: column 'torque_x' is in rad/s, a rate, but a torque is expected here; "
+       "allowed for a torque: N m, mN m, uN m"},
+      {"torque table time not finite",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run", table_case(d, kTorqueHeader + "0,0,0,0\nnan,0,0,0\n"), "--quiet"};
+       },
+       2, "torque.csv:3: column 'time' is nan; every sample must be finite"},
+      {"rate table time not increasing",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             table_case(d,
+                        "time [s],omega_x [rad/s],omega_y [rad/s],omega_z [rad/s]\n0,0,0,0\n"
+                        "1,0,0,0\n1,0,0,0\n",
+                        true),
+             "--quiet"};
+       },
+       2, "rate.csv:4: column 'time' must increase strictly from row to row, but is 1 after 1"},
+      {"identify torque in kg",
+       [](const fs::path& d) {
+         return identify_history(d, "time [s],omega_x [rad/s],gamma_s_x [kg]", {});
+       },
+       2,
+       "h.csv: column 'gamma_s_x' has the unit 'kg', not a unit of a torque that sloshkit "
+       "knows; allowed for a torque: N m, mN m, uN m"},
+      {"identify history without a header",
+       [](const fs::path& d) { return identify_history(d, "0,0,0", {}); }, 2, "h.csv:1: no header"},
+      {"identify --split-time nan",
+       [](const fs::path& d) {
+         return identify_history(d, kHistoryHeader, {"--split-time", "nan"});
+       },
+       2, "--split-time nan: the split time must be a finite number of seconds"},
+      {"identify --split-time after the end",
+       [](const fs::path& d) {
+         return identify_history(d, kHistoryHeader, {"--split-time", "50"});
+       },
+       2, "--split-time 50 s lies outside "},
+      {"sizing torque in rad/s",
+       [](const fs::path& d) {
+         emm_case(d, {});
+         write_file(d / "h.csv", "time [s],gamma_s_x [rad/s],gamma_s_y [N m],gamma_s_z [N m]\n"
+                                 "0,0,0,0\n1,0,0,0\n");
+         return std::vector<std::string>{"sizing", d.string(), "--history", (d / "h.csv").string()};
+       },
+       2, "h.csv: column 'gamma_s_x' is in rad/s, a rate, but a torque is expected here"},
       {"restart without a checkpoint",
        [](const fs::path& d) {
          return std::vector<std::string>{"run", emm_case(d, {}), "--restart", "--quiet"};
@@ -247,6 +357,27 @@ TEST(CliBadInputCatalogue, EachProbeEndsWithItsStatusAndOneMessage) {
     }
   }
   std::printf("%d probes\n", index);
+}
+
+// A torque table in ms and mN m is the table in s and N m: its history is byte for byte that of
+// the SI table (the conversion divides by exact powers of ten: 500 ms -> 0.5 s, 6 mN m -> 0.006
+// N m, both correctly rounded as the SI text is), and the run says which columns it converted.
+TEST(CliBadInputCatalogue, ATorqueTableInMillisecondsAndMilliNewtonMetresRunsAsInSi) {
+  const ScratchDirectory scratch;
+  const fs::path si =
+      table_case(scratch.path() / "si", kTorqueHeader + "0,0,0,0\n0.5,0.006,0,-0.003\n1.5,0,0,0\n");
+  const fs::path milli = table_case(
+      scratch.path() / "milli",
+      "time [ms],torque_x [mN m],torque_y [mN m],torque_z [mN m]\n0,0,0,0\n500,6,0,-3\n1500,0,0,"
+      "0\n");
+  ASSERT_EQ(run_slosh({"run", si.string(), "--quiet"}).exit_code, 0);
+  const CommandResult run = run_slosh({"run", milli.string(), "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("torque.csv: time [ms] -> s (x 0.001), torque_x [mN m] -> N m (x 0.001), "
+                         "torque_y [mN m] -> N m (x 0.001), torque_z [mN m] -> N m (x 0.001)"),
+            std::string::npos)
+      << run.out;
+  EXPECT_EQ(read_file(milli / "out" / "history.csv"), read_file(si / "out" / "history.csv"));
 }
 
 /// Waits up to 60 s until `file` holds `text`.

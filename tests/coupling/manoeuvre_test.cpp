@@ -58,17 +58,35 @@ TEST(Manoeuvre, TorqueTable) {
 }
 
 TEST(Manoeuvre, TorqueTableCsv) {
-  std::istringstream good("time [s],torque_x [N m],torque_y [N m],torque_z [N m]\n"
-                          "# a comment\n0,0,0,0\n2,0.004,-0.002,0\n");
-  const TorqueTable t = read_torque_table_csv(good);
+  const std::string header = "time [s],torque_x [N m],torque_y [N m],torque_z [N m]\n";
+  std::istringstream good(header + "# a comment\n0,0,0,0\n2,0.004,-0.002,0\n");
+  const TorqueTable t = read_torque_table_csv(good, "t.csv");
   EXPECT_TRUE(t.at(1.0).isApprox(Eigen::Vector3d(0.002, -0.001, 0)));
-  std::istringstream decreasing("0,0,0,0\n2,0,0,0\n1,0,0,0\n");
+  std::istringstream decreasing(header + "0,0,0,0\n2,0,0,0\n1,0,0,0\n");
   try {
-    read_torque_table_csv(decreasing);
+    read_torque_table_csv(decreasing, "t.csv");
     FAIL() << "decreasing time accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("row 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("t.csv:4: column 'time' must increase"), std::string::npos)
+        << e.what();
   }
-  std::istringstream garbage("0,0,0,0\n1,0,zero,0\n");
-  EXPECT_THROW(read_torque_table_csv(garbage), std::invalid_argument);
+  std::istringstream garbage(header + "0,0,0,0\n1,0,zero,0\n");
+  EXPECT_THROW(read_torque_table_csv(garbage, "t.csv"), std::invalid_argument);
+}
+
+// A rate table in deg/s and ms is read in rad/s and s; the same columns given as a torque table
+// are refused by name.
+TEST(Manoeuvre, VectorTableConvertsUnitsAndChecksTheKind) {
+  const std::string text = "time [ms],omega_x [deg/s],omega_y [rad/s],omega_z [deg/s]\n"
+                           "0,0,0,0\n500,180,1,-90\n";
+  std::istringstream rate(text);
+  const VectorTable rows = read_vector_table_csv(rate, "rate.csv", kRateTable);
+  ASSERT_EQ(rows.times.size(), 2u);
+  EXPECT_EQ(rows.times[1], 0.5);
+  // x pi / 180: two roundings of half an ulp each, within 1e-15 relative.
+  EXPECT_TRUE(rows.values[1].isApprox(Eigen::Vector3d(M_PI, 1.0, -M_PI / 2.0), 1e-15));
+  EXPECT_EQ(rows.columns, "time [ms] -> s (x 0.001), omega_x [deg/s] -> rad/s (x 0.0174533), "
+                          "omega_y [rad/s], omega_z [deg/s] -> rad/s (x 0.0174533)");
+  std::istringstream as_torque(text);
+  EXPECT_THROW(read_vector_table_csv(as_torque, "rate.csv", kTorqueTable), std::invalid_argument);
 }

@@ -1,4 +1,4 @@
-// Unit tests: history CSV reading and its error messages, resampling, windows, alignment;
+// Unit tests: history datasets from CSV, resampling, windows, alignment;
 // derivatives (Savitzky-Golay exact on polynomials, total variation beating finite differences on
 // noisy data); scores; the SVG writer.
 #include "sloshkit/identify/dataset.hpp"
@@ -38,12 +38,9 @@ TEST(IdentifyDataset, ReadsNamesUnitsAndValues) {
   EXPECT_EQ(parse(out.str()).values, d.values);
 }
 
+// The reader's own refusals are tested with it (tests/table); here that they reach the caller.
 TEST(IdentifyDataset, ErrorsNameTheProblem) {
-  EXPECT_NE(error_of("t [s],x\n0,1\n1\n").find("line 3 has 1 fields, the header has 2"),
-            std::string::npos);
-  EXPECT_NE(error_of("t [s],x\n0,nan\n").find("column 'x' is nan"), std::string::npos);
-  EXPECT_NE(error_of("t [s],x\n0,abc\n").find("'abc' is not a number"), std::string::npos);
-  EXPECT_NE(error_of("t [s,x\n0,1\n").find("without ']'"), std::string::npos);
+  EXPECT_EQ(error_of("t [s],x\n0,1\n1\n"), "test.csv:3: 1 fields, the header has 2");
   const Dataset d = parse("t [s],x\n0,1\n");
   try {
     d.column("y");

@@ -1,6 +1,4 @@
-// Margin and pass/fail logic, the sensors.toml reader (defaults, units, bad input), history CSV
-// errors.
-#include "sloshkit/sizing/history.hpp"
+// Margin and pass/fail logic, the sensors.toml reader (defaults, units, bad input).
 #include "sloshkit/sizing/margin.hpp"
 #include "sloshkit/sizing/sensor_suite.hpp"
 #include "sloshkit/sizing/sizing_checks.hpp"
@@ -85,26 +83,6 @@ TEST(SizingSensorSuite, BadInputNamesKeyValueAndAllowed) {
   EXPECT_NE(e.find("must not exceed"), std::string::npos) << e;
   e = error_of("[spacecraft]\ninertia_kg_m2 = [1, 0, 0, 0, -1, 0, 0, 0, 1]\n");
   EXPECT_NE(e.find("positive definite"), std::string::npos) << e;
-}
-
-TEST(SizingHistory, ReadsNamesUnitsAndRejectsBadRows) {
-  std::istringstream good("time [s],gamma_s_x [N m]\n0,1.5\n0.1,2.5\n");
-  const History h = read_history_csv(good, "h.csv");
-  EXPECT_EQ(h.names[1], "gamma_s_x");
-  EXPECT_EQ(h.units[1], "N m");
-  EXPECT_EQ(h.column("GAMMA_S_X")[1], 2.5);
-  EXPECT_THROW(h.column("f_s_x"), std::invalid_argument);
-  std::istringstream ragged("time [s],a\n0,1\n1\n");
-  EXPECT_THROW(read_history_csv(ragged, "h.csv"), std::invalid_argument);
-  std::istringstream text("time [s],a\n0,x\n");
-  try {
-    read_history_csv(text, "h.csv");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("h.csv:2"), std::string::npos) << e.what();
-  }
-  std::istringstream no_time("t,a\n0,1\n");
-  EXPECT_THROW(read_history_csv(no_time, "h.csv"), std::invalid_argument);
 }
 
 TEST(SizingReport, AllPassIgnoresAxesWithoutSignalButNotWeakOnes) {

@@ -87,7 +87,7 @@ TEST(SizingValidation, RateDisturbanceOfSinusoidalSloshTorque) {
         << 0.0475 * std::sin(frequency * t) << ",0,0\n";
   }
   std::istringstream in(csv.str());
-  const History history = read_history_csv(in, "synthetic");
+  const sloshkit::table::NumericTable history = sloshkit::table::read_numeric_csv(in, "synthetic");
   SensorSuite suite = spicesat_sensor_suite();
   const SloshSignals signals = slosh_signals(history, suite);
   const Eigen::Vector3d peak_rate = peak_per_axis(signals.rate_disturbance);

@@ -28,14 +28,15 @@ std::string number(double value, const char* format = "%.4g") {
   return text;
 }
 
-std::optional<sizing::History> try_history(const fs::path& path, std::vector<std::string>& notes) {
+std::optional<table::NumericTable> try_history(const fs::path& path,
+                                               std::vector<std::string>& notes) {
   std::error_code error;
   if (!fs::is_regular_file(path, error)) {
     return std::nullopt;
   }
   std::ifstream in(path);
   try {
-    return sizing::read_history_csv(in, path.string());
+    return table::read_numeric_csv(in, path.string());
   } catch (const std::exception& e) {
     notes.push_back(e.what());
     return std::nullopt;
@@ -50,7 +51,7 @@ double peak_norm(const std::vector<Eigen::Vector3d>& series) {
   return peak;
 }
 
-double peak_norm_columns(const sizing::History& h, const char* prefix) {
+double peak_norm_columns(const table::NumericTable& h, const char* prefix) {
   const std::string base(prefix);
   const int cx = h.find(base + "_x");
   const int cy = h.find(base + "_y");
@@ -70,7 +71,7 @@ double peak_norm_columns(const sizing::History& h, const char* prefix) {
 
 /// Columns whose name passes `accept`, as plot series over time.
 std::vector<Series>
-series_where(const sizing::History& h,
+series_where(const table::NumericTable& h,
              const std::function<bool(const std::string&, const std::string&)>& accept,
              const std::string& suffix = "", bool dashed = false) {
   std::vector<Series> series;
@@ -261,7 +262,7 @@ std::string case_report_html(const CaseData& d) {
     html << liquid_section_html(*d.liquid);
   }
   if (d.history) {
-    const sizing::History& h = *d.history;
+    const table::NumericTable& h = *d.history;
     const auto plot = [&html](const std::vector<Series>& series, const std::string& title,
                               const std::string& y_label) {
       if (!series.empty()) {

@@ -24,9 +24,9 @@ struct CaseData {
   std::string excitation; ///< excitation.axes from case.toml, if given
   std::string status;     ///< from out/batch-status.json ("" if never batch-run)
   double wall_seconds = 0.0;
-  std::optional<sizing::History> history;
-  std::optional<sizing::History> pads;
-  std::optional<sizing::History> overlay;
+  std::optional<table::NumericTable> history;
+  std::optional<table::NumericTable> pads;
+  std::optional<table::NumericTable> overlay;
   std::string overlay_source;
   std::optional<sizing::SloshSignals> signals;
   std::optional<sizing::SizingReport> sizing;

@@ -42,7 +42,7 @@ std::string manoeuvre_phase(const Case& the_case, double time) {
 }
 
 // Time of the largest |wheel torque| in the history (NaN when it has no gamma_rw_* columns).
-double peak_wheel_torque_time(const std::optional<sizing::History>& history) {
+double peak_wheel_torque_time(const std::optional<table::NumericTable>& history) {
   if (!history) {
     return std::nan("");
   }
@@ -97,9 +97,9 @@ std::size_t LiquidPictures::bytes() const {
   return total;
 }
 
-std::optional<LiquidPictures> load_liquid_pictures(const fs::path& case_dir,
-                                                   const std::optional<sizing::History>& history,
-                                                   std::vector<std::string>& notes) {
+std::optional<LiquidPictures>
+load_liquid_pictures(const fs::path& case_dir, const std::optional<table::NumericTable>& history,
+                     std::vector<std::string>& notes) {
   const fs::path pvd = case_dir / "out" / "vtk" / "interface.pvd";
   std::error_code error;
   if (!fs::is_regular_file(pvd, error)) {

@@ -13,7 +13,7 @@
 
 #include "report/interface_picture.hpp"
 
-#include "sloshkit/sizing/history.hpp"
+#include "sloshkit/table/numeric_csv.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -46,9 +46,10 @@ struct LiquidPictures {
 /// The pictures of the case's snapshots, or nothing when the case has none. `history` (if read)
 /// gives the time of the peak wheel torque. Problems (an unreadable snapshot, a case file that no
 /// longer loads) become entries of `notes`.
-std::optional<LiquidPictures> load_liquid_pictures(const std::filesystem::path& case_dir,
-                                                   const std::optional<sizing::History>& history,
-                                                   std::vector<std::string>& notes);
+std::optional<LiquidPictures>
+load_liquid_pictures(const std::filesystem::path& case_dir,
+                     const std::optional<table::NumericTable>& history,
+                     std::vector<std::string>& notes);
 
 /// The section's HTML (heading, the chosen-times table, the animation and its script).
 std::string liquid_section_html(const LiquidPictures& pictures);

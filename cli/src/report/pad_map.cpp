@@ -124,7 +124,7 @@ std::string svg_pad_map(const mesher::Tank& tank, const std::vector<vof::PadPatc
   return svg.str();
 }
 
-std::string load_pad_map(const std::filesystem::path& case_dir, const sizing::History& pads,
+std::string load_pad_map(const std::filesystem::path& case_dir, const table::NumericTable& pads,
                          std::vector<std::string>& notes) {
   try {
     const Case the_case = load_case(case_dir);

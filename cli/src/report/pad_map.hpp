@@ -8,7 +8,7 @@
 // down (phi from -pi at the top to pi at the bottom).
 
 #include "sloshkit/mesher/tank.hpp"
-#include "sloshkit/sizing/history.hpp"
+#include "sloshkit/table/numeric_csv.hpp"
 #include "sloshkit/vof_solver/pad_pressures.hpp"
 
 #include <Eigen/Core>
@@ -49,7 +49,7 @@ std::string svg_pad_map(const mesher::Tank& tank, const std::vector<vof::PadPatc
 /// The map of the case in `case_dir` at the peak of its `pads` history (out/pads.csv: time, then
 /// one column per pad in Pa): the instant and pad of the largest |p|. Empty, with a note, when the
 /// case has no pads or its layout and the history do not match.
-std::string load_pad_map(const std::filesystem::path& case_dir, const sizing::History& pads,
+std::string load_pad_map(const std::filesystem::path& case_dir, const table::NumericTable& pads,
                          std::vector<std::string>& notes);
 
 } // namespace sloshkit::cli::report

@@ -6,6 +6,8 @@
 // applied with the same T on every axis of the chosen set (x, y, z, xy, xz, yz, xyz), and torque
 // tables (time, torque per axis) interpolated linearly, zero outside the table's time span.
 
+#include "sloshkit/table/units.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -51,18 +53,30 @@ class TorqueTable {
   std::vector<Eigen::Vector3d> torques_;
 };
 
-/// Rows of a four-column CSV: time and a 3-vector.
+/// What a vector table holds: columns time and <prefix>_x, <prefix>_y, <prefix>_z of `quantity`.
+struct VectorTableKind {
+  const char* prefix;
+  table::Quantity quantity;
+  const char* name; ///< for messages: "torque table"
+};
+inline constexpr VectorTableKind kTorqueTable{"torque", table::Quantity::torque, "torque table"};
+inline constexpr VectorTableKind kRateTable{"omega", table::Quantity::rate, "rate table"};
+
+/// Rows of a vector table: time (s) and a 3-vector (SI).
 struct VectorTable {
   std::vector<double> times;
   std::vector<Eigen::Vector3d> values;
+  std::string columns; ///< the columns used and their unit conversions (table::describe)
 };
 
-/// Reads a CSV table with four columns (time, x, y, z). A first line that does not parse as
-/// numbers is taken as the header; '#' starts a comment line. Throws std::invalid_argument naming
-/// the line of a malformed row; `what` names the table in messages.
-VectorTable read_vector_table_csv(std::istream& in, const std::string& what);
+/// Reads a table of `kind` (table::read_numeric_csv): the columns are found by name, their units
+/// checked and converted to SI (table::convert_column; time in s, ms or min), and time must
+/// increase strictly. Throws std::invalid_argument naming `source`, the line or column and what
+/// is allowed.
+VectorTable read_vector_table_csv(std::istream& in, const std::string& source,
+                                  const VectorTableKind& kind);
 
-/// read_vector_table_csv for time [s] and torque x, y, z [N m], as a TorqueTable.
-TorqueTable read_torque_table_csv(std::istream& in);
+/// read_vector_table_csv of a kTorqueTable, as a TorqueTable.
+TorqueTable read_torque_table_csv(std::istream& in, const std::string& source);
 
 } // namespace sloshkit::coupling

@@ -1,9 +1,12 @@
 // History datasets: rows are time samples, columns are named features with units.
 //
-// A history CSV (written by coupling, read here) has a header line of `name [unit]` columns, e.g.
-// `time [s],omega_x [rad/s],gamma_s_x [N m]`, then one comma-separated row per sample. Names travel
-// with the data; every column access is by name, so a missing signal is reported by name.
+// A history CSV (written by coupling, read by table::read_numeric_csv) has a header line of
+// `name [unit]` columns, e.g. `time [s],omega_x [rad/s],gamma_s_x [N m]`, then one comma-separated
+// row per sample. Names travel with the data; every column access is by name, so a missing signal
+// is reported by name.
 #pragma once
+
+#include "sloshkit/table/numeric_csv.hpp"
 
 #include <Eigen/Dense>
 
@@ -28,8 +31,9 @@ struct Dataset {
   std::string unit(const std::string& name) const;
 };
 
-// Parses a history CSV. Throws std::invalid_argument naming `source`, the line and the column for a
-// malformed header, a row with the wrong number of fields, a non-number, NaN or infinity.
+// The table as a dataset (same names, units and values).
+Dataset dataset_of(const table::NumericTable& table);
+// dataset_of(table::read_numeric_csv(in, source)): throws std::invalid_argument as that reader.
 Dataset read_history_csv(std::istream& in, const std::string& source);
 // Writes `name [unit]` headers and every value with 17 significant digits.
 void write_history_csv(std::ostream& out, const Dataset& data);

@@ -7,11 +7,12 @@
 //                                                          translation plus tangential part)
 // The centripetal term Omega x (Omega x r_a) is second order in the small rates and left out.
 
-#include "sloshkit/sizing/history.hpp"
 #include "sloshkit/sizing/sensor_suite.hpp"
+#include "sloshkit/table/numeric_csv.hpp"
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace sloshkit::sizing {
@@ -24,18 +25,20 @@ struct SloshSignals {
   std::vector<Eigen::Vector3d> tangential_acceleration;  ///< Omega_s' x r_a alone, m/s^2
   Eigen::Vector3d peak_force = Eigen::Vector3d::Zero();  ///< max |F_s| per axis, N
   Eigen::Vector3d peak_torque = Eigen::Vector3d::Zero(); ///< max |Gamma_s| per axis, N m
+  std::string columns; ///< the history columns used and their unit conversions (units.hpp)
 };
 
-/// Builds the signals from a history with columns time, gamma_s_x/y/z [N m] and (optional)
-/// force_s_x/y/z [N] (the coupling's names; f_s_x/y/z also accepted). Throws std::invalid_argument
-/// if the torque columns are missing, time does not increase, or the spacecraft inertia is not
-/// symmetric positive definite.
-SloshSignals slosh_signals(const History& history, const SensorSuite& suite);
+/// Builds the signals from a history with columns time, gamma_s_x/y/z (a torque) and (optional)
+/// force_s_x/y/z (a force; the coupling's names, f_s_x/y/z also accepted), each converted to SI
+/// from any unit table::convert_column accepts. Throws std::invalid_argument if the torque columns
+/// are missing, a unit is not one of its quantity, time does not increase, or the spacecraft
+/// inertia is not symmetric positive definite.
+SloshSignals slosh_signals(const table::NumericTable& history, const SensorSuite& suite);
 
 /// Per axis, max over time of |component|.
 Eigen::Vector3d peak_per_axis(const std::vector<Eigen::Vector3d>& series);
 
 /// Peak |p| over all pads and samples of a pads history (every column but time is a pad, Pa).
-double peak_pad_pressure(const History& pads);
+double peak_pad_pressure(const table::NumericTable& pads);
 
 } // namespace sloshkit::sizing
