@@ -377,7 +377,8 @@ TEST(CliBadInputCatalogue, ATorqueTableInMillisecondsAndMilliNewtonMetresRunsAsI
                          "torque_y [mN m] -> N m (x 0.001), torque_z [mN m] -> N m (x 0.001)"),
             std::string::npos)
       << run.out;
-  EXPECT_EQ(read_file(milli / "out" / "history.csv"), read_file(si / "out" / "history.csv"));
+  EXPECT_TRUE(read_file(milli / "out" / "history.csv") == read_file(si / "out" / "history.csv"))
+      << "the histories differ";
 }
 
 /// Waits up to 60 s until `file` holds `text`.
