@@ -1,6 +1,7 @@
-// libFuzzer target: the bytes as a CSV, read by the history readers of identify and sizing and by
-// the table reader of `slosh run`. Seed corpus: fuzz/seeds/*.csv. A crash, a sanitizer report or
-// an exception other than std::invalid_argument (which escapes and aborts) is a defect.
+// libFuzzer target: the bytes as a CSV, read by the one table reader as the history readers and
+// the torque and rate tables of `slosh run` use it. Seed corpus: fuzz/seeds/*.csv. A crash, a
+// sanitizer report or an exception other than std::invalid_argument (which escapes and aborts) is a
+// defect.
 #include "fuzz_inputs.hpp"
 
 #include <cstddef>

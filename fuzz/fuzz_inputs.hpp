@@ -1,9 +1,9 @@
 #pragma once
 // One fuzz input handed to the readers `slosh` applies to user files: the case loader (the one of
-// `slosh check` and `slosh run`) and the three CSV readers (identify and spectrum histories, sizing
-// and report histories, run tables). A reader may refuse an input only with its documented error
-// type (InputError for the case, std::invalid_argument for a CSV); any other exception escapes
-// to the caller, and a crash, hang or sanitizer report ends the process.
+// `slosh check` and `slosh run`) and the CSV table reader (histories, and the torque and rate
+// tables of `slosh run` with their unit checks). A reader may refuse an input only with its
+// documented error type (InputError for the case, std::invalid_argument for a CSV); any other
+// exception escapes to the caller, and a crash, hang or sanitizer report ends the process.
 
 #include <filesystem>
 #include <string>
@@ -17,8 +17,8 @@ std::filesystem::path scratch_root();
 /// Writes `text` as `<case_directory>/case.toml` and loads the case.
 void feed_case_text(const std::filesystem::path& case_directory, const std::string& text);
 
-/// Parses `text` with every CSV reader; a table that parses is also made a torque table and
-/// interpolated at its ends and midpoint.
+/// Parses `text` as a history and as a torque and a rate table; a table that parses is also made
+/// a torque table and interpolated at its ends and midpoint.
 void feed_csv_text(const std::string& text);
 
 } // namespace sloshkit::fuzz

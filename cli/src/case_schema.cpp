@@ -417,8 +417,9 @@ std::vector<Parameter> declare_case_schema() {
       "excitation.table_file", ParameterType::file,
       [](auto& c) -> auto& { return c.excitation.table_file; },
       when("required when excitation.kind = \"table\" or \"prescribed_rate\""),
-      "CSV with a `name [unit]` header: time [s] and torque_x/y/z [N m] (table), or time [s] and "
-      "omega_x/y/z [rad/s] (prescribed_rate); relative to the case directory"));
+      "CSV with a `name [unit]` header (docs/tables.md): time [s, ms or min] and torque_x/y/z "
+      "[N m, mN m or uN m] (table), or time and omega_x/y/z [rad/s or deg/s] (prescribed_rate); "
+      "relative to the case directory"));
 
   // [controller]
   s.push_back(choice<ControllerKind>(
