@@ -165,5 +165,33 @@ TEST(NsRestartThreads, BlowUpStopsTheStepWithTheFirstBadValue) {
   EXPECT_EQ(nan_state.step_index, 1);
 }
 
+// A frame motion gone non-finite (a rigid-body blow-up upstream) is a failure of the computation:
+// a SolverError (std::runtime_error, exit status 3 of slosh), never std::invalid_argument (exit
+// status 2, bad input). NaN and infinity reach the projection's rhs through the body force.
+TEST(NsRestartThreads, ANonFiniteFrameIsASolverErrorNotBadInput) {
+  const Case setup;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int which = 0; which < 3; ++which) {
+    FrameMotion frame = setup.frame;
+    (which == 0   ? frame.origin_acceleration.x()
+     : which == 1 ? frame.angular_velocity.z()
+                  : frame.angular_acceleration.z()) = which == 1 ? inf : nan;
+    FlowSolver solver(setup.grid, Fluids{}, test::test_options());
+    FluidState state = setup.initial(solver);
+    const FluidState before = state;
+    try {
+      solver.step(state, frame, 0.005);
+      ADD_FAILURE() << "frame " << which << ": a non-finite frame was accepted";
+    } catch (const SolverError& error) {
+      std::printf("non-finite frame %d: %s\n", which, error.what());
+      EXPECT_NE(std::string(error.what()).find("pressure solve failed"), std::string::npos);
+    } catch (const std::invalid_argument& error) {
+      ADD_FAILURE() << "frame " << which << ": reported as bad input: " << error.what();
+    }
+    EXPECT_TRUE(identical(state, before)) << "the state must stay at the last good step";
+  }
+}
+
 } // namespace
 } // namespace sloshkit::vof

@@ -1,7 +1,8 @@
 // Failure modes of the Poisson solver: a solve that misses the tolerance throws PoissonSolverError
 // carrying the report (multigrid CG with the CHOLMOD fallback switched off), or, with the
-// fallback on, is redone by CHOLMOD and flagged; bad input throws std::invalid_argument, misuse
-// std::logic_error.
+// fallback on, is redone by CHOLMOD and flagged; wrong sizes and options throw
+// std::invalid_argument, a non-finite rhs or coefficient (computed data gone wrong) throws
+// PoissonSolverError, misuse std::logic_error.
 
 #include "poisson_test_domains.hpp"
 #include "sloshkit/vof_solver/pressure_poisson.hpp"
@@ -91,8 +92,11 @@ TEST(PoissonSolverError, RejectsBadInput) {
   beta[1].pop_back();
   EXPECT_THROW(solver.set_face_coefficients(beta), std::invalid_argument);
   beta = two_layer_beta(grid);
-  beta[0][grid.face_index(0, 3, 2, 2)] = 0.0; // an open face with beta = 0
-  EXPECT_THROW(solver.set_face_coefficients(beta), std::invalid_argument);
+  // An open face with beta = 0 or NaN: computed data gone wrong, a failure, not bad input.
+  beta[0][grid.face_index(0, 3, 2, 2)] = 0.0;
+  EXPECT_THROW(solver.set_face_coefficients(beta), PoissonSolverError);
+  beta[0][grid.face_index(0, 3, 2, 2)] = std::nan("");
+  EXPECT_THROW(solver.set_face_coefficients(beta), PoissonSolverError);
   beta = two_layer_beta(grid);
   beta[0][grid.face_index(0, 0, 2, 2)] = -1.0; // a wall face: ignored
   EXPECT_NO_THROW(solver.set_face_coefficients(beta));
@@ -102,7 +106,7 @@ TEST(PoissonSolverError, RejectsBadInput) {
   EXPECT_THROW(solver.solve(rhs, bad_guess), std::invalid_argument);
   std::vector<double> nan_rhs = rhs;
   nan_rhs[7] = std::nan("");
-  EXPECT_THROW(solver.solve(nan_rhs, pressure), std::invalid_argument);
+  EXPECT_THROW(solver.solve(nan_rhs, pressure), PoissonSolverError);
 
   PoissonOptions options;
   options.relative_tolerance = 0.0;

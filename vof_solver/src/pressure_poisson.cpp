@@ -320,7 +320,7 @@ void PressurePoissonSolver::set_face_coefficients(
                 << "] must be finite and > 0 (1/rho, m^3/kg) on every open face; bad value in "
                    "the x-line j = "
                 << row % n.y() << ", k = " << row / n.y();
-        throw std::invalid_argument(message.str());
+        throw PoissonSolverError(message.str(), PoissonReport{});
       }
     }
   }
@@ -364,7 +364,7 @@ PoissonReport PressurePoissonSolver::solve(const std::vector<double>& rhs,
   const std::vector<double> region_sum =
       s.region_sums([&](std::size_t cell, std::size_t) { return rhs[cell]; }, finite);
   if (!finite) {
-    throw std::invalid_argument("PressurePoissonSolver::solve: rhs must be finite");
+    throw PoissonSolverError("PressurePoissonSolver::solve: rhs must be finite", report);
   }
   for (std::size_t region = 0; region < regions; ++region) {
     report.rhs_incompatibility = std::max(report.rhs_incompatibility, std::abs(region_sum[region]));

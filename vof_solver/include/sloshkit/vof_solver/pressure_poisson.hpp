@@ -77,7 +77,10 @@ struct PoissonReport {
   double multigrid_residual = 0.0; ///< ||rhs - L p||_2 where multigrid CG gave up (fallback only)
 };
 
-/// A solve that missed the tolerance within the iteration cap (or produced a non-finite value).
+/// A failure of the computation the solver is part of: a solve that missed the tolerance within
+/// the iteration cap or produced a non-finite value, or non-finite coefficients or rhs handed to
+/// it (a blow-up upstream, e.g. a non-finite frame motion). Not bad input: the caller's data went
+/// wrong while computing, and FlowSolver::step reports it as a SolverError.
 class PoissonSolverError : public std::runtime_error {
  public:
   PoissonSolverError(const std::string& message, const PoissonReport& report)
@@ -102,13 +105,14 @@ class PressurePoissonSolver {
 
   /// beta_face[d][grid.face_index(d,i,j,k)] = 1/rho at that face, m^3/kg. Each array has
   /// grid.face_count(d) entries; values on open faces between unknowns must be finite and > 0
-  /// (others are ignored). Throws std::invalid_argument otherwise.
+  /// (others are ignored). Throws std::invalid_argument for wrong sizes, PoissonSolverError for a
+  /// value that is not finite and > 0.
   void set_face_coefficients(const std::array<std::vector<double>, 3>& beta_face);
 
   /// Solves L p = rhs (rhs per cell, m^3/s^2, grid.cell_count() entries). `pressure` (Pa) is the
   /// initial guess if it has grid.cell_count() entries (warm start) or empty (start from 0); on
   /// return it holds the solution, 0 in cells that are not unknowns. Throws PoissonSolverError if
-  /// the tolerance is not met, std::invalid_argument for wrong sizes or non-finite rhs,
+  /// the tolerance is not met or the rhs is not finite, std::invalid_argument for wrong sizes,
   /// std::logic_error if set_face_coefficients was never called.
   PoissonReport solve(const std::vector<double>& rhs, std::vector<double>& pressure);
 
