@@ -7,11 +7,12 @@
 //   2    bad input: sloshkit::cli::InputError; std::invalid_argument (a module rejecting the input
 //        it was handed while a command reads and sets up its inputs); a path that is a loop of
 //        symbolic links; a command-line error
-//   3    failure of the computation or of writing the outputs: any other exception. A module's
-//        std::invalid_argument thrown while a computation steps (a solver limit such as the
-//        advective Courant number) is a computation failure: `run` rethrows it as
-//        std::runtime_error, and the coupled loop stops with std::runtime_error on a non-finite
-//        state or load
+//   3    failure of the computation or of writing the outputs: any other exception. The modules
+//        throw their computation failures as std::runtime_error types (vof::SolverError, which
+//        wraps a rejected VOF sweep such as an advective Courant number above 0.5 and a
+//        vof::PoissonSolverError; the coupled loop's std::runtime_error on a non-finite state or
+//        load); `run` also rethrows a std::invalid_argument thrown while it steps as
+//        std::runtime_error
 //   130  stopped by SIGINT or SIGTERM (`run` writes a checkpoint first; `batch`)
 
 #include <CLI/CLI.hpp>

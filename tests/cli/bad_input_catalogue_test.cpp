@@ -161,6 +161,20 @@ std::vector<Probe> probes() {
        3,
        "slosh: failed: coupled simulation: at t = 0.01 s the attitude quaternion (x, y, z, w) "
        "is not finite"},
+      {"non-finite frame in the CFD plant",
+       [](const fs::path& d) {
+         // The interpolated rate -1e308 + f (1e308 - -1e308) overflows: an infinite rate reaches
+         // the flow solver's body force on the 6 mm grid (under 2 s).
+         write_file(d / "rate.csv", "time [s],omega_x [rad/s],omega_y [rad/s],omega_z [rad/s]\n"
+                                    "0,-1e308,0,0\n1,1e308,0,0\n");
+         write_file(d / "case.toml",
+                    edited_text(minimal_case_toml(),
+                                {{"cell_size = 0.003", "cell_size = 0.006"},
+                                 {"[run]\n", "[excitation]\nkind = \"prescribed_rate\"\n"
+                                             "table_file = \"rate.csv\"\n\n[run]\n"}}));
+         return std::vector<std::string>{"run", d.string(), "--quiet"};
+       },
+       3, "slosh: failed: pressure solve failed: PressurePoissonSolver::solve: rhs must be finite"},
       {"case directory is a symlink loop",
        [](const fs::path& d) {
          fs::create_directories(d);
