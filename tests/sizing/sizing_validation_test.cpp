@@ -71,6 +71,46 @@ TEST(SizingValidation, LiquidSuiteAndCampaignAgainstThePaper) {
   EXPECT_NEAR(budget.downlink_seconds, 8.0 * budget.campaign_bytes / at_link.link_rate, 1e-9);
 }
 
+// The same sinusoidal slosh history written in ms, mN m and mN: the signals equal those of the SI
+// history to 1e-14 relative (each value passes through 17-digit text twice and one division, a
+// few ulp).
+TEST(SizingValidation, AHistoryInMilliUnitsGivesTheSiSignals) {
+  std::ostringstream si;
+  std::ostringstream milli;
+  si.precision(17);
+  milli.precision(17);
+  si << "time [s],gamma_s_x [N m],gamma_s_y [N m],gamma_s_z [N m],force_s_x [N],force_s_y [N],"
+        "force_s_z [N]\n";
+  milli << "time [ms],gamma_s_x [mN m],gamma_s_y [uN m],gamma_s_z [N m],force_s_x [mN],"
+           "force_s_y [N],force_s_z [N]\n";
+  for (int i = 0; i <= 4000; ++i) {
+    const double t = 1e-3 * i;
+    const double torque = 5.77e-3 * std::sin(1.885 * t);
+    const double force = 0.0475 * std::sin(1.885 * t);
+    si << t << "," << torque << "," << 0.5 * torque << ",0," << force << ",0,0\n";
+    milli << 1e3 * t << "," << 1e3 * torque << "," << 0.5e6 * torque << ",0," << 1e3 * force
+          << ",0,0\n";
+  }
+  std::istringstream si_in(si.str());
+  std::istringstream milli_in(milli.str());
+  const SensorSuite suite = spicesat_sensor_suite();
+  const SloshSignals a = slosh_signals(sloshkit::table::read_numeric_csv(si_in, "si.csv"), suite);
+  const SloshSignals b =
+      slosh_signals(sloshkit::table::read_numeric_csv(milli_in, "milli.csv"), suite);
+  EXPECT_NE(b.columns.find("time [ms] -> s (x 0.001), gamma_s_x [mN m] -> N m (x 0.001), "
+                           "force_s_x [mN] -> N (x 0.001), gamma_s_y [uN m] -> N m (x 1e-06)"),
+            std::string::npos)
+      << b.columns;
+  ASSERT_EQ(a.time.size(), b.time.size());
+  const Eigen::Vector3d peak_a = peak_per_axis(a.rate_disturbance);
+  const Eigen::Vector3d peak_b = peak_per_axis(b.rate_disturbance);
+  report("peak Omega_s,x milli / SI", peak_b.x() / peak_a.x(), 1.0, 1e-14);
+  EXPECT_TRUE(peak_b.isApprox(peak_a, 1e-14)) << peak_b.transpose() << " vs " << peak_a.transpose();
+  EXPECT_TRUE(b.peak_torque.isApprox(a.peak_torque, 1e-14));
+  EXPECT_TRUE(b.peak_force.isApprox(a.peak_force, 1e-14));
+  EXPECT_NEAR(b.time.back(), a.time.back(), 1e-14 * a.time.back());
+}
+
 TEST(SizingValidation, RateDisturbanceOfSinusoidalSloshTorque) {
   // Gamma_s,x = G sin(w t): Omega_s,x = G/(I w) (1 - cos w t), peak 2 G/(I w); Omega_s' peak G/I.
   const double torque = 5.77e-3;
