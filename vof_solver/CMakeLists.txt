@@ -30,6 +30,8 @@ add_library(sloshkit_vof_solver STATIC
   src/face_accelerations.cpp
   src/projection.cpp
   src/step_diagnostics.cpp
+  src/fluid_mass.cpp
+  src/fluid_momenta.cpp
   src/interface_energy.cpp
   src/checkpoint.cpp
   src/vtk_output.cpp

@@ -1,10 +1,9 @@
 // The CFD slosh plant (cfd_plant.hpp): sub-cycled FlowSolver steps under linearly interpolated
 // frame motion, time-averaged loads turned into slosh loads with loads_from_total
-// (docs/equations.md, "Frames and equations"), and the fluid's mass properties and momentum from
-// the cells and faces:
-//   m = sum m_c,  r_c = sum m_c r_c / m,  J = sum m_c (|r|^2 I - r r^T)  (cell centres, about O),
-//   P = w x (m r_c) + sum_f M_f u_f e_d,  L_O = J w + sum_f M_f r_f x (u_f e_d),
-// with the solver's masses m_c = (rho_g + (rho_l - rho_g) c) a_v h^3 and M_f = (m_L + m_R) / 2.
+// (docs/equations.md, "Frames and equations"), and the fluid's mass properties m, r_c, J and
+// momenta P, L_O as the solver holds the fluid (sloshkit/vof_solver/fluid_mass.hpp: the solver's
+// cell masses m_c = (rho_g + (rho_l - rho_g) c) a_v h^3 at the cell centres, the face masses
+// M_f = (m_L + m_R) / 2 carrying w x r + u).
 // The loads returned by default are those of the fluid's momentum balance over each sub-step
 // [t_a, t_b] (docs/coupling.md, "Loads of the CFD plant"): with P, L_O as above (inertial momentum
 // relative to O, in B) and Newton-Euler about the accelerating point O,
@@ -28,41 +27,6 @@
 namespace sloshkit::coupling {
 
 namespace {
-
-std::vector<double> cell_masses(const mesher::CutCellGrid& grid, const vof::Fluids& fluids,
-                                const std::vector<double>& c) {
-  std::vector<double> mass(grid.cell_count(), 0.0);
-  const double cell_volume = grid.cell_volume();
-  for (std::size_t n = 0; n < mass.size(); ++n) {
-    mass[n] = (fluids.gas_density + (fluids.liquid_density - fluids.gas_density) * c[n]) *
-              grid.open_volume_fraction[n] * cell_volume;
-  }
-  return mass;
-}
-
-Eigen::Vector3d cell_centre(const mesher::CutCellGrid& grid, int i, int j, int k) {
-  return grid.origin + grid.spacing * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
-}
-
-FrozenLiquid mass_properties(const mesher::CutCellGrid& grid, const std::vector<double>& mass) {
-  FrozenLiquid f;
-  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
-  for (int k = 0; k < grid.cells.z(); ++k) {
-    for (int j = 0; j < grid.cells.y(); ++j) {
-      for (int i = 0; i < grid.cells.x(); ++i) {
-        const double m = mass[grid.cell_index(i, j, k)];
-        const Eigen::Vector3d r = cell_centre(grid, i, j, k);
-        f.mass += m;
-        first_moment += m * r;
-        f.inertia += m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-      }
-    }
-  }
-  if (f.mass > 0.0) {
-    f.centre = first_moment / f.mass;
-  }
-  return f;
-}
 
 std::string to_hex(const std::string& bytes) {
   static const char digits[] = "0123456789abcdef";
@@ -97,97 +61,16 @@ std::string from_hex(const std::string& hex) {
   return bytes;
 }
 
-struct FluidMomenta {
-  Eigen::Vector3d linear = Eigen::Vector3d::Zero();  // P, kg m/s
-  Eigen::Vector3d angular = Eigen::Vector3d::Zero(); // L_O, N m s
-  double kinetic_energy = 0.0;                       // relative to B, J
-};
-
-// Momentum as the solver carries it: component d of the absolute velocity (w x r + u) on each
-// open face with the face mass, plus the wall-carried part of each cell (the open volume its
-// faces' control volumes leave out), rigid with the tank, with the moment arm of wall_loads.cpp.
-FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const std::vector<double>& mass,
-                           const vof::FluidState& state, const Eigen::Vector3d& w) {
-  const double h = grid.spacing;
-  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
-  Eigen::Vector3d angular = Eigen::Vector3d::Zero();
-  double kinetic = 0.0;
-  for (int e = 0; e < 3; ++e) {
-    const auto ue = static_cast<std::size_t>(e);
-    const Eigen::Vector3i n = grid.face_extent(e);
-    const Eigen::Vector3i step = Eigen::Vector3i::Unit(e);
-    const std::vector<double>& u = state.face_velocity[ue];
-    for (int k = 0; k < n.z(); ++k) {
-      for (int j = 0; j < n.y(); ++j) {
-        for (int i = 0; i < n.x(); ++i) {
-          const Eigen::Vector3i right(i, j, k);
-          if (right[e] == 0 || right[e] == grid.cells[e]) {
-            continue; // domain-boundary face: a wall, no velocity
-          }
-          const Eigen::Vector3i left = right - step;
-          const std::size_t f = grid.face_index(e, i, j, k);
-          const std::size_t cl = grid.cell_index(left.x(), left.y(), left.z());
-          const std::size_t cr = grid.cell_index(i, j, k);
-          if (!(grid.open_area_fraction[ue][f] > 0.0 && grid.open_volume_fraction[cl] > 0.0 &&
-                grid.open_volume_fraction[cr] > 0.0)) {
-            continue;
-          }
-          const double face_mass = 0.5 * (mass[cl] + mass[cr]);
-          Eigen::Vector3d r = cell_centre(grid, i, j, k);
-          r[e] -= 0.5 * h;
-          const double uf = u[f];
-          const Eigen::Vector3d p = face_mass * (w.cross(r)[e] + uf) * Eigen::Vector3d::Unit(e);
-          momentum += p;
-          angular += r.cross(p);
-          kinetic += 0.5 * face_mass * uf * uf;
-        }
-      }
-    }
-  }
-  const double cell_volume = grid.cell_volume();
-  for (int k = 0; k < grid.cells.z(); ++k) {
-    for (int j = 0; j < grid.cells.y(); ++j) {
-      for (int i = 0; i < grid.cells.x(); ++i) {
-        const std::size_t c = grid.cell_index(i, j, k);
-        const double open_volume = grid.open_volume_fraction[c];
-        if (!(open_volume > 0.0)) {
-          continue;
-        }
-        const Eigen::Vector3d xc = cell_centre(grid, i, j, k);
-        const Eigen::Vector3d rigid = w.cross(xc);
-        for (int e = 0; e < 3; ++e) {
-          const auto ue = static_cast<std::size_t>(e);
-          const Eigen::Vector3i up = Eigen::Vector3i(i, j, k) + Eigen::Vector3i::Unit(e);
-          const double lower = grid.open_area_fraction[ue][grid.face_index(e, i, j, k)];
-          const double upper =
-              grid.open_area_fraction[ue][grid.face_index(e, up.x(), up.y(), up.z())];
-          const double carried = open_volume * cell_volume - 0.5 * cell_volume * (lower + upper);
-          if (carried == 0.0) {
-            continue;
-          }
-          const double area = upper - lower;
-          Eigen::Vector3d arm = xc;
-          if (grid.wall_area[c] > 0.0) {
-            arm = grid.wall_centroid[c];
-          } else {
-            arm[e] += area < 0.0 ? 0.5 * h : (area > 0.0 ? -0.5 * h : 0.0);
-          }
-          const Eigen::Vector3d p =
-              mass[c] * carried / (open_volume * cell_volume) * rigid[e] * Eigen::Vector3d::Unit(e);
-          momentum += p;
-          angular += arm.cross(p);
-        }
-      }
-    }
-  }
-  FluidMomenta result;
-  result.linear = momentum;
-  result.angular = angular;
-  result.kinetic_energy = kinetic;
-  return result;
-}
-
 } // namespace
+
+FrozenLiquid frozen_fluid(const mesher::CutCellGrid& grid, const std::vector<double>& cell_mass) {
+  const vof::FluidMassProperties p = vof::fluid_mass_properties(grid, cell_mass);
+  FrozenLiquid frozen;
+  frozen.mass = p.mass;
+  frozen.centre = p.centre;
+  frozen.inertia = p.inertia;
+  return frozen;
+}
 
 void FlowStepStatistics::add_accepted(const FlowStepStatistics& other) {
   steps += other.steps;
@@ -209,8 +92,7 @@ CfdPlant::CfdPlant(vof::FlowSolver solver, std::vector<double> initial_volume_fr
   }
   accepted_ = solver_.make_state(std::move(initial_volume_fraction));
   trial_ = accepted_;
-  frozen_ = mass_properties(
-      solver_.grid(), cell_masses(solver_.grid(), solver_.fluids(), accepted_.volume_fraction));
+  frozen_ = frozen_fluid(solver_.grid(), solver_.cell_masses(accepted_));
   initial_volume_ = solver_.liquid_volume(accepted_);
   if (!(initial_volume_ > 0.0)) {
     throw std::invalid_argument("CFD plant: the initial state holds no liquid");
@@ -237,13 +119,12 @@ SloshLoads CfdPlant::start(const vof::FrameMotion& motion) {
 SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& start,
                              const vof::FrameMotion& end, double dt, SloshLoads& wall_mean) {
   const mesher::CutCellGrid& grid = solver_.grid();
-  const vof::Fluids& fluids = solver_.fluids();
   SloshLoads mean;
   wall_mean = SloshLoads{};
   double t = 0.0;
   long substeps = 0;
-  std::vector<double> mass = cell_masses(grid, fluids, state.volume_fraction);
-  FluidMomenta momenta = fluid_momenta(grid, mass, state, start.angular_velocity);
+  std::vector<double> mass = solver_.cell_masses(state);
+  vof::FluidMomenta momenta = solver_.momenta(state, mass, start.angular_velocity);
   // Sub-steps come in pairs. The solver alternates the VOF sweep order (x y z, then z y x:
   // second order over a pair, vof_advection.hpp), so with an odd number of sub-steps successive
   // coupling steps would end on alternating orders, and the first-order splitting error of an
@@ -274,9 +155,9 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
       // Balance over the sub-step with the motion the solver used (held from its start), the
       // rigid-rotation parts of P and L with w at either end, w x (.) by the trapezoid rule.
       const vof::FrameMotion next = interpolate(start, end, (t + report.dt) / dt);
-      mass = cell_masses(grid, fluids, state.volume_fraction);
-      const FrozenLiquid after = mass_properties(grid, mass);
-      const FluidMomenta next_momenta = fluid_momenta(grid, mass, state, next.angular_velocity);
+      mass = solver_.cell_masses(state);
+      const FrozenLiquid after = frozen_fluid(grid, mass);
+      const vof::FluidMomenta next_momenta = solver_.momenta(state, mass, next.angular_velocity);
       const Eigen::Vector3d& w_a = motion.angular_velocity;
       const Eigen::Vector3d& w_b = next.angular_velocity;
       const Eigen::Vector3d body = motion.gravity - motion.origin_acceleration;
@@ -338,14 +219,13 @@ void CfdPlant::accept() {
 }
 
 LiquidDiagnostics CfdPlant::diagnostics() const {
-  const mesher::CutCellGrid& grid = solver_.grid();
-  const std::vector<double> mass = cell_masses(grid, solver_.fluids(), accepted_.volume_fraction);
-  const FrozenLiquid now = mass_properties(grid, mass);
+  const std::vector<double> mass = solver_.cell_masses(accepted_);
+  const FrozenLiquid now = frozen_fluid(solver_.grid(), mass);
   LiquidDiagnostics d;
   d.centre_of_mass = now.centre;
   d.volume_error = (solver_.liquid_volume(accepted_) - initial_volume_) / initial_volume_;
   d.has_momentum = true;
-  const FluidMomenta momenta = fluid_momenta(grid, mass, accepted_, motion_.angular_velocity);
+  const vof::FluidMomenta momenta = solver_.momenta(accepted_, mass, motion_.angular_velocity);
   d.kinetic_energy = momenta.kinetic_energy;
   d.linear_momentum = momenta.linear;
   d.angular_momentum = momenta.angular;

@@ -30,6 +30,7 @@
 #include "body_acceleration.hpp"
 #include "face_accelerations.hpp"
 #include "fluid_advection.hpp"
+#include "fluid_momenta.hpp"
 #include "mac_geometry.hpp"
 #include "parallel_copy.hpp"
 #include "projection.hpp"
@@ -197,6 +198,17 @@ Eigen::Vector3d FlowSolver::fluid_momentum(const FluidState& state) const {
                               impl_->fluids.gas_density, mass);
   detail::compute_face_masses(impl_->grid, impl_->mac, mass, face_mass);
   return detail::total_momentum(impl_->grid, face_mass, state.face_velocity);
+}
+
+std::vector<double> FlowSolver::cell_masses(const FluidState& state) const {
+  return vof::cell_masses(impl_->grid, impl_->fluids.liquid_density, impl_->fluids.gas_density,
+                          state.volume_fraction);
+}
+
+FluidMomenta FlowSolver::momenta(const FluidState& state, const std::vector<double>& cell_mass,
+                                 const Eigen::Vector3d& angular_velocity) const {
+  return detail::fluid_momenta(impl_->grid, impl_->mac, impl_->walls, cell_mass,
+                               state.face_velocity, angular_velocity);
 }
 
 namespace {

@@ -86,10 +86,8 @@ WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry&
       } else {
         // Walls on grid faces (box grids): component d acts on the face it closes.
         for (int d = 0; d < 3; ++d) {
-          Eigen::Vector3d arm = xc;
-          arm[d] +=
-              wall.area_vector[d] > 0.0 ? 0.5 * h : (wall.area_vector[d] < 0.0 ? -0.5 * h : 0.0);
-          part.pressure_moment += arm.cross(f[d] * Eigen::Vector3d::Unit(d));
+          part.pressure_moment +=
+              wall_moment_arm(grid, wall, d).cross(f[d] * Eigen::Vector3d::Unit(d));
         }
       }
     }

@@ -47,6 +47,20 @@ struct WallCells {
 
 WallCells find_wall_cells(const mesher::CutCellGrid& grid);
 
+/// Where component d of a wall cell's load (and of the momentum its wall carries, fluid_mass.hpp)
+/// acts: the centroid of the cut wall in a cut cell; for walls on grid faces (box grids, no wall
+/// area), the centre of the closed face normal to d, or the cell centre if none is closed.
+inline Eigen::Vector3d wall_moment_arm(const mesher::CutCellGrid& grid, const WallCell& wall,
+                                       int d) {
+  if (grid.wall_area[wall.cell] > 0.0) {
+    return grid.wall_centroid[wall.cell];
+  }
+  const double h = grid.spacing;
+  Eigen::Vector3d arm = wall.centre;
+  arm[d] += wall.area_vector[d] > 0.0 ? 0.5 * h : (wall.area_vector[d] < 0.0 ? -0.5 * h : 0.0);
+  return arm;
+}
+
 WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                              const WallCells& walls, const std::vector<double>& pressure,
                              const std::vector<double>& cell_mass, const FrameMotion& frame,

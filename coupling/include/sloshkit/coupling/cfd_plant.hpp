@@ -15,9 +15,9 @@
 //   F_s = F + m (a_O + w' x r_c0 + w x (w x r_c0)),  Gamma_s = M_O + J_0 w' + w x (J_0 w) + m r_c0
 //   x a_O.
 // The frozen part (m, r_c0, J_0 about O) is that of the whole fluid in the tank at t = 0 (cell
-// masses (rho_g + (rho_l - rho_g) c) a_v h^3, the solver's own), so that the gas, which the
-// solver also moves, is accounted for in the momentum; the gas is ~0.1 % of the mass for water
-// and air.
+// masses (rho_g + (rho_l - rho_g) c) a_v h^3, the solver's own, frozen_fluid below), so that the
+// gas, which the solver also moves, is accounted for in the momentum; the gas is ~0.1 % of the mass
+// for water and air.
 
 #include "sloshkit/coupling/slosh_plant.hpp"
 #include "sloshkit/vof_solver/flow_solver.hpp"
@@ -53,6 +53,11 @@ struct FlowStepStatistics {
   /// computed, see CfdPlant).
   void add_accepted(const FlowStepStatistics& other);
 };
+
+/// The frozen part (m, r_c0, J_0 about O) of a fluid given by its cell masses, as the flow solver
+/// holds it: point masses at the cell centres (vof::fluid_mass_properties; why J_0 has no cell
+/// self-inertia term: sloshkit/vof_solver/fluid_mass.hpp and docs/equations.md).
+FrozenLiquid frozen_fluid(const mesher::CutCellGrid& grid, const std::vector<double>& cell_mass);
 
 class CfdPlant final : public SloshPlant {
  public:

@@ -4,6 +4,7 @@
 // in docs/vof_solver.md and at the top of src/flow_solver.cpp.
 
 #include "sloshkit/mesher/cut_cell_grid.hpp"
+#include "sloshkit/vof_solver/fluid_mass.hpp"
 #include "sloshkit/vof_solver/fluid_state.hpp"
 #include "sloshkit/vof_solver/frame_motion.hpp"
 
@@ -122,6 +123,12 @@ class FlowSolver {
   /// Total fluid mass, kg, and momentum relative to B, kg m/s (sum over faces of M_f u_f).
   double fluid_mass(const FluidState& state) const;
   Eigen::Vector3d fluid_momentum(const FluidState& state) const;
+  /// The cell masses m_c of `state`, kg (fluid_mass.hpp).
+  std::vector<double> cell_masses(const FluidState& state) const;
+  /// P, L_O and the kinetic energy of `state` in B turning at `angular_velocity`, with
+  /// `cell_mass` = cell_masses(state) (FluidMomenta, fluid_mass.hpp).
+  FluidMomenta momenta(const FluidState& state, const std::vector<double>& cell_mass,
+                       const Eigen::Vector3d& angular_velocity) const;
 
   const mesher::CutCellGrid& grid() const;
   const Fluids& fluids() const;
