@@ -34,11 +34,9 @@ add_executable(slosh
   src/cmd_check.cpp
   src/cmd_mesh.cpp
   src/cmd_run.cpp
-  src/checkpoint_file.cpp
   src/cmd_identify.cpp
   src/cmd_schema.cpp
   src/cmd_spectrum.cpp
-  src/model_file.cpp
 )
 target_include_directories(slosh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -78,6 +76,19 @@ target_include_directories(sloshkit_cli_ops PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(sloshkit_cli_ops PUBLIC sloshkit::sizing sloshkit::case_file sloshkit::coupling
   CLI11::CLI11 PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json sloshkit_warnings)
 target_link_libraries(slosh PRIVATE sloshkit_cli_ops)
+
+# The coupled run of a case: the simulation builder, the plant model files, the checkpoint file and
+# the run's observers (a library so the tests can build a case's simulation in process).
+add_library(sloshkit_run STATIC
+  src/case_simulation.cpp
+  src/case_controller.cpp
+  src/model_file.cpp
+  src/checkpoint_file.cpp
+  src/run_observers.cpp
+)
+target_link_libraries(sloshkit_run PUBLIC sloshkit_cli_ops sloshkit::coupling sloshkit::case_file
+  PRIVATE tomlplusplus::tomlplusplus sloshkit_warnings)
+target_link_libraries(slosh PRIVATE sloshkit_run)
 
 # The identification campaign: plan, cases, batch, fits and report (a library for the tests).
 add_library(sloshkit_campaign STATIC

@@ -1,0 +1,265 @@
+// The coupled simulation of a case (case_simulation.hpp).
+#include "case_simulation.hpp"
+
+#include "case_pads.hpp"
+#include "model_file.hpp"
+#include "sloshkit/cli/input_error.hpp"
+#include "sloshkit/cli/mesher_inputs.hpp"
+#include "sloshkit/coupling/cfd_plant.hpp"
+#include "sloshkit/coupling/emm_plant.hpp"
+#include "sloshkit/coupling/spring_mass_plant.hpp"
+#include "sloshkit/vof_solver/pad_pressures.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+namespace sloshkit::cli {
+namespace {
+
+using coupling::FrozenLiquid;
+
+/// The dry structure from [spacecraft] and the frozen liquid (see the header).
+coupling::DryBody dry_body_of_case(const Case& the_case, const FrozenLiquid& liquid) {
+  const SpacecraftSpec& s = the_case.spacecraft;
+  coupling::DryBody dry;
+  dry.mass = s.mass;
+  dry.inertia = s.inertia_includes_liquid ? Eigen::Matrix3d(s.inertia - liquid.inertia) : s.inertia;
+  dry.centre_of_mass =
+      s.dry_com_offset ? *s.dry_com_offset : Eigen::Vector3d(-liquid.mass / s.mass * liquid.centre);
+  if (dry.inertia.eigenvalues().real().minCoeff() <= 0.0) {
+    throw InputError(the_case.file.string() +
+                     ": spacecraft.inertia minus the frozen liquid's inertia J_l0 is not positive "
+                     "definite (is inertia_includes_liquid right?)");
+  }
+  return dry;
+}
+
+/// Adds the part of the liquid that the plant does not model (the liquid less the plant's
+/// frozen mass) to the dry body, so that I_sat and the first moment are those of the whole
+/// spacecraft.
+coupling::DryBody add_rigid_liquid(coupling::DryBody dry, const FrozenLiquid& liquid,
+                                   const FrozenLiquid& plant_part) {
+  const double mass = dry.mass + liquid.mass - plant_part.mass;
+  const Eigen::Vector3d first = dry.mass * dry.centre_of_mass + liquid.mass * liquid.centre -
+                                plant_part.mass * plant_part.centre;
+  dry.inertia += liquid.inertia - plant_part.inertia;
+  dry.mass = mass;
+  dry.centre_of_mass = first / mass;
+  return dry;
+}
+
+vof::Fluids fluids_of_case(const FluidSpec& f) {
+  vof::Fluids fluids;
+  fluids.liquid_density = f.liquid_density;
+  fluids.gas_density = f.gas_density;
+  fluids.liquid_viscosity = f.liquid_viscosity;
+  fluids.gas_viscosity = f.gas_viscosity;
+  fluids.surface_tension = f.surface_tension;
+  fluids.contact_angle = f.contact_angle_deg * 3.14159265358979323846 / 180.0;
+  return fluids;
+}
+
+/// The CFD plant of the case on its grid and initial liquid fraction, with the pads of [pads]
+/// when enabled (their names go to `pad_names`, in the plant's order).
+std::unique_ptr<coupling::CfdPlant>
+cfd_plant_of_case(const Case& the_case, const mesher::Tank& tank, mesher::CutCellGrid grid,
+                  std::vector<double> fraction, std::vector<std::string>& pad_names) {
+  vof::SolverOptions solver_options;
+  solver_options.advective_cfl = the_case.run.cfl;
+  // The pressure solve is the solver default: multigrid CG, with a flagged CHOLMOD fallback
+  // (docs/pressure_poisson.md, "Robustness in the coupled run").
+  try {
+    std::optional<vof::PadSampler> pads;
+    if (the_case.pads.enabled) {
+      const std::vector<vof::PadPatch> layout = pads_of_case(the_case, tank);
+      for (const vof::PadPatch& pad : layout) {
+        pad_names.push_back(pad.name);
+      }
+      pads.emplace(grid, tank, layout);
+    }
+    auto plant = std::make_unique<coupling::CfdPlant>(
+        vof::FlowSolver(std::move(grid), fluids_of_case(the_case.fluid), solver_options),
+        std::move(fraction));
+    if (pads) {
+      plant->set_pads(std::move(*pads));
+    }
+    return plant;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(the_case.file.string() + ": " + e.what());
+  }
+}
+
+/// The plant, the frozen liquid and the dry body of the case (for a plant that models only part
+/// of the liquid, the rest of it rigid with the dry body).
+struct PlantOfCase {
+  std::unique_ptr<coupling::SloshPlant> plant;
+  FrozenLiquid liquid;
+  coupling::DryBody dry;           ///< from [spacecraft] and the frozen liquid
+  coupling::DryBody loop_dry_body; ///< what the loop integrates with the plant's frozen part
+  std::vector<std::string> pad_names;
+};
+
+PlantOfCase plant_of_case(const Case& the_case, const mesher::Tank& tank, mesher::CutCellGrid grid,
+                          std::vector<double> fraction) {
+  PlantOfCase p;
+  if (the_case.plant.kind == PlantKind::cfd) {
+    p.plant = cfd_plant_of_case(the_case, tank, std::move(grid), std::move(fraction), p.pad_names);
+    p.liquid = p.plant->frozen_liquid();
+    p.dry = dry_body_of_case(the_case, p.liquid);
+    p.loop_dry_body = p.dry;
+    return p;
+  }
+  p.liquid = frozen_liquid_of_case(the_case, grid, fraction);
+  p.dry = dry_body_of_case(the_case, p.liquid);
+  if (the_case.plant.kind == PlantKind::emm) {
+    p.plant =
+        std::make_unique<coupling::EmmPlant>(read_emm_model(the_case.plant.model_file), p.liquid);
+    p.loop_dry_body = p.dry;
+    return p;
+  }
+  const coupling::SpringMassParams model =
+      read_pendulum_model(the_case.plant.model_file, the_case.tank.centre_from_cog);
+  try {
+    p.plant = std::make_unique<coupling::SpringMassPlant>(model);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(the_case.plant.model_file.string() + ": " + e.what());
+  }
+  if (model.mass > p.liquid.mass) {
+    throw InputError(the_case.plant.model_file.string() + ": mass " + std::to_string(model.mass) +
+                     " kg exceeds the liquid mass " + std::to_string(p.liquid.mass) + " kg");
+  }
+  p.loop_dry_body = add_rigid_liquid(p.dry, p.liquid, p.plant->frozen_liquid());
+  return p;
+}
+
+/// The loop's settings: steps, wheels, disturbances, initial state, history cadence and, for a
+/// closed loop, the controller's gyro and period.
+coupling::SimulationConfig config_of_case(const Case& the_case, double controller_period,
+                                          const TableReader& read_table) {
+  coupling::SimulationConfig config;
+  const double dt = the_case.run.dt_max;
+  const SpacecraftSpec& s = the_case.spacecraft;
+  config.wheels.torque_limit = s.wheel_torque_limit;
+  config.wheels.momentum_limit = s.wheel_momentum_limit;
+  config.wheels.ideal = s.wheel_model == WheelModel::ideal;
+  config.end_time = the_case.run.duration;
+  config.time_step = dt;
+  config.sub_iterations = the_case.run.coupling_iterations;
+  config.disturbance_torque = s.disturbance_torque;
+  config.gravity = the_case.environment.gravity;
+  config.initial_state.attitude = coupling::from_rotation_vector(s.initial_attitude);
+  config.initial_state.angular_velocity = s.initial_rate;
+  config.history_interval =
+      std::max(1, static_cast<int>(std::lround(the_case.output.history_interval / dt)));
+  if (the_case.excitation.kind == ExcitationKind::closed_loop) {
+    config.control_gyro = 0;
+    config.controller_period = controller_period;
+  }
+  if (the_case.excitation.kind == ExcitationKind::prescribed_rate) {
+    coupling::VectorTable rows =
+        read_table(the_case.excitation.table_file, "excitation.table_file");
+    try {
+      config.prescribed_rate.emplace(std::move(rows.times), std::move(rows.values));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(the_case.excitation.table_file.string() + ": " + e.what());
+    }
+  }
+  return config;
+}
+
+coupling::GyroParams gyro_of_case(const SensorsSpec& sensors) {
+  coupling::GyroParams gyro;
+  gyro.rate = sensors.gyro_rate;
+  gyro.angle_random_walk = sensors.gyro_angle_random_walk;
+  gyro.bias_instability = sensors.gyro_rate_random_walk;
+  gyro.seed = static_cast<std::uint64_t>(sensors.noise_seed);
+  return gyro;
+}
+
+coupling::AccelerometerParams accelerometer_of_case(const SensorsSpec& sensors) {
+  coupling::AccelerometerParams accelerometer;
+  accelerometer.rate = sensors.accelerometer_rate;
+  accelerometer.mounting_point = sensors.accelerometer_position;
+  accelerometer.noise_density = sensors.accelerometer_noise / std::sqrt(sensors.accelerometer_rate);
+  accelerometer.seed = static_cast<std::uint64_t>(sensors.noise_seed) + 1;
+  return accelerometer;
+}
+
+/// The LSS pad sensor that reads the plant's pads.
+coupling::PadSensorParams pad_sensor_of_case(const SensorsSpec& sensors) {
+  coupling::PadSensorParams pad_sensor;
+  pad_sensor.rate = sensors.pad_rate;
+  pad_sensor.full_scale = sensors.pad_full_scale;
+  pad_sensor.resolution_bits = sensors.pad_resolution_bits;
+  pad_sensor.activation_threshold = sensors.pad_threshold;
+  pad_sensor.noise = sensors.pad_noise;
+  pad_sensor.seed = static_cast<std::uint64_t>(sensors.noise_seed) + 2;
+  return pad_sensor;
+}
+
+} // namespace
+
+FrozenLiquid frozen_liquid_of_case(const Case& the_case, const mesher::CutCellGrid& grid,
+                                   const std::vector<double>& liquid_fraction) {
+  const double h = grid.spacing;
+  const double rho = the_case.fluid.liquid_density;
+  FrozenLiquid frozen;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) {
+        const std::size_t cell = grid.cell_index(i, j, k);
+        const double m = rho * liquid_fraction[cell] * grid.open_volume_fraction[cell] * h * h * h;
+        if (m == 0.0) {
+          continue;
+        }
+        const Eigen::Vector3d r = grid.origin + h * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
+        frozen.mass += m;
+        first_moment += m * r;
+        frozen.inertia += m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()) +
+                          m * h * h / 6.0 * Eigen::Matrix3d::Identity();
+      }
+    }
+  }
+  if (frozen.mass > 0.0) {
+    frozen.centre = first_moment / frozen.mass;
+  }
+  return frozen;
+}
+
+CaseSimulation build_simulation(const Case& the_case, const TableReader& read_table) {
+  const mesher::Tank tank = make_tank(the_case);
+  mesher::CutCellGrid grid = build_case_grid(the_case, tank);
+  std::vector<double> fraction =
+      initial_liquid_fraction(initial_liquid(the_case, tank), tank, grid);
+  PlantOfCase p = plant_of_case(the_case, tank, std::move(grid), std::move(fraction));
+  const Eigen::Matrix3d inertia_sat = p.dry.inertia + p.liquid.inertia;
+
+  CaseSimulation result;
+  result.liquid = p.liquid;
+  result.pad_names = std::move(p.pad_names);
+  result.controller_period = std::max(the_case.run.dt_max, 1.0 / the_case.sensors.gyro_rate);
+  coupling::SimulationConfig config =
+      config_of_case(the_case, result.controller_period, read_table);
+  config.dry_body = p.loop_dry_body;
+  std::vector<coupling::PadSensor> pad_sensors;
+  if (!result.pad_names.empty()) {
+    pad_sensors.emplace_back(pad_sensor_of_case(the_case.sensors));
+  }
+  std::unique_ptr<coupling::Controller> controller =
+      controller_of_case(the_case, tank, inertia_sat, result.controller_period, read_table);
+  result.simulation = std::make_unique<coupling::CoupledSimulation>(
+      config, std::move(p.plant), std::move(controller),
+      std::vector<coupling::Gyro>{coupling::Gyro(gyro_of_case(the_case.sensors))},
+      std::vector<coupling::Accelerometer>{
+          coupling::Accelerometer(accelerometer_of_case(the_case.sensors))},
+      std::move(pad_sensors));
+  return result;
+}
+
+} // namespace sloshkit::cli
