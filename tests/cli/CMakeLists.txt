@@ -68,3 +68,9 @@ file(GLOB fuzz_csv_seeds ${PROJECT_SOURCE_DIR}/fuzz/seeds/*.csv)
 add_test(NAME cli_mutation_fuzz_short COMMAND mutation_fuzz --count 2000 --seed 20
   ${fuzz_case_seeds} ${fuzz_csv_seeds})
 set_tests_properties(cli_mutation_fuzz_short PROPERTIES LABELS unit TIMEOUT 60)
+
+# The coupled simulation of a case built in process (cli/src/case_simulation.hpp): plant, I_sat,
+# wet centre of mass, frozen liquid mass and controller period of an EMM and a CFD case.
+sloshkit_add_test(NAME cli_case_simulation_test SOURCES case_simulation_test.cpp
+  LIBS sloshkit_run LABELS unit)
+target_compile_definitions(cli_case_simulation_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
