@@ -8,6 +8,7 @@
 #include "sloshkit/coupling/cfd_plant.hpp"
 #include "sloshkit/coupling/emm_plant.hpp"
 #include "sloshkit/coupling/spring_mass_plant.hpp"
+#include "sloshkit/vof_solver/fluid_mass.hpp"
 #include "sloshkit/vof_solver/pad_pressures.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -206,30 +207,10 @@ coupling::PadSensorParams pad_sensor_of_case(const SensorsSpec& sensors) {
 
 FrozenLiquid frozen_liquid_of_case(const Case& the_case, const mesher::CutCellGrid& grid,
                                    const std::vector<double>& liquid_fraction) {
-  const double h = grid.spacing;
-  const double rho = the_case.fluid.liquid_density;
-  FrozenLiquid frozen;
-  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
-  for (int k = 0; k < grid.cells.z(); ++k) {
-    for (int j = 0; j < grid.cells.y(); ++j) {
-      for (int i = 0; i < grid.cells.x(); ++i) {
-        const std::size_t cell = grid.cell_index(i, j, k);
-        const double m = rho * liquid_fraction[cell] * grid.open_volume_fraction[cell] * h * h * h;
-        if (m == 0.0) {
-          continue;
-        }
-        const Eigen::Vector3d r = grid.origin + h * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
-        frozen.mass += m;
-        first_moment += m * r;
-        frozen.inertia += m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()) +
-                          m * h * h / 6.0 * Eigen::Matrix3d::Identity();
-      }
-    }
-  }
-  if (frozen.mass > 0.0) {
-    frozen.centre = first_moment / frozen.mass;
-  }
-  return frozen;
+  // The liquid alone (no gas), as the CFD plant holds its fluid, so that the model plants and the
+  // CFD plant split I_sat alike (docs/equations.md, "The fluid's mass properties on the grid").
+  return coupling::frozen_fluid(
+      grid, vof::cell_masses(grid, the_case.fluid.liquid_density, 0.0, liquid_fraction));
 }
 
 CaseSimulation build_simulation(const Case& the_case, const TableReader& read_table) {

@@ -103,3 +103,7 @@ sloshkit_add_test(NAME st_zero_g_energy_test SOURCES st_zero_g_energy_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME st_cut_wall_curvature_test SOURCES st_cut_wall_curvature_test.cpp
   LIBS sloshkit::vof_solver LABELS unit)
+
+# The fluid's mass properties and momenta (fluid_mass.hpp) against solid boxes and cylinders.
+sloshkit_add_test(NAME fluid_mass_test SOURCES fluid_mass_test.cpp LIBS sloshkit::vof_solver
+  LABELS unit)
