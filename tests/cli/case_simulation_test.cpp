@@ -7,8 +7,11 @@
 //  * the frozen liquid's mass is the case's exact liquid (and, for the CFD plant, the gas in the
 //    rest of the tank) less what the grid's tiny-cell closure removes;
 //  * the controller period is the gyro period, at least one coupling step;
-//  * the governor's stand-in for an ideal wheel has unit DC gain and a critically damped pole pair.
+//  * the governor's stand-in for an ideal wheel has unit DC gain and a critically damped pole pair;
+//  * the output cadence of `slosh run` (checkpoints, VTK) falls on multiples of its interval, also
+//    after a restart from between two of them.
 #include "case_simulation.hpp"
+#include "run_observers.hpp"
 
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/mesher_inputs.hpp"
@@ -142,6 +145,27 @@ TEST(CaseSimulation, IdealWheelPredictionFilter) {
   EXPECT_EQ(filter.a1 * filter.a1, 4.0 * filter.a0); // critically damped: a double real pole
   EXPECT_EQ(filter.a0, 100.0 * 100.0);               // at -100 rad/s
   EXPECT_EQ(filter.b1, 0.0);
+}
+
+TEST(RunObservers, CadenceFallsOnMultiplesOfTheIntervalAlsoAfterARestart) {
+  const double dt = 0.01;
+  Cadence fresh(0.5, 0.0, dt);
+  EXPECT_FALSE(fresh.due(0.49));
+  // The sum of 50 steps of 0.01 s lands a little off 0.5 s; within 1e-9 dt it counts.
+  EXPECT_TRUE(fresh.due(0.5 - 1e-12));
+  EXPECT_FALSE(fresh.due(0.51));
+  EXPECT_TRUE(fresh.due(1.0));
+  // Restarted at t = 1.2 s (a checkpoint written on a stop signal): the next instant is 1.5 s.
+  Cadence resumed(0.5, 1.2, dt);
+  EXPECT_FALSE(resumed.due(1.49));
+  EXPECT_TRUE(resumed.due(1.5));
+  // Restarted exactly on an instant (a checkpoint of the cadence itself): that one is done.
+  Cadence on_instant(0.5, 1.0, dt);
+  EXPECT_FALSE(on_instant.due(1.0));
+  EXPECT_TRUE(on_instant.due(1.5));
+  Cadence never(0.0, 0.0, dt);
+  EXPECT_FALSE(never.active());
+  EXPECT_FALSE(never.due(1e9));
 }
 
 } // namespace
