@@ -65,25 +65,37 @@ TEST(IdentifyEmmFit, TwoPercentNoiseWithinThreePercentAndThreeSigma) {
   }
 }
 
-TEST(IdentifyEmmFit, SpringMassModelFitsItsOwnData) {
-  // Data from the spring-mass model itself (K, C, M) through the simulator, then refitted.
-  std::vector<EmmHistory> histories = two_manoeuvres(0.0, 0.02);
-  const Eigen::Vector3d truth(3.553, 0.1885, 0.004);
-  for (EmmHistory& h : histories) {
-    h.torque = simulate_emm(EmmKind::spring_mass, truth, h);
-    h.time.conservativeResize(h.torque.size());
-    h.rate.conservativeResize(h.torque.size());
-    h.rate_derivative.conservativeResize(h.torque.size());
-  }
+TEST(IdentifyEmmFit, SpringMassRecoveredFromAnIndependentIntegrator) {
+  // A physical point mass (m = 0.178 kg at L = 0.15 m, w = 1.885 rad/s, zeta = 0.05) on the body,
+  // integrated in its own variables by the test's RK4 (synthetic_emm.hpp), not by the library's
+  // simulator. The fit must return K = w^2, C = 2 zeta w, M = m L^2 and the mass m. Tolerance
+  // 1e-6 relative, as for the four-coefficient model on the same samples: the data are exact to
+  // ~1e-12, and the Hermite-Simpson collocation of the fit (fourth order) over the 0.04 s
+  // intervals errs by about (w dt)^4 / 2880 = 1.1e-8 per interval, so 1e-6 leaves the
+  // discretisation a factor of ~100 while any error in the model's equations (a sign, a factor of
+  // L) is O(1).
+  const test::PhysicalSpringMassSlosh slosh;
+  const std::vector<EmmHistory> histories = {
+      test::integrate_history("bsb_4mNm_10s", {0.004, 10.0, 30.0}, slosh, 70.0, 0.02, 0.0, 1),
+      test::integrate_history("bsb_3mNm_6s", {0.003, 6.0, 25.0}, slosh, 60.0, 0.02, 0.0, 2)};
+  const double inertia = slosh.mass * slosh.lever_arm * slosh.lever_arm;
+  const Eigen::Vector3d truth(slosh.frequency * slosh.frequency,
+                              2.0 * slosh.damping * slosh.frequency, inertia);
   EmmFitOptions options;
   options.kind = EmmKind::spring_mass;
-  options.lever_arm = 0.15;
+  options.lever_arm = slosh.lever_arm;
   const EmmFitResult fit = fit_emm(histories, options);
   const double error = (fit.parameters - truth).cwiseQuotient(truth).cwiseAbs().maxCoeff();
-  std::cout << "spring-mass refit max relative error: measured " << error
-            << ", tolerance 1e-6 (mass " << fit.slosh_mass << " kg)\n";
+  const double mass_error = std::abs(fit.slosh_mass / slosh.mass - 1.0);
+  std::cout << "spring-mass from an independent RK4: K C M = " << fit.parameters.transpose()
+            << " (truth " << truth.transpose() << "), mass " << fit.slosh_mass << " kg (truth "
+            << slosh.mass << "), zeta " << fit.damping_ratio << "\n";
+  std::cout << "spring-mass max relative coefficient error: measured " << error << ", mass "
+            << mass_error << ", tolerance 1e-6\n";
+  EXPECT_TRUE(fit.converged);
   EXPECT_LT(error, 1e-6);
-  EXPECT_NEAR(fit.slosh_mass, 0.004 / (0.15 * 0.15), 1e-6);
+  EXPECT_LT(mass_error, 1e-6);
+  EXPECT_NEAR(fit.damping_ratio, slosh.damping, 1e-6 * slosh.damping);
   EXPECT_EQ(fit.degenerate, "");
 }
 
