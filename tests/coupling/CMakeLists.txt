@@ -21,6 +21,7 @@ sloshkit_add_test(NAME coupling_slosh_run_test SOURCES slosh_run_test.cpp
 # The CFD plant (vof_solver behind SloshPlant): rigid-body loads, checkpoint, free-floating momentum.
 sloshkit_add_test(NAME coupling_cfd_plant_test SOURCES cfd_plant_test.cpp
   LIBS sloshkit::coupling LABELS validation)
+target_include_directories(coupling_cfd_plant_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/vof_solver)
 
 # `slosh run` with the CFD plant on cases/spicesat-x-coarse (needs the slosh binary).
 sloshkit_add_test(NAME coupling_slosh_run_cfd_test SOURCES slosh_run_cfd_test.cpp
@@ -29,3 +30,13 @@ sloshkit_add_test(NAME coupling_slosh_run_cfd_test SOURCES slosh_run_cfd_test.cp
 # Wall pressure pads (vof_solver/pad_pressures.hpp) on the SPICEsat tank under a switched-on a_O.
 sloshkit_add_test(NAME coupling_pad_pressure_test SOURCES pad_pressure_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+
+# CFD in the loop against analytic answers on a zero-g cylinder tank (docs/benchmarks.md 4.3, 4.4):
+# the steady-spin force in the default suite; the slosh frequency after a slew (20 s) as `long`.
+foreach(variant validation long)
+  set(name coupling_cfd_loop_${variant}_test)
+  sloshkit_add_test(NAME ${name} SOURCES cfd_loop_validation_test.cpp
+    LIBS sloshkit::coupling sloshkit::identify LABELS ${variant})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/vof_solver)
+endforeach()
+target_compile_definitions(coupling_cfd_loop_long_test PRIVATE SLOSHKIT_CFD_LOOP_LONG)

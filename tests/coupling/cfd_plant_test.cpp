@@ -6,6 +6,8 @@
 //    is conserved by the partitioned coupled step to 1e-6 (the demand of docs/coupling.md), with
 //    the plant's default momentum-balance loads; the wall-integrated loads are printed beside
 //    (their O(h) mismatch with the discrete momentum shows there).
+#include "cfd_cylinder_tank.hpp"
+
 #include "sloshkit/coupling/cfd_plant.hpp"
 #include "sloshkit/coupling/controller.hpp"
 #include "sloshkit/coupling/coupled_simulation.hpp"
@@ -143,11 +145,32 @@ TEST(CfdPlant, FlowStepStatisticsCountTheAcceptedSteps) {
   EXPECT_EQ(restored.flow_statistics().min_dt, s.min_dt);
 }
 
+// A 7 kg spacecraft whose centre of mass, with the fluid's, is at O; it spins with the wheels spun
+// up and no torque, so the liquid is set in motion by the rotation alone.
+SimulationConfig free_floating_config(const FrozenLiquid& frozen, double dt, int sub_iterations,
+                                      double end_time) {
+  SimulationConfig config;
+  config.dry_body.mass = 7.0;
+  config.dry_body.centre_of_mass = -frozen.mass / 7.0 * frozen.centre;
+  config.dry_body.inertia << 0.052, 0.001, 0.0, 0.001, 0.058, 0.0, 0.0, 0.0, 0.05;
+  config.end_time = end_time;
+  config.time_step = dt;
+  config.sub_iterations = sub_iterations;
+  config.sub_iteration_tolerance = 1e-13;
+  config.initial_state.angular_velocity = Eigen::Vector3d(0.05, 0.0, 0.08);
+  config.initial_state.wheel_momentum = Eigen::Vector3d(0.0, 0.01, 0.0);
+  return config;
+}
+
+std::unique_ptr<Controller> no_torque() {
+  return std::make_unique<OpenLoopController>(
+      [](double) { return Eigen::Vector3d(Eigen::Vector3d::Zero()); });
+}
+
 double free_floating_drift(int cells, double dt, int sub_iterations, double end_time,
                            CfdLoadEstimate estimate = CfdLoadEstimate::momentum_balance,
                            SloshLoadPredictor predictor = SloshLoadPredictor::linear) {
-  // A 6 x 6 x 6 box tank of 2 cm cells, off O, half full of water along z; the spacecraft spins
-  // with the wheels spun up and no torque, so the liquid is set in motion by the rotation alone.
+  // A 6 x 6 x 6 box tank of 2 cm cells, off O, half full of water along z.
   const double h = 0.12 / cells;
   mesher::CutCellGrid grid = mesher::make_box_grid(Eigen::Vector3i(cells, cells, cells), h,
                                                    Eigen::Vector3d(-0.06, 0.09, -0.06));
@@ -160,21 +183,10 @@ double free_floating_drift(int cells, double dt, int sub_iterations, double end_
     }
   }
   auto plant = std::make_unique<CfdPlant>(vof::FlowSolver(grid, water_air()), c, estimate);
-  const FrozenLiquid frozen = plant->frozen_liquid();
-  SimulationConfig config;
-  config.dry_body.mass = 7.0;
-  config.dry_body.centre_of_mass = -frozen.mass / 7.0 * frozen.centre;
-  config.dry_body.inertia << 0.052, 0.001, 0.0, 0.001, 0.058, 0.0, 0.0, 0.0, 0.05;
-  config.end_time = end_time;
-  config.time_step = dt;
-  config.sub_iterations = sub_iterations;
+  SimulationConfig config =
+      free_floating_config(plant->frozen_liquid(), dt, sub_iterations, end_time);
   config.predictor = predictor;
-  config.sub_iteration_tolerance = 1e-13;
-  config.initial_state.angular_velocity = Eigen::Vector3d(0.05, 0.0, 0.08);
-  config.initial_state.wheel_momentum = Eigen::Vector3d(0.0, 0.01, 0.0);
-  CoupledSimulation sim(config, std::move(plant), std::make_unique<OpenLoopController>([](double) {
-                          return Eigen::Vector3d(Eigen::Vector3d::Zero());
-                        }));
+  CoupledSimulation sim(config, std::move(plant), no_torque());
   sim.run();
   const double drift = sim.summary().peak_angular_momentum_drift;
   return drift;
@@ -212,6 +224,65 @@ TEST(CfdPlant, FreeFloatingAngularMomentumWithOnePlantPass) {
               linear, linear_half_dt, held);
   EXPECT_LT(linear, 1e-6);
   EXPECT_LT(linear_half_dt, 1e-6);
+}
+
+TEST(CfdPlant, FreeFloatingWallLoadsCloseOnTheMomentumBalance) {
+  // The free-floating spacecraft of the tests above with a zero-g cylinder tank (R = 45 mm, 8
+  // cells per radius, 1.5 R long, off O) holding water under a 40 deg meniscus, started as the
+  // exact spherical cap. The walls then carry two large loads that cancel, the capillary pressure
+  // behind the gas (2 pi R sigma cos(theta) = 15.8 mN along the axis) and the contact line's pull,
+  // while the spacecraft's rotation and the parasitic currents of the contact cells move the
+  // fluid. The plant's wall integral (pressure + viscous + wall layer + contact line) is an
+  // independent estimate of the loads the coupled loop takes from the momentum balance; the two
+  // must agree on the part that the liquid's motion adds to the frozen-liquid loads, F_s and
+  // Gamma_s.
+  //
+  // Tolerance, from the grid: the wall integral carries the fluid in the half cells along the
+  // wetted walls (no velocity unknown there) rigidly with the tank, at the cell centre's
+  // pressure. That fluid, (h/2)(2/R + 1/d) = 0.16 of the liquid (d = R the depth), and the
+  // pressure offset over the half cell (of the same order) give at most twice that fraction of the
+  // motion's load: RMS over the steps of |wall - balance| <= 2 (h/2)(2/R + 1/d) RMS |F_s| (and
+  // the same for the torque). Dropping the contact line (15.8 mN against loads of ~0.3 mN) or
+  // flipping its sign fails by two orders of magnitude.
+  test::CylinderTank tank;
+  tank.radius = 0.045;
+  tank.height = 1.5 * tank.radius;
+  tank.depth = tank.radius;
+  tank.cells_per_radius = 8;
+  tank.bottom_centre = Eigen::Vector3d(0.0, 0.09, -0.06);
+  const double theta = 40.0 * 3.14159265358979323846 / 180.0;
+  const mesher::CutCellGrid grid = tank.grid();
+  auto plant = std::make_unique<CfdPlant>(vof::FlowSolver(grid, test::water_air_capillary(theta)),
+                                          tank.meniscus_liquid(grid, theta));
+  SimulationConfig config = free_floating_config(plant->frozen_liquid(), 0.02, 0, 1.0);
+  CoupledSimulation sim(config, std::move(plant), no_torque());
+  double force_difference = 0.0; // sums of squares over the steps
+  double torque_difference = 0.0;
+  double slosh_force = 0.0;
+  double slosh_torque = 0.0;
+  int steps = 0;
+  sim.run([&](const CoupledSimulation& s) {
+    const auto& cfd = dynamic_cast<const CfdPlant&>(s.plant());
+    const SloshLoads& wall = cfd.last_wall_loads();
+    const SloshLoads& balance = cfd.last_mean_loads();
+    force_difference += (wall.slosh_force - balance.slosh_force).squaredNorm();
+    torque_difference += (wall.slosh_torque - balance.slosh_torque).squaredNorm();
+    slosh_force += balance.slosh_force.squaredNorm();
+    slosh_torque += balance.slosh_torque.squaredNorm();
+    ++steps;
+  });
+  const double force_ratio = std::sqrt(force_difference / slosh_force);
+  const double torque_ratio = std::sqrt(torque_difference / slosh_torque);
+  const double band =
+      2.0 * 0.5 * (tank.radius / tank.cells_per_radius) * tank.wetted_area_per_volume();
+  std::printf("CFD plant, free-floating spacecraft, 40 deg meniscus, 1 s (%d steps): RMS |F_s| "
+              "%.3e N, |Gamma_s| %.3e N m; measured RMS |wall - balance| / RMS |balance| %.3e "
+              "(F_s), %.3e (Gamma_s); tolerance 2 (h/2) A_wet / V = %.3f; angular momentum drift "
+              "%.3e\n",
+              steps, std::sqrt(slosh_force / steps), std::sqrt(slosh_torque / steps), force_ratio,
+              torque_ratio, band, sim.summary().peak_angular_momentum_drift);
+  EXPECT_LT(force_ratio, band);
+  EXPECT_LT(torque_ratio, band);
 }
 
 } // namespace

@@ -1,0 +1,188 @@
+// CFD in the loop against analytic answers (docs/benchmarks.md 4.3 and 4.4), on the zero-g
+// cylinder tank of cfd_cylinder_tank.hpp (R = 45 mm, water to h = 2 R under air, 90 deg contact
+// angle, free-slip walls, R/h_cell = 8), driven through CoupledSimulation in prescribed-motion mode
+// (the path of `slosh run` with a prescribed rate):
+//  * steady spin about an axis off the tank: the force of the fluid on the tank, integrated over
+//    the walls (pressure, viscous, contact line), is minus the mass times the acceleration of the
+//    fluid's centre of mass, m [w x (w x r_c) + 2 w x r_c' + r_c''], with r_c(t) from the volume
+//    fractions (not from the loads); the first term alone is the centripetal force;
+//  * a rest-to-rest slew, then the tank at rest: the dominant frequency of the slosh force
+//    (identify::amplitude_spectrum, the `slosh spectrum` estimator) is the flat-meniscus capillary
+//    frequency omega^2 = sigma xi^3 / (rho R^3) tanh(xi h / R), xi = 1.8412.
+#include "cfd_cylinder_tank.hpp"
+
+#include "sloshkit/coupling/cfd_plant.hpp"
+#include "sloshkit/coupling/coupled_simulation.hpp"
+#include "sloshkit/identify/spectrum.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+namespace sloshkit::coupling {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double xi = 1.8411837813406593; // first zero of J1'
+
+// The tank below O on z: its bottom 0.3 m from O, the liquid's centre 0.255 m.
+test::CylinderTank spin_tank() {
+  test::CylinderTank tank;
+  tank.radius = 0.045;
+  tank.height = 2.5 * tank.radius;
+  tank.depth = 2.0 * tank.radius;
+  tank.cells_per_radius = 8;
+  tank.bottom_centre = Eigen::Vector3d(0.0, 0.0, -0.3);
+  return tank;
+}
+
+std::unique_ptr<CfdPlant> make_plant(const test::CylinderTank& tank, const vof::Fluids& fluids) {
+  const mesher::CutCellGrid grid = tank.grid();
+  vof::SolverOptions options;
+  options.wall = vof::WallCondition::free_slip;
+  return std::make_unique<CfdPlant>(vof::FlowSolver(grid, fluids, options), tank.flat_liquid(grid));
+}
+
+#ifndef SLOSHKIT_CFD_LOOP_LONG
+TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
+  const test::CylinderTank tank = spin_tank();
+  auto plant = make_plant(tank, test::water_air_capillary(0.5 * pi));
+  const FrozenLiquid frozen = plant->frozen_liquid();
+  const double mass = frozen.mass;           // the whole fluid, liquid and the 0.2 % of gas
+  const Eigen::Vector3d spin(0.0, 0.3, 0.0); // rad/s about y through O
+  SimulationConfig config;
+  config.time_step = 0.02;
+  config.end_time = 1.0;
+  config.prescribed_rate = PrescribedRate({0.0, config.end_time}, {spin, spin});
+  CoupledSimulation sim(config, std::move(plant), nullptr);
+  std::vector<Eigen::Vector3d> centre{frozen.centre};               // r_c at the step ends, from c
+  std::vector<Eigen::Vector3d> wall_force{Eigen::Vector3d::Zero()}; // mean over each step
+  std::vector<Eigen::Vector3d> balance_force{Eigen::Vector3d::Zero()};
+  sim.run([&](const CoupledSimulation& s) {
+    const auto& cfd = dynamic_cast<const CfdPlant&>(s.plant());
+    centre.push_back(cfd.diagnostics().centre_of_mass);
+    wall_force.push_back(cfd.last_wall_loads().force);
+    balance_force.push_back(cfd.last_mean_loads().force);
+  });
+  const double dt = config.time_step;
+  double worst = 0.0;          // |F_wall + m a_c| / (m w^2 r_perp), max over steps
+  double worst_plain = 0.0;    // |F_wall + m w x (w x r_c)| / (m w^2 r_perp)
+  double worst_relative = 0.0; // |m (2 w x r_c' + r_c'')| / (m w^2 r_perp)
+  double worst_balance = 0.0;  // the momentum-balance estimate against m a_c
+  double centripetal = 0.0;
+  for (std::size_t n = 2; n + 1 < centre.size(); ++n) {
+    // Means over step n, [t_n-1, t_n], as the loads are: w x (w x r_c) at the mean r_c, r_c' as
+    // the chord, r_c'' as the change of the central-difference rates at the two ends.
+    const Eigen::Vector3d mean_centre = 0.5 * (centre[n] + centre[n - 1]);
+    const Eigen::Vector3d rate = (centre[n] - centre[n - 1]) / dt;
+    const Eigen::Vector3d acceleration =
+        ((centre[n + 1] - centre[n - 1]) - (centre[n] - centre[n - 2])) / (2.0 * dt * dt);
+    const Eigen::Vector3d centripetal_force = mass * spin.cross(spin.cross(mean_centre));
+    const Eigen::Vector3d relative = mass * (2.0 * spin.cross(rate) + acceleration);
+    const double scale = centripetal_force.norm();
+    centripetal = scale;
+    worst = std::max(worst, (wall_force[n] + centripetal_force + relative).norm() / scale);
+    worst_plain = std::max(worst_plain, (wall_force[n] + centripetal_force).norm() / scale);
+    worst_relative = std::max(worst_relative, relative.norm() / scale);
+    worst_balance =
+        std::max(worst_balance, (balance_force[n] + centripetal_force + relative).norm() / scale);
+  }
+  // Tolerance, from the grid: at rest the wall integral is sum m_c a(x_c) to round-off
+  // (docs/vof_solver.md, "Wall loads"), so it is exact for the rigid part. What it misses is the
+  // motion of the fluid in the half cells along the wetted walls, which it carries with the tank
+  // at the cell centre's pressure: a fraction band = (h/2)(2/R + 1/d) of the liquid (d the depth),
+  // so at most band times the relative-motion force for the momentum and as much again for the
+  // pressure offset over the half cell. The relative terms are measured from r_c, not from the
+  // loads. The steady phase must be steady: the relative terms a small part of the load (< 5 %).
+  const double band = 0.5 * (tank.radius / tank.cells_per_radius) * tank.wetted_area_per_volume();
+  const double tolerance = 2.0 * band * worst_relative;
+  std::printf("steady spin 0.3 rad/s, fluid %.4f kg at %.4f m from the axis, 1 s: centripetal "
+              "force %.4e N, relative terms m |2 w x r_c' + r_c''| up to %.3e of it (tolerance "
+              "5e-2); measured max |F_wall + m a_c| / (m w^2 r) %.3e, tolerance 2 band x "
+              "relative = 2 x %.3f x %.3e = %.3e; without the relative terms %.3e, tolerance "
+              "%.3e; the momentum-balance loads %.3e (not asserted)\n",
+              mass, std::hypot(frozen.centre.x(), frozen.centre.z()), centripetal, worst_relative,
+              worst, band, worst_relative, tolerance, worst_plain, worst_relative + tolerance,
+              worst_balance);
+  EXPECT_LT(worst_relative, 5e-2);
+  EXPECT_LT(worst, tolerance);
+  EXPECT_LT(worst_plain, worst_relative + tolerance);
+}
+
+#else
+TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequency) {
+  const test::CylinderTank tank = spin_tank();
+  const vof::Fluids fluids = test::water_air_capillary(0.5 * pi);
+  const double omega = std::sqrt(fluids.surface_tension * xi * xi * xi /
+                                 (fluids.liquid_density * std::pow(tank.radius, 3)) *
+                                 std::tanh(xi * tank.depth / tank.radius));
+  const double exact = omega / (2.0 * pi);
+  const double period = 1.0 / exact;
+  // Rest to rest about y: w' = +alpha for half a period, then -alpha for half a period. At the
+  // liquid, 0.255 m below O, that is a lateral acceleration a = 0.255 alpha each way, after which
+  // linear theory leaves the first mode with a wall amplitude 4 kappa a / omega^2 (kappa =
+  // 2 xi tanh(xi h/R) / (xi^2 - 1) = 1.54, the mode's share of a uniform lateral load): 1.6 mm,
+  // 0.28 cells, and a centre-of-mass swing of 0.0858 times that.
+  const double half = 0.5 * period;
+  const double alpha = 0.005; // rad/s^2
+  SimulationConfig config;
+  config.time_step = 0.02;
+  config.end_time = 2.0 * half + 4.0 * period;
+  config.prescribed_rate = PrescribedRate(
+      {0.0, half, 2.0 * half},
+      {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, alpha * half, 0.0), Eigen::Vector3d::Zero()});
+  CoupledSimulation sim(config, make_plant(tank, fluids), nullptr);
+  sim.run();
+  std::vector<double> slosh_force;
+  double centre_low = 0.0;
+  double centre_high = 0.0;
+  for (const HistoryRow& row : sim.history()) {
+    if (row.time >= 2.0 * half - 1e-9) {
+      slosh_force.push_back(row.loads.slosh_force.x());
+      centre_low = std::min(centre_low, row.liquid_centre_of_mass.x());
+      centre_high = std::max(centre_high, row.liquid_centre_of_mass.x());
+    }
+  }
+  // The dominant slosh frequency: the strongest spectral peak below 2 Hz. Above that the CFD loads
+  // carry the broadband capillary noise of the contact cells on cut walls (docs/coupling.md,
+  // "Where the high-frequency content of the CFD loads comes from"), here stronger than the slosh.
+  identify::SpectrumOptions options;
+  options.cutoff_frequency = 2.0;
+  options.peak_count = 40;
+  auto dominant_below_cutoff = [&](const std::vector<double>& values) {
+    const Eigen::VectorXd samples =
+        Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    const identify::AmplitudeSpectrum spectrum =
+        identify::amplitude_spectrum(samples, config.time_step, options);
+    for (const identify::SpectralPeak& peak : spectrum.peaks) {
+      if (peak.frequency < options.cutoff_frequency) {
+        return peak;
+      }
+    }
+    return identify::SpectralPeak{};
+  };
+  const identify::SpectralPeak peak = dominant_below_cutoff(slosh_force);
+  const double measured = peak.frequency;
+  // The estimator's own error on this record: a sinusoid at the exact frequency, same samples.
+  std::vector<double> sinusoid(slosh_force.size());
+  for (std::size_t n = 0; n < sinusoid.size(); ++n) {
+    sinusoid[n] = std::cos(omega * config.time_step * static_cast<double>(n) + 0.7);
+  }
+  const double estimator = dominant_below_cutoff(sinusoid).frequency;
+  const double error = std::abs(measured / exact - 1.0);
+  std::printf("slew then rest, %zu samples over %.2f s: dominant frequency of F_s,x below 2 Hz "
+              "%.4f Hz (amplitude %.3e N) vs capillary %.4f Hz; the estimator on an exact "
+              "sinusoid %.4f Hz; liquid centre of mass x from %.3e to %.3e m; relative error "
+              "measured %.3e, tolerance 3e-2\n",
+              slosh_force.size(), 4.0 * period, measured, peak.amplitude, exact, estimator,
+              centre_low, centre_high, error);
+  EXPECT_LT(error, 3e-2);
+}
+#endif
+
+} // namespace
+} // namespace sloshkit::coupling
