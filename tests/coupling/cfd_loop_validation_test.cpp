@@ -97,9 +97,10 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
   // at the cell centre's pressure: a fraction band = (h/2)(2/R + 1/d) of the liquid (d the depth),
   // so at most band times the relative-motion force for the momentum and as much again for the
   // pressure offset over the half cell. The relative terms are measured from r_c, not from the
-  // loads. The steady phase must be steady: the relative terms a small part of the load (< 5 %).
+  // loads; 1e-9 is the round-off of a rigid state (Poisson solve to 1e-11 relative). The steady
+  // phase must be steady: the relative terms a small part of the load (< 5 %).
   const double band = 0.5 * (tank.radius / tank.cells_per_radius) * tank.wetted_area_per_volume();
-  const double tolerance = 2.0 * band * worst_relative;
+  const double tolerance = 2.0 * band * worst_relative + 1e-9;
   std::printf("steady spin 0.3 rad/s, fluid %.4f kg at %.4f m from the axis, 1 s: centripetal "
               "force %.4e N, relative terms m |2 w x r_c' + r_c''| up to %.3e of it (tolerance "
               "5e-2); measured max |F_wall + m a_c| / (m w^2 r) %.3e, tolerance 2 band x "
