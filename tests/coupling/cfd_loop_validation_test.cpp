@@ -40,17 +40,19 @@ test::CylinderTank spin_tank() {
   return tank;
 }
 
-std::unique_ptr<CfdPlant> make_plant(const test::CylinderTank& tank, const vof::Fluids& fluids) {
-  const mesher::CutCellGrid grid = tank.grid();
+// The plant on `grid` with free-slip walls (the theory's condition), fluid at rest.
+std::unique_ptr<CfdPlant> make_plant(const mesher::CutCellGrid& grid, std::vector<double> liquid,
+                                     const vof::Fluids& fluids) {
   vof::SolverOptions options;
   options.wall = vof::WallCondition::free_slip;
-  return std::make_unique<CfdPlant>(vof::FlowSolver(grid, fluids, options), tank.flat_liquid(grid));
+  return std::make_unique<CfdPlant>(vof::FlowSolver(grid, fluids, options), std::move(liquid));
 }
 
 #ifndef SLOSHKIT_CFD_LOOP_LONG
 TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
   const test::CylinderTank tank = spin_tank();
-  auto plant = make_plant(tank, test::water_air_capillary(0.5 * pi));
+  const mesher::CutCellGrid grid = tank.grid();
+  auto plant = make_plant(grid, tank.flat_liquid(grid), test::water_air_capillary(0.5 * pi));
   const FrozenLiquid frozen = plant->frozen_liquid();
   const double mass = frozen.mass;           // the whole fluid, liquid and the 0.2 % of gas
   const Eigen::Vector3d spin(0.0, 0.3, 0.0); // rad/s about y through O
@@ -114,20 +116,23 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
   EXPECT_LT(worst_plain, worst_relative + tolerance);
 }
 
-#else
-TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequency) {
-  const test::CylinderTank tank = spin_tank();
+#endif
+
+// A rest-to-rest slew about y, then the tank at rest: w' = +alpha for half the analytic period,
+// then -alpha for half a period, so the liquid, 0.255 m below O, sees a lateral acceleration
+// a = 0.255 alpha one way and then the other, which leaves the first lateral mode with 4 times
+// its static response to a (docs/benchmarks.md 4.4). The dominant slosh frequency of the four
+// periods of free slosh that follow is the strongest spectral peak of F_s,x below 2 Hz: above
+// that the CFD loads carry the broadband capillary noise of contact cells on cut walls
+// (docs/coupling.md, "Where the high-frequency content of the CFD loads comes from"). Tolerance
+// 3 %: at 8 cells across the half-width the stand-alone solver's first capillary mode is 1.0 %
+// slow (docs/benchmarks.md 2.1); the gas adds 0.1 %, viscosity (free-slip walls, bulk decay rate
+// 2 nu k^2) 1e-6, the amplitude (a few per cent of the width) O(0.1 %); the estimator's own error
+// on this record is measured on an exact sinusoid and printed (0.2 %).
+void check_slosh_frequency_after_a_slew(const char* what, const mesher::CutCellGrid& grid,
+                                        std::vector<double> liquid, double exact) {
   const vof::Fluids fluids = test::water_air_capillary(0.5 * pi);
-  const double omega = std::sqrt(fluids.surface_tension * xi * xi * xi /
-                                 (fluids.liquid_density * std::pow(tank.radius, 3)) *
-                                 std::tanh(xi * tank.depth / tank.radius));
-  const double exact = omega / (2.0 * pi);
   const double period = 1.0 / exact;
-  // Rest to rest about y: w' = +alpha for half a period, then -alpha for half a period. At the
-  // liquid, 0.255 m below O, that is a lateral acceleration a = 0.255 alpha each way, after which
-  // linear theory leaves the first mode with a wall amplitude 4 kappa a / omega^2 (kappa =
-  // 2 xi tanh(xi h/R) / (xi^2 - 1) = 1.54, the mode's share of a uniform lateral load): 1.6 mm,
-  // 0.28 cells, and a centre-of-mass swing of 0.0858 times that.
   const double half = 0.5 * period;
   const double alpha = 0.005; // rad/s^2
   SimulationConfig config;
@@ -136,7 +141,7 @@ TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequency) {
   config.prescribed_rate = PrescribedRate(
       {0.0, half, 2.0 * half},
       {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, alpha * half, 0.0), Eigen::Vector3d::Zero()});
-  CoupledSimulation sim(config, make_plant(tank, fluids), nullptr);
+  CoupledSimulation sim(config, make_plant(grid, std::move(liquid), fluids), nullptr);
   sim.run();
   std::vector<double> slosh_force;
   double centre_low = 0.0;
@@ -148,40 +153,69 @@ TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequency) {
       centre_high = std::max(centre_high, row.liquid_centre_of_mass.x());
     }
   }
-  // The dominant slosh frequency: the strongest spectral peak below 2 Hz. Above that the CFD loads
-  // carry the broadband capillary noise of the contact cells on cut walls (docs/coupling.md,
-  // "Where the high-frequency content of the CFD loads comes from"), here stronger than the slosh.
-  identify::SpectrumOptions options;
-  options.cutoff_frequency = 2.0;
-  options.peak_count = 40;
+  identify::SpectrumOptions spectrum_options;
+  spectrum_options.cutoff_frequency = 2.0;
+  spectrum_options.peak_count = 40;
   auto dominant_below_cutoff = [&](const std::vector<double>& values) {
     const Eigen::VectorXd samples =
         Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
     const identify::AmplitudeSpectrum spectrum =
-        identify::amplitude_spectrum(samples, config.time_step, options);
+        identify::amplitude_spectrum(samples, config.time_step, spectrum_options);
     for (const identify::SpectralPeak& peak : spectrum.peaks) {
-      if (peak.frequency < options.cutoff_frequency) {
+      if (peak.frequency < spectrum_options.cutoff_frequency) {
         return peak;
       }
     }
     return identify::SpectralPeak{};
   };
   const identify::SpectralPeak peak = dominant_below_cutoff(slosh_force);
-  const double measured = peak.frequency;
-  // The estimator's own error on this record: a sinusoid at the exact frequency, same samples.
   std::vector<double> sinusoid(slosh_force.size());
   for (std::size_t n = 0; n < sinusoid.size(); ++n) {
-    sinusoid[n] = std::cos(omega * config.time_step * static_cast<double>(n) + 0.7);
+    sinusoid[n] = std::cos(2.0 * pi * exact * config.time_step * static_cast<double>(n) + 0.7);
   }
   const double estimator = dominant_below_cutoff(sinusoid).frequency;
-  const double error = std::abs(measured / exact - 1.0);
-  std::printf("slew then rest, %zu samples over %.2f s: dominant frequency of F_s,x below 2 Hz "
-              "%.4f Hz (amplitude %.3e N) vs capillary %.4f Hz; the estimator on an exact "
+  const double error = std::abs(peak.frequency / exact - 1.0);
+  std::printf("%s, slew then rest, %zu samples over %.2f s: dominant frequency of F_s,x below "
+              "2 Hz %.4f Hz (amplitude %.3e N) vs capillary %.4f Hz; the estimator on an exact "
               "sinusoid %.4f Hz; liquid centre of mass x from %.3e to %.3e m; relative error "
               "measured %.3e, tolerance 3e-2\n",
-              slosh_force.size(), 4.0 * period, measured, peak.amplitude, exact, estimator,
-              centre_low, centre_high, error);
+              what, slosh_force.size(), 4.0 * period, peak.frequency, peak.amplitude, exact,
+              estimator, centre_low, centre_high, error);
   EXPECT_LT(error, 3e-2);
+}
+
+#ifndef SLOSHKIT_CFD_LOOP_LONG
+TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequencyOfABox) {
+  // A square box, 90 mm wide (L), water to d = 90 mm, walls on grid faces (no cut cells), 16 cells
+  // across: the first lateral mode cos(k x'), k = pi / L, omega^2 = sigma k^3 / rho tanh(k d)
+  // (docs/benchmarks.md 4.4).
+  const double width = 0.09;
+  const double depth = 0.09;
+  const int cells = 16;
+  const double h = width / cells;
+  const mesher::CutCellGrid grid = mesher::make_box_grid(
+      Eigen::Vector3i(cells, cells, 20), h, Eigen::Vector3d(-0.5 * width, -0.5 * width, -0.3));
+  const double level = -0.3 + depth;
+  const std::vector<double> liquid = vof::test::liquid_from_level_set(
+      grid, [&](const Eigen::Vector3d& x) { return x.z() - level; });
+  const vof::Fluids fluids = test::water_air_capillary(0.5 * pi);
+  const double k = pi / width;
+  const double exact =
+      std::sqrt(fluids.surface_tension * k * k * k / fluids.liquid_density * std::tanh(k * depth)) /
+      (2.0 * pi);
+  check_slosh_frequency_after_a_slew("box 90 mm", grid, liquid, exact);
+}
+#else
+TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequencyOfACylinder) {
+  // The cylinder tank: omega^2 = sigma xi^3 / (rho R^3) tanh(xi h / R), xi = 1.8412.
+  const test::CylinderTank tank = spin_tank();
+  const vof::Fluids fluids = test::water_air_capillary(0.5 * pi);
+  const double exact = std::sqrt(fluids.surface_tension * xi * xi * xi /
+                                 (fluids.liquid_density * std::pow(tank.radius, 3)) *
+                                 std::tanh(xi * tank.depth / tank.radius)) /
+                       (2.0 * pi);
+  const mesher::CutCellGrid grid = tank.grid();
+  check_slosh_frequency_after_a_slew("cylinder R = 45 mm", grid, tank.flat_liquid(grid), exact);
 }
 #endif
 
