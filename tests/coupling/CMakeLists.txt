@@ -31,8 +31,9 @@ sloshkit_add_test(NAME coupling_slosh_run_cfd_test SOURCES slosh_run_cfd_test.cp
 sloshkit_add_test(NAME coupling_pad_pressure_test SOURCES pad_pressure_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 
-# CFD in the loop against analytic answers on a zero-g cylinder tank (docs/benchmarks.md 4.3, 4.4):
-# the steady-spin force in the default suite; the slosh frequency after a slew (20 s) as `long`.
+# CFD in the loop against analytic answers on zero-g tanks (docs/benchmarks.md 4.3, 4.4):
+# the steady-spin force and the box slosh frequency in the default suite (7 s), the cylinder slosh
+# frequency (20 s) as `long`.
 foreach(variant validation long)
   set(name coupling_cfd_loop_${variant}_test)
   sloshkit_add_test(NAME ${name} SOURCES cfd_loop_validation_test.cpp

@@ -1,14 +1,16 @@
-// CFD in the loop against analytic answers (docs/benchmarks.md 4.3 and 4.4), on the zero-g
-// cylinder tank of cfd_cylinder_tank.hpp (R = 45 mm, water to h = 2 R under air, 90 deg contact
-// angle, free-slip walls, R/h_cell = 8), driven through CoupledSimulation in prescribed-motion mode
-// (the path of `slosh run` with a prescribed rate):
-//  * steady spin about an axis off the tank: the force of the fluid on the tank, integrated over
-//    the walls (pressure, viscous, contact line), is minus the mass times the acceleration of the
-//    fluid's centre of mass, m [w x (w x r_c) + 2 w x r_c' + r_c''], with r_c(t) from the volume
+// CFD in the loop against analytic answers (docs/benchmarks.md 4.3 and 4.4) on zero-g tanks of
+// water under air with a 90 deg contact angle and free-slip walls, driven through
+// CoupledSimulation in prescribed-motion mode (the path of `slosh run` with a prescribed rate):
+//  * steady spin about an axis off the cylinder tank of cfd_cylinder_tank.hpp (R = 45 mm, water
+//    to h = 2 R, R/h_cell = 8): the force of the fluid on the tank, integrated over the walls
+//    (pressure, viscous, contact line), is minus the mass times the acceleration of the fluid's
+//    centre of mass, m [w x (w x r_c) + 2 w x r_c' + r_c''], with r_c(t) from the volume
 //    fractions (not from the loads); the first term alone is the centripetal force;
 //  * a rest-to-rest slew, then the tank at rest: the dominant frequency of the slosh force
 //    (identify::amplitude_spectrum, the `slosh spectrum` estimator) is the flat-meniscus capillary
-//    frequency omega^2 = sigma xi^3 / (rho R^3) tanh(xi h / R), xi = 1.8412.
+//    frequency, omega^2 = sigma k^3 / rho tanh(k h) with k = pi / L in a square box of width L
+//    (default suite) and k = 1.8412 / R in the cylinder (`long`: it fails today, the contact
+//    angle on cut walls does not restore a tilted interface, docs/coupling.md).
 #include "cfd_cylinder_tank.hpp"
 
 #include "sloshkit/coupling/cfd_plant.hpp"
