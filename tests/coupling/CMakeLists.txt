@@ -32,8 +32,9 @@ sloshkit_add_test(NAME coupling_pad_pressure_test SOURCES pad_pressure_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 
 # CFD in the loop against analytic answers on zero-g tanks (docs/benchmarks.md 4.3, 4.4):
-# the steady-spin force and the box slosh frequency in the default suite (7 s), the cylinder slosh
-# frequency (20 s) as `long`.
+# the steady-spin force and the box slosh frequency in the default suite (7 s CPU); the cylinder
+# slosh frequency (6 s CPU) as `long` while it fails on the 90 deg contact angle on cut walls
+# (docs/coupling.md, "Validation of the CFD plant in the loop").
 foreach(variant validation long)
   set(name coupling_cfd_loop_${variant}_test)
   sloshkit_add_test(NAME ${name} SOURCES cfd_loop_validation_test.cpp

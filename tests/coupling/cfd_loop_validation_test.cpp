@@ -125,12 +125,13 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
 // a = 0.255 alpha one way and then the other, which leaves the first lateral mode with 4 times
 // its static response to a (docs/benchmarks.md 4.4). The dominant slosh frequency of the four
 // periods of free slosh that follow is the strongest spectral peak of F_s,x below 2 Hz: above
-// that the CFD loads carry the broadband capillary noise of contact cells on cut walls
-// (docs/coupling.md, "Where the high-frequency content of the CFD loads comes from"). Tolerance
-// 3 %: at 8 cells across the half-width the stand-alone solver's first capillary mode is 1.0 %
-// slow (docs/benchmarks.md 2.1); the gas adds 0.1 %, viscosity (free-slip walls, bulk decay rate
-// 2 nu k^2) 1e-6, the amplitude (a few per cent of the width) O(0.1 %); the estimator's own error
-// on this record is measured on an exact sinusoid and printed (0.2 %).
+// that the CFD loads carry the broadband noise of the discrete capillary force (docs/coupling.md,
+// "Where the high-frequency content of the CFD loads comes from"). Tolerance 3 %: at 8 cells
+// across the half-width the flow solver alone (st_capillary_slosh_test, the cylinder released
+// from the Bessel mode) is 1.0 % slow, the grid's share; the gas adds 0.1 %, viscosity
+// (free-slip walls, bulk decay rate 2 nu k^2) 1e-6, the amplitude (a few per cent of the width)
+// O(0.1 %); the estimator's own error on this record is measured on an exact sinusoid and
+// printed (0.1-0.2 %).
 void check_slosh_frequency_after_a_slew(const char* what, const mesher::CutCellGrid& grid,
                                         std::vector<double> liquid, double exact) {
   const vof::Fluids fluids = test::water_air_capillary(0.5 * pi);
