@@ -9,6 +9,9 @@ add_library(sloshkit_identify
   src/emm_model_file.cpp
   src/feature_library.cpp
   src/narx.cpp
+  src/nonlinear_emm.cpp
+  src/nonlinear_emm_fit.cpp
+  src/nonlinear_emm_model_file.cpp
   src/scoring.cpp
   src/sindy.cpp
   src/sparse_regression.cpp

@@ -20,3 +20,6 @@ target_include_directories(identify_command_test PRIVATE ${PROJECT_SOURCE_DIR}/c
 # Polynomial NARX in free run against an independent RK4 integrator with rate products.
 sloshkit_add_test(NAME identify_narx_test SOURCES narx_test.cpp LIBS sloshkit::identify
   LABELS validation)
+# The three-axis nonlinear EMM against an independent RK4 integrator of its physics.
+sloshkit_add_test(NAME identify_nonlinear_emm_test SOURCES nonlinear_emm_test.cpp
+  LIBS sloshkit::identify LABELS validation)
