@@ -4,6 +4,7 @@
 //   slosh campaign plan.toml -j 2                 run (complete cases skipped), fit, report
 //   slosh campaign plan.toml --dry-run            list the cases, write nothing
 //   slosh campaign plan.toml --emit-slurm r.slurm generate the cases, write a job-array script
+//   slosh campaign plan.toml --fit-only           fit and report from the runs already there
 #include "commands.hpp"
 
 #include "batch/run_arguments.hpp"
@@ -23,6 +24,7 @@ struct CampaignArguments {
   std::string plan;
   batch::RunArguments run;
   bool dry_run = false;
+  bool fit_only = false;
   std::string emit_slurm;
 };
 
@@ -31,6 +33,7 @@ void run_campaign_command(const CampaignArguments& arguments) {
   campaign::CampaignOptions options;
   options.batch = batch::batch_options(arguments.run);
   options.dry_run = arguments.dry_run;
+  options.fit_only = arguments.fit_only;
   if (!arguments.emit_slurm.empty()) {
     options.emit_slurm = fs::absolute(arguments.emit_slurm);
   }
@@ -51,6 +54,9 @@ void add_campaign_command(CLI::App& app) {
   command->add_option("plan", arguments->plan, "the campaign plan (TOML)")->required();
   batch::add_run_options(*command, arguments->run);
   command->add_flag("--dry-run", arguments->dry_run, "check the plan and list its cases");
+  command->add_flag("--fit-only", arguments->fit_only,
+                    "run no case: fit and report from the complete runs of the cases' inputs "
+                    "already there, whatever program version made them");
   command->add_option("--emit-slurm", arguments->emit_slurm,
                       "generate the cases and write a Slurm job-array script instead of running");
   command->callback([arguments] { run_campaign_command(*arguments); });

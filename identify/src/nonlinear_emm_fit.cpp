@@ -23,9 +23,11 @@ bool has_force(const NonlinearEmmHistory& h) {
 }
 
 // The scaled least-squares problem: unknowns v with physical parameters scale .* v, residuals
-// (model - measured) / RMS of the channel, stacked over histories, channels and samples. The
-// channels are Gamma_s x, y, z and, when every history has it, F_s x, y, z; a channel that is zero
-// in every history is left out.
+// (model - measured) / (RMS of that channel in that history x sqrt(samples)), stacked over
+// histories, channels and samples, so that the objective is the sum of the squared NRMSE of every
+// fitted channel of every history (what the held-out scores measure), whatever its amplitude and
+// length. The channels are Gamma_s about the history's fitted axes and, when every history has
+// it, F_s x, y, z; a channel that is zero in a history is left out there.
 class Residuals {
  public:
   Residuals(const std::vector<NonlinearEmmHistory>& histories, double total_mass,
@@ -33,29 +35,39 @@ class Residuals {
       : histories_(histories), total_mass_(total_mass), scale_(std::move(scale)) {
     const bool with_force = std::all_of(histories_.begin(), histories_.end(),
                                         [](const NonlinearEmmHistory& h) { return has_force(h); });
-    Eigen::VectorXd square_sum = Eigen::VectorXd::Zero(6);
-    Eigen::Index samples = 0;
     for (const NonlinearEmmHistory& h : histories_) {
-      square_sum.head<3>() += h.torque.colwise().squaredNorm().transpose();
-      if (with_force) {
-        square_sum.tail<3>() += h.force.colwise().squaredNorm().transpose();
+      const double samples = static_cast<double>(h.time.size());
+      std::vector<Channel> channels;
+      for (int c = 0; c < 6; ++c) {
+        const bool fitted = c < 3 ? h.fitted_axes.find("xyz"[c]) != std::string::npos : with_force;
+        if (!fitted) {
+          continue;
+        }
+        const double rms =
+            (c < 3 ? h.torque.col(c) : h.force.col(c - 3)).norm() / std::sqrt(samples);
+        if (rms > 0.0) {
+          channels.push_back({c, 1.0 / (rms * std::sqrt(samples))});
+          count_ += h.time.size();
+          torque_channels_ += c < 3 ? 1 : 0;
+        }
       }
-      samples += h.time.size();
+      channels_.push_back(channels);
     }
-    channel_rms_ = (square_sum / static_cast<double>(samples)).cwiseSqrt();
-    for (int c = 0; c < 6; ++c) {
-      if (channel_rms_(c) > 0.0) {
-        channels_.push_back(c);
-      }
+    if (torque_channels_ == 0) {
+      throw std::invalid_argument("nonlinear EMM fit: the measured torque is zero on every fitted "
+                                  "axis of every history; there is nothing to fit");
     }
-    if (channel_rms_.head<3>().isZero(0.0)) {
-      throw std::invalid_argument("nonlinear EMM fit: the measured torque is zero on every axis "
-                                  "of every history; there is nothing to fit");
-    }
-    count_ = samples * static_cast<Eigen::Index>(channels_.size());
   }
 
   Eigen::Index count() const { return count_; }
+  // The number of fitted channels over all histories: the objective is 1/2 their mean NRMSE^2.
+  double channels() const {
+    std::size_t n = 0;
+    for (const std::vector<Channel>& c : channels_) {
+      n += c.size();
+    }
+    return static_cast<double>(n);
+  }
   NonlinearEmmParameters physical(const Eigen::VectorXd& v) const {
     return NonlinearEmmParameters::from_vector(scale_.cwiseProduct(v));
   }
@@ -64,12 +76,14 @@ class Residuals {
     const NonlinearEmmParameters p = physical(v);
     Eigen::VectorXd r(count_);
     Eigen::Index row = 0;
-    for (const NonlinearEmmHistory& h : histories_) {
+    for (std::size_t i = 0; i < histories_.size(); ++i) {
+      const NonlinearEmmHistory& h = histories_[i];
       const NonlinearEmmResponse response = simulate_nonlinear_emm(p, total_mass_, h);
-      for (const int c : channels_) {
+      for (const Channel& channel : channels_[i]) {
+        const int c = channel.index;
         const auto model = c < 3 ? response.slosh_torque.col(c) : response.slosh_force.col(c - 3);
         const auto measured = c < 3 ? h.torque.col(c) : h.force.col(c - 3);
-        r.segment(row, h.time.size()) = (model - measured) / channel_rms_(c);
+        r.segment(row, h.time.size()) = (model - measured) * channel.weight;
         row += h.time.size();
       }
     }
@@ -98,9 +112,13 @@ class Residuals {
   const std::vector<NonlinearEmmHistory>& histories_;
   double total_mass_;
   Eigen::VectorXd scale_;
-  Eigen::VectorXd channel_rms_;
-  std::vector<int> channels_;
+  struct Channel {
+    int index; // 0-2: Gamma_s x, y, z; 3-5: F_s x, y, z
+    double weight;
+  };
+  std::vector<std::vector<Channel>> channels_; // per history
   Eigen::Index count_ = 0;
+  int torque_channels_ = 0;
 };
 
 class LeastSquaresProblem final : public Ipopt::TNLP {
@@ -137,13 +155,13 @@ class LeastSquaresProblem final : public Ipopt::TNLP {
 
   bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& value) override {
     const Eigen::VectorXd& r = residual_at(x, n);
-    value = 0.5 * r.squaredNorm() / static_cast<double>(r.size());
+    value = 0.5 * r.squaredNorm() / residuals_.channels();
     return std::isfinite(value);
   }
 
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad) override {
     const Eigen::VectorXd& r = residual_at(x, n);
-    const Eigen::VectorXd g = jacobian_at(x, n).transpose() * r / static_cast<double>(r.size());
+    const Eigen::VectorXd g = jacobian_at(x, n).transpose() * r / residuals_.channels();
     std::copy(g.data(), g.data() + n, grad);
     return g.allFinite();
   }
@@ -172,8 +190,7 @@ class LeastSquaresProblem final : public Ipopt::TNLP {
       return true;
     }
     const Eigen::MatrixXd& jac = jacobian_at(x, n);
-    const Eigen::MatrixXd h =
-        objective_factor * jac.transpose() * jac / static_cast<double>(residuals_.count());
+    const Eigen::MatrixXd h = objective_factor * jac.transpose() * jac / residuals_.channels();
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j <= i; ++j, ++k) {
         values[k] = h(i, j);
@@ -330,11 +347,18 @@ NonlinearEmmFit fit_nonlinear_emm(const std::vector<NonlinearEmmHistory>& histor
         std::to_string(options.maximum_slosh_mass) + " kg and " +
         std::to_string(options.total_mass) + " kg");
   }
+  if (!(options.maximum_non_rotating_inertia.minCoeff() >= 0.0) ||
+      !options.maximum_non_rotating_inertia.allFinite()) {
+    throw std::invalid_argument("nonlinear EMM fit: the maximum non-rotating inertias must be >= 0 "
+                                "kg m^2");
+  }
   if (!(start.slosh_mass > 0.0) || !(start.slosh_mass <= options.maximum_slosh_mass) ||
       !(start.natural_frequency.minCoeff() > 0.0) || !(start.damping_ratio.minCoeff() >= 0.0) ||
+      !(start.non_rotating_inertia.minCoeff() >= 0.0) ||
+      !(start.non_rotating_inertia.array() <= options.maximum_non_rotating_inertia.array()).all() ||
       !start.to_vector().allFinite()) {
     throw std::invalid_argument("nonlinear EMM fit: the start needs 0 < m_s <= the maximum slosh "
-                                "mass, w_i > 0 and zeta_i >= 0");
+                                "mass, w_i > 0, zeta_i >= 0 and D_i within its bounds");
   }
   // Scales: the start's magnitudes, so that the unknowns start at order one; a damping ratio or an
   // inertia starting at zero is scaled by 0.05 and by m_s |r_0|^2 / 10 (a tenth of the slosh
@@ -361,6 +385,8 @@ NonlinearEmmFit fit_nonlinear_emm(const std::vector<NonlinearEmmHistory>& histor
   upper(0) = options.maximum_slosh_mass / scale(0);
   lower.segment<3>(1).setConstant(1e-4);
   lower.segment<3>(4).setZero();
+  lower.segment<3>(10).setZero();
+  upper.segment<3>(10) = options.maximum_non_rotating_inertia.cwiseQuotient(scale.segment<3>(10));
   std::vector<bool> fixed(kCount, false);
   const Eigen::VectorXd v0 = p0.cwiseQuotient(scale);
   if (!options.fit_rest_position) {
@@ -405,7 +431,7 @@ NonlinearEmmFit fit_nonlinear_emm(const std::vector<NonlinearEmmHistory>& histor
       variance *
       (jacobian.transpose() * jacobian).completeOrthogonalDecomposition().pseudoInverse();
   fit.standard_errors = covariance.diagonal().cwiseMax(0.0).cwiseSqrt().cwiseProduct(scale);
-  fit.objective = 0.5 * r.squaredNorm() / static_cast<double>(r.size());
+  fit.objective = 0.5 * r.squaredNorm() / residuals.channels();
 
   Eigen::Vector3d square_sum = Eigen::Vector3d::Zero();
   Eigen::Vector3d force_square_sum = Eigen::Vector3d::Zero();

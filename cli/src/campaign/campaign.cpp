@@ -2,6 +2,7 @@
 // batch::run_batch / batch::slurm_script, fit_and_score, write_report.
 #include "campaign/campaign.hpp"
 
+#include "batch/case_inputs.hpp"
 #include "batch/case_status.hpp"
 #include "batch/file_text.hpp"
 #include "batch/runner.hpp"
@@ -12,8 +13,10 @@
 #include "campaign/report.hpp"
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/input_error.hpp"
+#include "sloshkit/cli/mesher_inputs.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -62,6 +65,45 @@ ManoeuvreHistory read_history(const Manoeuvre& manoeuvre, const Case& the_case) 
   identify::Dataset data = identify::read_history_csv(in, path.string());
   identify::require_increasing_time(data, "time");
   return {manoeuvre, identify::uniform_history(data, "time")};
+}
+
+// --fit-only: the complete runs already in the cases, whatever program version made them.
+batch::BatchResult existing_runs(const std::vector<fs::path>& directories, std::ostream& out) {
+  batch::BatchResult result;
+  result.outcomes.resize(directories.size());
+  for (std::size_t i = 0; i < directories.size(); ++i) {
+    const std::optional<batch::CaseStatus> status = batch::read_case_status(directories[i]);
+    if (!status ||
+        !batch::is_complete(*status, directories[i], batch::hash_case_inputs(directories[i]),
+                            status->program_version)) {
+      throw std::runtime_error("campaign --fit-only: " + directories[i].string() +
+                               " holds no complete run of its inputs; run the campaign without "
+                               "--fit-only");
+    }
+    out << "fit only: " << directories[i].filename().string() << " as run by "
+        << status->program_version << "\n";
+    result.outcomes[i].case_dir = directories[i];
+    result.outcomes[i].status = *status;
+    result.outcomes[i].skipped = true;
+  }
+  return result;
+}
+
+// The tank centre, the liquid's mass (its exact initial volume), the total mass and the bounds of
+// the liquid's inertia.
+Spacecraft spacecraft_of(const Case& base) {
+  Spacecraft s;
+  const mesher::Tank tank = make_tank(base);
+  s.tank_centre = base.tank.centre_from_cog;
+  s.liquid_mass = base.fluid.liquid_density * initial_liquid(base, tank).volume;
+  s.total_mass = base.spacecraft.mass + s.liquid_mass;
+  const double half_length = 0.5 * tank.overall_length();
+  for (int axis = 0; axis < 3; ++axis) {
+    const double reach =
+        axis == tank.axis_index() ? tank.radius() : std::hypot(half_length, tank.radius());
+    s.liquid_inertia_bound(axis) = s.liquid_mass * reach * reach;
+  }
+  return s;
 }
 
 } // namespace
@@ -132,7 +174,9 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
     return CampaignStatus::slurm_written;
   }
 
-  const batch::BatchResult batch_result = batch::run_batch(directories, options.batch);
+  const batch::BatchResult batch_result = options.fit_only
+                                              ? existing_runs(directories, out)
+                                              : batch::run_batch(directories, options.batch);
   if (batch_result.interrupted) {
     return CampaignStatus::interrupted;
   }
@@ -154,9 +198,10 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
     results.cases.push_back({m, directories[i], status ? status->wall_seconds : 0.0});
     (m.role == Role::training ? training : held_out).push_back(read_history(m, cases[i]));
   }
+  const Spacecraft spacecraft = spacecraft_of(base);
   for (const std::string& model : plan.models) {
     try {
-      results.models.push_back(fit_and_score(model, training, held_out, base.tank.centre_from_cog));
+      results.models.push_back(fit_and_score(model, training, held_out, spacecraft));
     } catch (const std::runtime_error& error) { // a fit that fails outright fails only itself
       ModelResult failed;
       failed.model = model;

@@ -16,8 +16,11 @@
 namespace sloshkit::cli::campaign {
 
 struct CampaignOptions {
-  batch::BatchOptions batch;              ///< how the cases run (jobs, threads, command, force)
-  bool dry_run = false;                   ///< generate and check the cases elsewhere, list them
+  batch::BatchOptions batch; ///< how the cases run (jobs, threads, command, force)
+  bool dry_run = false;      ///< generate and check the cases elsewhere, list them
+  /// Run no case: every case must hold a complete run of its inputs, by any program version (a
+  /// refit after a change to the models, not to the runs).
+  bool fit_only = false;
   std::filesystem::path emit_slurm;       ///< non-empty: write this Slurm script, run nothing
   std::filesystem::path slosh_executable; ///< for the Slurm script
 };

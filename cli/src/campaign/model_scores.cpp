@@ -1,13 +1,16 @@
-// The campaign's EMM fits and scores (model_scores.hpp): identify::fit_emm per axis over the
-// training histories of that axis, identify::simulate_emm on the held-out ones.
+// The campaign's fits and scores (model_scores.hpp): identify::fit_emm per axis over the training
+// histories of that axis and identify::simulate_emm on the held-out ones; the NARX, SINDy and
+// nonlinear EMM over all training histories at once.
 #include "campaign/model_scores.hpp"
 
 #include "campaign/number_text.hpp"
 #include "sloshkit/identify/differentiation.hpp"
 #include "sloshkit/identify/emm_fit.hpp"
 #include "sloshkit/identify/narx.hpp"
+#include "sloshkit/identify/nonlinear_emm.hpp"
 #include "sloshkit/identify/sindy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -219,6 +222,112 @@ ModelResult fit_and_score_sindy(const std::vector<ManoeuvreHistory>& training,
   return result;
 }
 
+const std::vector<std::string> kSloshForce{"force_s_x", "force_s_y", "force_s_z"};
+
+// Gamma_s is fitted on the axes the manoeuvre excites (those it is scored on), F_s on all three.
+id::NonlinearEmmHistory nonlinear_emm_history(const ManoeuvreHistory& history) {
+  return {history.manoeuvre.name,
+          history.data.column("time"),
+          id::select_columns(history.data, {"omega_x", "omega_y", "omega_z"}).values,
+          id::select_columns(history.data, {"omega_dot_x", "omega_dot_y", "omega_dot_z"}).values,
+          id::select_columns(history.data, kNarxOutputs).values,
+          id::select_columns(history.data, kSloshForce).values,
+          history.manoeuvre.axes};
+}
+
+// The start: half the liquid at the tank centre, one natural frequency for the three spring axes
+// (the median dominant frequency of the training torques), damping ratio 0.05, no non-rotating
+// inertia. The fit holds r_0 first, then frees it (identify/nonlinear_emm.hpp).
+id::NonlinearEmmFitOptions nonlinear_emm_options(const std::vector<ManoeuvreHistory>& training,
+                                                 const Spacecraft& spacecraft) {
+  std::vector<double> frequencies;
+  for (const ManoeuvreHistory& h : training) {
+    const double dt = id::median_step(h.data, "time");
+    for (const std::string& axis : excited_axes(h.manoeuvre)) {
+      frequencies.push_back(id::dominant_frequency(h.data.column("gamma_s_" + axis), dt));
+    }
+  }
+  std::nth_element(frequencies.begin(), frequencies.begin() + frequencies.size() / 2,
+                   frequencies.end());
+  id::NonlinearEmmFitOptions o;
+  o.total_mass = spacecraft.total_mass;
+  o.maximum_slosh_mass = spacecraft.liquid_mass;
+  o.maximum_non_rotating_inertia = spacecraft.liquid_inertia_bound;
+  o.start.slosh_mass = 0.5 * spacecraft.liquid_mass;
+  o.start.natural_frequency.setConstant(2.0 * M_PI * frequencies[frequencies.size() / 2]);
+  o.start.damping_ratio.setConstant(0.05);
+  o.start.rest_position = spacecraft.tank_centre;
+  o.fit_rest_position = true;
+  return o;
+}
+
+ModelResult fit_and_score_nonlinear_emm(const std::vector<ManoeuvreHistory>& training,
+                                        const std::vector<ManoeuvreHistory>& held_out,
+                                        const Spacecraft& spacecraft) {
+  ModelResult result;
+  result.model = "nonlinear_emm";
+  std::vector<id::NonlinearEmmHistory> histories;
+  for (const ManoeuvreHistory& h : training) {
+    histories.push_back(nonlinear_emm_history(h));
+  }
+  const id::NonlinearEmmFit fit =
+      id::fit_nonlinear_emm(histories, nonlinear_emm_options(training, spacecraft));
+  if (!fit.converged) {
+    result.failures.push_back("nonlinear_emm: Ipopt returned " + fit.ipopt_status + " after " +
+                              std::to_string(fit.iterations) + " iterations");
+  }
+  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
+    const id::NonlinearEmmHistory history = nonlinear_emm_history(h);
+    const Eigen::MatrixXd torque =
+        id::simulate_nonlinear_emm(fit.parameters, spacecraft.total_mass, history).slosh_torque;
+    for (const std::string& axis : excited_axes(h.manoeuvre)) {
+      into.push_back(
+          prediction("nonlinear_emm", h, axis, history.time, torque.col(axis_index(axis))));
+    }
+    if (!torque.allFinite()) {
+      result.failures.push_back("nonlinear_emm: the simulation of '" + h.manoeuvre.name +
+                                "' is not finite");
+    }
+  };
+  for (const ManoeuvreHistory& h : training) {
+    score(h, result.training_fit);
+  }
+  for (const ManoeuvreHistory& h : held_out) {
+    score(h, result.held_out);
+  }
+  std::ostringstream tables;
+  tables << "One slosh mass on springs along the body axes in the rotating frame, fitted to "
+            "Gamma_s and F_s of the three axes over "
+         << training.size() << " training histories (total mass "
+         << number_text(spacecraft.total_mass, 6) << " kg; Ipopt " << fit.ipopt_status << ", "
+         << fit.iterations << " iterations):\n\n"
+         << "| parameter | value | standard error |\n|---|---|---|\n";
+  const Eigen::VectorXd values = fit.parameters.to_vector();
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    tables << "| " << id::NonlinearEmmParameters::names()[static_cast<std::size_t>(i)] << " | "
+           << number_text(values(i), 8) << " | " << number_text(fit.standard_errors(i), 3)
+           << " |\n";
+  }
+  tables << "\nNatural frequencies "
+         << number_text(fit.parameters.natural_frequency(0) / (2 * M_PI), 5) << ", "
+         << number_text(fit.parameters.natural_frequency(1) / (2 * M_PI), 5) << ", "
+         << number_text(fit.parameters.natural_frequency(2) / (2 * M_PI), 5)
+         << " Hz (x, y, z springs); residual standard deviation of Gamma_s "
+         << number_text(fit.residual_std(0), 3) << ", " << number_text(fit.residual_std(1), 3)
+         << ", " << number_text(fit.residual_std(2), 3) << " N m and of F_s "
+         << number_text(fit.force_residual_std(0), 3) << ", "
+         << number_text(fit.force_residual_std(1), 3) << ", "
+         << number_text(fit.force_residual_std(2), 3) << " N.\n\n";
+  result.coefficients_markdown = tables.str();
+  if (result.failures.empty()) {
+    std::ostringstream file;
+    id::write_nonlinear_emm_model_file(file, fit, spacecraft.total_mass);
+    result.model_file_name = model_file_name("nonlinear_emm");
+    result.model_file_text = file.str();
+  }
+  return result;
+}
+
 } // namespace
 
 std::string model_file_name(const std::string& model) {
@@ -237,7 +346,10 @@ std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre) {
 
 ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreHistory>& training,
                           const std::vector<ManoeuvreHistory>& held_out,
-                          const Eigen::Vector3d& tank_centre) {
+                          const Spacecraft& spacecraft) {
+  if (model == "nonlinear_emm") {
+    return fit_and_score_nonlinear_emm(training, held_out, spacecraft);
+  }
   if (model == "narx") {
     return fit_and_score_narx(training, held_out);
   }
@@ -267,7 +379,7 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
     options.kind =
         model == "spring_mass" ? id::EmmKind::spring_mass : id::EmmKind::four_coefficient;
     if (options.kind == id::EmmKind::spring_mass) {
-      options.lever_arm = lever_arm(tank_centre, axis);
+      options.lever_arm = lever_arm(spacecraft.tank_centre, axis);
       if (options.lever_arm < kMinimumLeverArm) {
         tables << "Axis " << axis << ": the tank centre lies on the axis (lever arm "
                << number_text(options.lever_arm, 3)

@@ -12,6 +12,9 @@
 //                     histories at once and scored in free run; unstable or non-finite: a failure
 //   sindy             SINDy with control on (Gamma_s, Gamma_s') of x, y, z with inputs Omega,
 //                     Omega' of x, y, z, monomials to degree 2 (the rate products among them)
+//   nonlinear_emm     one slosh mass on springs in the rotating body frame, driven by Omega and
+//                     Omega' of x, y, z (identify/nonlinear_emm.hpp), fitted to Gamma_s and F_s of
+//                     all axes over all training histories at once, scored in free run from rest
 
 #include "campaign/plan.hpp"
 #include "sloshkit/identify/dataset.hpp"
@@ -59,10 +62,21 @@ std::string model_file_name(const std::string& model);
 /// The axes ("x", "y", "z") a manoeuvre excites.
 std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre);
 
-/// Fits `model` (one of known_models()) and scores it. `tank_centre` is the tank centre from O in
-/// body axes, m. Throws std::invalid_argument for histories without the needed columns.
+/// What the models need of the base case.
+struct Spacecraft {
+  Eigen::Vector3d tank_centre = Eigen::Vector3d::Zero(); ///< from O in body axes, m
+  double liquid_mass = 0.0;                              ///< kg
+  double total_mass = 0.0;                               ///< dry and liquid, kg
+  /// Per body axis, m_l rho^2 with rho the largest distance of a tank point from the axis through
+  /// the tank centre: a bound of the liquid's inertia about any parallel axis through its centre of
+  /// mass, kg m^2.
+  Eigen::Vector3d liquid_inertia_bound = Eigen::Vector3d::Zero();
+};
+
+/// Fits `model` (one of known_models()) and scores it. Throws std::invalid_argument for histories
+/// without the needed columns.
 ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreHistory>& training,
                           const std::vector<ManoeuvreHistory>& held_out,
-                          const Eigen::Vector3d& tank_centre);
+                          const Spacecraft& spacecraft);
 
 } // namespace sloshkit::cli::campaign

@@ -31,10 +31,13 @@
 //
 // Fit: output error by simulation and least squares,
 // solved with Ipopt on the parameters (scaled to order one) with bounds m_s in (0, m_max],
-// w_i > 0, zeta_i >= 0; gradient J^T r and the Gauss-Newton Hessian J^T J from the sensitivity J of
-// the residuals to the parameters (central differences of the simulation). The torque residual of
-// each axis is scaled by that axis's RMS over the training histories, so every axis counts.
-// Standard errors: Gauss-Newton, cov = s^2 (J^T J)^-1, s^2 = SSR / (n - p).
+// w_i > 0, zeta_i >= 0, D_i in [0, D_max,i] (a liquid part that stays behind when the tank turns
+// lowers the torque the tank needs, so its slosh torque D Omega' has the sign of Omega'); gradient
+// J^T r and the Gauss-Newton Hessian J^T J from the sensitivity J of the residuals to the
+// parameters (central differences of the simulation). The torque residual of each fitted channel of
+// each history is scaled by its RMS there and by the square root of its sample count: the objective
+// is the sum of the channels' squared NRMSE, what the scores measure. Standard errors:
+// Gauss-Newton, cov = s^2 (J^T J)^-1, s^2 = SSR / (n - p).
 #pragma once
 
 #include <Eigen/Dense>
@@ -67,6 +70,7 @@ struct NonlinearEmmHistory {
   Eigen::MatrixXd rate_derivative; // Omega', rad/s^2
   Eigen::MatrixXd torque;          // Gamma_s, N m (not needed to simulate)
   Eigen::MatrixXd force;           // F_s, N (optional: fitted too when every history has it)
+  std::string fitted_axes = "xyz"; // the axes whose Gamma_s the fit matches (e.g. those excited)
 };
 
 struct NonlinearEmmResponse {
@@ -82,7 +86,13 @@ NonlinearEmmResponse simulate_nonlinear_emm(const NonlinearEmmParameters& parame
 struct NonlinearEmmFitOptions {
   double total_mass = 0.0;         // M, kg: spacecraft with its liquid
   double maximum_slosh_mass = 0.0; // upper bound of m_s, kg (the liquid mass)
-  NonlinearEmmParameters start;    // Ipopt's starting point
+  // Upper bounds of D_x, D_y, D_z, kg m^2 (lower bound 0): at most the liquid's inertia about
+  // that axis through its centre, e.g. m_l rho^2 with rho the largest distance of a liquid point
+  // from the axis. Unbounded, D fits the measured body rate itself: in a free coast
+  // I_sat Omega' = Gamma_s, so D = I_sat reproduces the torque of an axis without wheel torque
+  // from Omega' alone, which is no slosh model.
+  Eigen::Vector3d maximum_non_rotating_inertia = Eigen::Vector3d::Zero();
+  NonlinearEmmParameters start; // Ipopt's starting point
   // true: r_0 is fitted too, which needs the force of every history (see above); false: r_0
   // stays at start.rest_position
   bool fit_rest_position = false;
