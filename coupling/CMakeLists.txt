@@ -6,6 +6,7 @@ add_library(sloshkit_coupling
   src/rigid_body.cpp
   src/slosh_plant.cpp
   src/emm_plant.cpp
+  src/nonlinear_emm_plant.cpp
   src/spring_mass_plant.cpp
   src/cfd_plant.cpp
   src/manoeuvre.cpp

@@ -3,6 +3,8 @@
 #include "sloshkit/coupling/spring_mass_plant.hpp"
 #include "sloshkit/coupling/checkpoint_io.hpp"
 
+#include "rk4_substeps.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -89,23 +91,9 @@ SloshLoads SpringMassPlant::trial_step(const vof::FrameMotion& start, const vof:
   if (!(dt > 0.0)) {
     throw std::invalid_argument("spring-mass plant: time step must be > 0 s");
   }
-  const double fastest = std::max(params_.natural_frequency, std::max(start.angular_velocity.norm(),
-                                                                      end.angular_velocity.norm()));
-  const int substeps = std::max(1, static_cast<int>(std::ceil(dt * fastest / 0.01)));
-  const double h = dt / substeps;
-  State s = state_;
-  for (int k = 0; k < substeps; ++k) {
-    const double f0 = static_cast<double>(k) / substeps;
-    const double f1 = static_cast<double>(k + 1) / substeps;
-    const vof::FrameMotion m0 = interpolate(start, end, f0);
-    const vof::FrameMotion mh = interpolate(start, end, 0.5 * (f0 + f1));
-    const vof::FrameMotion m1 = interpolate(start, end, f1);
-    const State k1 = rate(s, m0);
-    const State k2 = rate(s + 0.5 * h * k1, mh);
-    const State k3 = rate(s + 0.5 * h * k2, mh);
-    const State k4 = rate(s + h * k3, m1);
-    s += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  }
+  const State s = detail::rk4_substeps(
+      state_, start, end, dt, params_.natural_frequency,
+      [this](const State& x, const vof::FrameMotion& m) { return rate(x, m); });
   trial_ = s;
   trial_motion_ = end;
   return loads(s, end);

@@ -29,3 +29,6 @@ sloshkit_add_test(NAME coupling_slosh_run_cfd_test SOURCES slosh_run_cfd_test.cp
 # Wall pressure pads (vof_solver/pad_pressures.hpp) on the SPICEsat tank under a switched-on a_O.
 sloshkit_add_test(NAME coupling_pad_pressure_test SOURCES pad_pressure_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+# The nonlinear EMM plant in the loop against identify's simulation of the same model.
+sloshkit_add_test(NAME coupling_nonlinear_emm_plant_test SOURCES nonlinear_emm_plant_test.cpp
+  LIBS sloshkit::coupling sloshkit::identify LABELS validation)
