@@ -490,13 +490,18 @@ std::vector<Parameter> declare_case_schema() {
   // [plant]
   s.push_back(choice<PlantKind>(
       "plant.kind", [](auto& c) -> auto& { return c.plant.kind; },
-      {{"cfd", PlantKind::cfd}, {"emm", PlantKind::emm}, {"pendulum", PlantKind::pendulum}},
+      {{"cfd", PlantKind::cfd},
+       {"emm", PlantKind::emm},
+       {"pendulum", PlantKind::pendulum},
+       {"nonlinear_emm", PlantKind::nonlinear_emm}},
       defaults("cfd"),
-      "what produces the slosh loads: the VOF solver, an identified EMM, or a pendulum model"));
+      "what produces the slosh loads: the VOF solver, an identified EMM, a pendulum model, or the "
+      "three-axis nonlinear EMM `slosh campaign` fits"));
   s.push_back(path(
       "plant.model_file", ParameterType::file, [](auto& c) -> auto& { return c.plant.model_file; },
-      when("required when plant.kind = \"emm\" or \"pendulum\""),
-      "model file (TOML) of the EMM or pendulum plant, relative to the case directory"));
+      when("required when plant.kind = \"emm\", \"pendulum\" or \"nonlinear_emm\""),
+      "model file (TOML) of the EMM, pendulum or nonlinear EMM plant, relative to the case "
+      "directory"));
 
   // [sensors]
   s.push_back(real(

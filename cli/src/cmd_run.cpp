@@ -1,5 +1,5 @@
 // `slosh run <case> [--output DIR] [--quiet] [--restart]`: runs the coupled spacecraft / slosh
-// simulation of a case (plant.kind = "cfd", "emm" or "pendulum") and writes
+// simulation of a case (plant.kind = "cfd", "emm", "pendulum" or "nonlinear_emm") and writes
 //   resolved.toml          the case with defaults, program version and thread count
 //   history.csv            one row per output.history_interval (columns: docs/coupling.md)
 //   sensors/gyro.csv, sensors/accelerometer.csv   timestamped sensor samples
@@ -38,6 +38,7 @@
 #include "sloshkit/coupling/cfd_plant.hpp"
 #include "sloshkit/coupling/coupled_simulation.hpp"
 #include "sloshkit/coupling/emm_plant.hpp"
+#include "sloshkit/coupling/nonlinear_emm_plant.hpp"
 #include "sloshkit/coupling/spring_mass_plant.hpp"
 #include "sloshkit/vof_solver/pad_pressures.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
@@ -372,6 +373,14 @@ void run_case(const RunOptions& options) {
   } else if (the_case.plant.kind == PlantKind::emm) {
     plant = std::make_unique<coupling::EmmPlant>(read_emm_model(the_case.plant.model_file), liquid);
     config.dry_body = dry;
+  } else if (the_case.plant.kind == PlantKind::nonlinear_emm) {
+    try {
+      plant = std::make_unique<coupling::NonlinearEmmPlant>(
+          read_nonlinear_emm_model(the_case.plant.model_file));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(the_case.plant.model_file.string() + ": " + e.what());
+    }
+    config.dry_body = add_rigid_liquid(dry, liquid, plant->frozen_liquid());
   } else {
     coupling::SpringMassParams p =
         read_pendulum_model(the_case.plant.model_file, the_case.tank.centre_from_cog);

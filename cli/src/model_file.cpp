@@ -1,6 +1,7 @@
 // The plant model files of `slosh run` (model_file.hpp): the four-coefficient EMM file and the
 // spring-mass files, the pendulum plant's own and the one `slosh identify --model spring_mass`
-// writes (Abramson, NASA SP-106 (1966) ch. 6: one slosh mode as a spring-mass analogue).
+// writes (Abramson, NASA SP-106 (1966) ch. 6: one slosh mode as a spring-mass analogue), and the
+// nonlinear EMM file `slosh campaign` writes.
 #include "model_file.hpp"
 
 #include "sloshkit/cli/input_error.hpp"
@@ -177,6 +178,23 @@ coupling::SpringMassParams read_pendulum_model(const fs::path& file,
   p.damping_ratio = required_number(table, "damping_ratio", file, "");
   p.attachment_point = required_vector(table, "attachment_point", file);
   p.normal_axis = required_vector(table, "normal_axis", file);
+  return p;
+}
+
+coupling::NonlinearEmmParams read_nonlinear_emm_model(const fs::path& file) {
+  const toml::table table = parse_model_file(file);
+  require_model(table, "nonlinear_emm", file);
+  reject_unknown_keys(table,
+                      {"model", "total_mass", "slosh_mass", "natural_frequency", "damping_ratio",
+                       "rest_position", "non_rotating_inertia"},
+                      file, "");
+  coupling::NonlinearEmmParams p;
+  required_number(table, "total_mass", file, ""); // the fit's; the loop takes the case's masses
+  p.slosh_mass = required_number(table, "slosh_mass", file, "");
+  p.natural_frequency = required_vector(table, "natural_frequency", file);
+  p.damping_ratio = required_vector(table, "damping_ratio", file);
+  p.rest_position = required_vector(table, "rest_position", file);
+  p.non_rotating_inertia = required_vector(table, "non_rotating_inertia", file);
   return p;
 }
 

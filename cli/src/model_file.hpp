@@ -3,6 +3,7 @@
 // the file, the key and what is allowed.
 
 #include "sloshkit/coupling/emm_plant.hpp"
+#include "sloshkit/coupling/nonlinear_emm_plant.hpp"
 #include "sloshkit/coupling/spring_mass_plant.hpp"
 
 #include <Eigen/Core>
@@ -26,5 +27,10 @@ coupling::EmmModel read_emm_model(const std::filesystem::path& file);
 ///    centre from the axis, so the file's L must equal d (0.1 % relative) or it is rejected.
 coupling::SpringMassParams read_pendulum_model(const std::filesystem::path& file,
                                                const Eigen::Vector3d& tank_centre);
+
+/// The nonlinear EMM plant's model file, as `slosh campaign` writes it (model = "nonlinear_emm":
+/// slosh_mass [kg], natural_frequency, damping_ratio, rest_position [m from O] and
+/// non_rotating_inertia [kg m^2] as arrays over the body axes, total_mass [kg] of the fit).
+coupling::NonlinearEmmParams read_nonlinear_emm_model(const std::filesystem::path& file);
 
 } // namespace sloshkit::cli

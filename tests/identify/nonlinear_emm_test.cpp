@@ -28,7 +28,7 @@ NonlinearEmmParameters truth() {
   p.natural_frequency = {2.0, 1.4, 1.1};
   p.damping_ratio = {0.02, 0.04, 0.03};
   p.rest_position = {0.01, 0.15, -0.004};
-  p.non_rotating_inertia = {4e-4, -2e-4, 1e-4};
+  p.non_rotating_inertia = {4e-4, 2e-4, 1e-4};
   return p;
 }
 
@@ -139,6 +139,7 @@ NonlinearEmmFitOptions options() {
   NonlinearEmmFitOptions o;
   o.total_mass = kTotalMass;
   o.maximum_slosh_mass = kLiquidMass;
+  o.maximum_non_rotating_inertia.setConstant(kLiquidMass * 0.055 * 0.055); // a 55 mm liquid radius
   // The start a campaign has: half the liquid at the tank centre, one frequency for all axes.
   o.start.slosh_mass = 0.5 * kLiquidMass;
   o.start.natural_frequency = Eigen::Vector3d::Constant(1.5);

@@ -118,7 +118,7 @@ struct ControllerSpec {
   double governor_max_pad_pressure = 0.0; ///< Pa
 };
 
-enum class PlantKind { cfd, emm, pendulum };
+enum class PlantKind { cfd, emm, pendulum, nonlinear_emm };
 
 /// [plant]: what produces the slosh loads.
 struct PlantSpec {
