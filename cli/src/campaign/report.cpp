@@ -63,7 +63,8 @@ std::string report_markdown(const Plan& plan, const CampaignResults& results) {
   md << "## Scores on the held-out manoeuvres\n\nEvery model is simulated from rest with the "
         "measured body rate and its derivative; NRMSE = RMS(model - measured) / RMS(measured); "
         "peak error = (max|model| - max|measured|) / max|measured|; frequency = the dominant "
-        "periodogram peak above 10 / record length.\n\n"
+        "periodogram peak above 10 / record length. A prediction of zero scores NRMSE 1 and "
+        "peak error -100 %, so a model whose scores are near those has no skill there.\n\n"
         "| manoeuvre | signal | model | NRMSE | peak error | f measured [Hz] | f model [Hz] |\n"
         "|---|---|---|---|---|---|---|\n";
   for (const ModelResult& m : results.models) {
@@ -72,8 +73,8 @@ std::string report_markdown(const Plan& plan, const CampaignResults& results) {
   const std::string best = recommended_model(results.models);
   md << "\n**Recommended model:** "
      << (best.empty() ? std::string("none (every model failed)")
-                      : "`" + best + "` (smallest worst-case held-out NRMSE), model file `" + best +
-                            "_model.toml`")
+                      : "`" + best + "` (smallest worst-case held-out NRMSE), model file `" +
+                            model_file_name(best) + "`")
      << ".\n\n";
   for (const ModelResult& m : results.models) {
     md << "## Model: " << m.model << "\n\n";
