@@ -7,6 +7,7 @@ add_library(sloshkit_identify
   src/emm_collocation.cpp
   src/emm_fit.cpp
   src/emm_model_file.cpp
+  src/ipopt_support.cpp
   src/feature_library.cpp
   src/narx.cpp
   src/nonlinear_emm.cpp

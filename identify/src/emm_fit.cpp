@@ -4,9 +4,9 @@
 #include "sloshkit/identify/emm_fit.hpp"
 
 #include "emm_collocation.hpp"
+#include "ipopt_support.hpp"
 #include "sloshkit/identify/differentiation.hpp"
 
-#include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
@@ -260,31 +260,6 @@ class EmmProblem : public Ipopt::TNLP {
   detail::Triplets triplets_;
 };
 
-std::string status_text(Ipopt::ApplicationReturnStatus status) {
-  switch (status) {
-  case Ipopt::Solve_Succeeded:
-    return "Solve_Succeeded";
-  case Ipopt::Solved_To_Acceptable_Level:
-    return "Solved_To_Acceptable_Level";
-  case Ipopt::Infeasible_Problem_Detected:
-    return "Infeasible_Problem_Detected";
-  case Ipopt::Search_Direction_Becomes_Too_Small:
-    return "Search_Direction_Becomes_Too_Small";
-  case Ipopt::Diverging_Iterates:
-    return "Diverging_Iterates";
-  case Ipopt::Maximum_Iterations_Exceeded:
-    return "Maximum_Iterations_Exceeded";
-  case Ipopt::Restoration_Failed:
-    return "Restoration_Failed";
-  case Ipopt::Error_In_Step_Computation:
-    return "Error_In_Step_Computation";
-  case Ipopt::Invalid_Number_Detected:
-    return "Invalid_Number_Detected";
-  default:
-    return "Ipopt status " + std::to_string(static_cast<int>(status));
-  }
-}
-
 // The initial state whose simulation fits the measured output best: the output is affine in it.
 Eigen::VectorXd best_initial_state(const BilinearModel& model, const Eigen::VectorXd& parameters,
                                    const CollocationHistory& history) {
@@ -378,21 +353,11 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
   const detail::Collocation collocation(model, data, parameter_scale, state_scale, output_scale);
   const Eigen::VectorXd v0 = collocation.pack(start, start_states);
 
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetStringValue("linear_solver", "mumps");
-  app->Options()->SetStringValue("hessian_approximation", "exact");
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app->Options()->SetIntegerValue("print_level", options.print_level);
-  // An empty file name: a stray ./ipopt.opt must not override these options.
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    throw std::runtime_error("EMM fit: Ipopt failed to initialise");
-  }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = detail::ipopt_application(
+      {options.tolerance, options.max_iterations, options.print_level, true}, "EMM fit");
   Ipopt::SmartPtr<EmmProblem> problem = new EmmProblem(collocation, v0);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
-  result.ipopt_status = status_text(status);
+  result.ipopt_status = detail::ipopt_status_text(status);
   result.converged =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   if (!result.converged && status != Ipopt::Maximum_Iterations_Exceeded &&

@@ -3,7 +3,8 @@
 // Gauss-Newton standard errors.
 #include "sloshkit/identify/nonlinear_emm.hpp"
 
-#include <IpIpoptApplication.hpp>
+#include "ipopt_support.hpp"
+
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
@@ -269,25 +270,6 @@ void check_histories(const std::vector<NonlinearEmmHistory>& histories) {
   }
 }
 
-std::string status_text(Ipopt::ApplicationReturnStatus status) {
-  switch (status) {
-  case Ipopt::Solve_Succeeded:
-    return "Solve_Succeeded";
-  case Ipopt::Solved_To_Acceptable_Level:
-    return "Solved_To_Acceptable_Level";
-  case Ipopt::Maximum_Iterations_Exceeded:
-    return "Maximum_Iterations_Exceeded";
-  case Ipopt::Search_Direction_Becomes_Too_Small:
-    return "Search_Direction_Becomes_Too_Small";
-  case Ipopt::Restoration_Failed:
-    return "Restoration_Failed";
-  case Ipopt::Invalid_Number_Detected:
-    return "Invalid_Number_Detected";
-  default:
-    return "Ipopt status " + std::to_string(static_cast<int>(status));
-  }
-}
-
 struct Solution {
   Eigen::VectorXd point;
   std::string status;
@@ -298,22 +280,13 @@ struct Solution {
 Solution solve(const Residuals& residuals, const Eigen::VectorXd& start,
                const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                const std::vector<bool>& fixed, const NonlinearEmmFitOptions& options) {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetStringValue("linear_solver", "mumps");
-  app->Options()->SetStringValue("hessian_approximation", "exact"); // the Gauss-Newton Hessian
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app->Options()->SetIntegerValue("print_level", options.print_level);
-  // An empty file name: a stray ./ipopt.opt must not override these options.
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    throw std::runtime_error("nonlinear EMM fit: Ipopt failed to initialise");
-  }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = detail::ipopt_application(
+      {options.tolerance, options.max_iterations, options.print_level, false}, "nonlinear EMM fit");
   Ipopt::SmartPtr<LeastSquaresProblem> problem =
       new LeastSquaresProblem(residuals, start, lower, upper, fixed);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
   Solution solution;
-  solution.status = status_text(status);
+  solution.status = detail::ipopt_status_text(status);
   solution.converged =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   if (!solution.converged && status != Ipopt::Maximum_Iterations_Exceeded &&
