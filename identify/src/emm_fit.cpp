@@ -51,8 +51,37 @@ BilinearModel spring_mass_model() {
   return model;
 }
 
+// two_mode_spring_mass: two slosh masses at the same lever arm, states (z_1, z_1', z_2, z_2'),
+// parameters (K_1, C_1, M_1, K_2, C_2, M_2); Gamma_s is the sum of the two masses' torques.
+BilinearModel two_mode_spring_mass_model() {
+  BilinearModel model;
+  model.parameter_names = {"K_1", "C_1", "M_1", "K_2", "C_2", "M_2"};
+  model.parameter_lower_bounds = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  model.states = 4;
+  model.inputs = 2;
+  model.derivative = {{{1.0, -1, 1, -1}},
+                      {{-1.0, 0, 0, -1}, {-1.0, 1, 1, -1}, {-1.0, 2, -1, 1}},
+                      {{1.0, -1, 3, -1}},
+                      {{-1.0, 3, 2, -1}, {-1.0, 4, 3, -1}, {-1.0, 5, -1, 1}}};
+  model.output = {{1.0, 0, 0, -1}, {1.0, 1, 1, -1}, {1.0, 2, -1, 1},
+                  {1.0, 3, 2, -1}, {1.0, 4, 3, -1}, {1.0, 5, -1, 1}};
+  return model;
+}
+
 BilinearModel model_for(EmmKind kind) {
-  return kind == EmmKind::four_coefficient ? four_coefficient_model() : spring_mass_model();
+  switch (kind) {
+  case EmmKind::four_coefficient:
+    return four_coefficient_model();
+  case EmmKind::spring_mass:
+    return spring_mass_model();
+  case EmmKind::two_mode_spring_mass:
+    return two_mode_spring_mass_model();
+  }
+  return four_coefficient_model();
+}
+
+bool is_spring_mass(EmmKind kind) {
+  return kind != EmmKind::four_coefficient;
 }
 
 double rms(const Eigen::VectorXd& v) {
@@ -292,7 +321,7 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
   if (histories.empty()) {
     throw std::invalid_argument("EMM fit: no histories given");
   }
-  if (options.kind == EmmKind::spring_mass && !(options.lever_arm > 0.0)) {
+  if (is_spring_mass(options.kind) && !(options.lever_arm > 0.0)) {
     throw std::invalid_argument("EMM fit: the spring-mass lever arm must be > 0 m, got " +
                                 std::to_string(options.lever_arm));
   }
@@ -309,7 +338,11 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
   EmmFitResult result;
   result.kind = options.kind;
   result.parameter_names = model.parameter_names;
-  result.equation_error_start = equation_error_start(options.kind, data, half_window);
+  // The two-mode model starts from the one-mode equation error, its second mode at twice the
+  // frequency with a quarter of the slosh inertia (distinct, so the modes are not interchangeable).
+  const EmmKind start_kind =
+      options.kind == EmmKind::two_mode_spring_mass ? EmmKind::spring_mass : options.kind;
+  result.equation_error_start = equation_error_start(start_kind, data, half_window);
   Eigen::VectorXd start = result.equation_error_start;
   const Eigen::Index k_index = options.kind == EmmKind::four_coefficient ? 3 : 0;
   const Eigen::Index c_index = options.kind == EmmKind::four_coefficient ? 2 : 1;
@@ -319,8 +352,13 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
     start(k_index) = std::pow(2.0 * M_PI * 10.0 / span, 2);
   }
   start(c_index) = std::max(start(c_index), 1e-3 * std::sqrt(start(k_index)));
-  if (options.kind == EmmKind::spring_mass) {
+  if (is_spring_mass(options.kind)) {
     start(2) = std::max(start(2), 1e-12);
+  }
+  if (options.kind == EmmKind::two_mode_spring_mass) {
+    start.conservativeResize(6);
+    start.tail<3>() << 4.0 * start(0), 2.0 * start(1), 0.25 * start(2);
+    result.equation_error_start = start;
   }
   std::vector<Eigen::MatrixXd> start_states;
   Eigen::VectorXd state_square_sum = Eigen::VectorXd::Zero(model.states);
@@ -393,24 +431,39 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
   result.standard_errors = covariance.diagonal().cwiseSqrt();
   result.residual_std = std::sqrt(variance) * output_scale;
 
-  // Frequency and damping by the delta method.
-  const double k = result.parameters(k_index);
-  const double c = result.parameters(c_index);
-  result.natural_frequency = std::sqrt(k);
-  result.damping_ratio = c / (2.0 * std::sqrt(k));
-  result.natural_frequency_error = std::sqrt(covariance(k_index, k_index)) / (2.0 * std::sqrt(k));
-  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(np);
-  gradient(c_index) = 1.0 / (2.0 * std::sqrt(k));
-  gradient(k_index) = -c / (4.0 * std::pow(k, 1.5));
-  result.damping_ratio_error = std::sqrt(std::max(gradient.dot(covariance * gradient), 0.0));
-  if (options.kind == EmmKind::spring_mass) {
+  // Frequency and damping of the mode with stiffness K = p(k_index), damping C = p(c_index), by
+  // the delta method.
+  const auto mode = [&](Eigen::Index k_at, Eigen::Index c_at) {
+    EmmMode m;
+    const double k = result.parameters(k_at);
+    const double c = result.parameters(c_at);
+    m.natural_frequency = std::sqrt(k);
+    m.damping_ratio = c / (2.0 * std::sqrt(k));
+    m.natural_frequency_error = std::sqrt(covariance(k_at, k_at)) / (2.0 * std::sqrt(k));
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(np);
+    gradient(c_at) = 1.0 / (2.0 * std::sqrt(k));
+    gradient(k_at) = -c / (4.0 * std::pow(k, 1.5));
+    m.damping_ratio_error = std::sqrt(std::max(gradient.dot(covariance * gradient), 0.0));
+    return m;
+  };
+  const EmmMode first = mode(k_index, c_index);
+  result.natural_frequency = first.natural_frequency;
+  result.natural_frequency_error = first.natural_frequency_error;
+  result.damping_ratio = first.damping_ratio;
+  result.damping_ratio_error = first.damping_ratio_error;
+  if (is_spring_mass(options.kind)) {
     result.lever_arm = options.lever_arm;
     result.slosh_mass = result.parameters(2) / (options.lever_arm * options.lever_arm);
   }
+  if (options.kind == EmmKind::two_mode_spring_mass) {
+    result.second_mode = mode(3, 4);
+    result.second_mode.slosh_mass = result.parameters(5) / (options.lever_arm * options.lever_arm);
+  }
   // Two standard errors: a coefficient that small is not distinguished from zero at about 95 %.
-  const std::vector<Eigen::Index> input_gains = options.kind == EmmKind::spring_mass
-                                                    ? std::vector<Eigen::Index>{2}
-                                                    : std::vector<Eigen::Index>{0, 1};
+  const std::vector<Eigen::Index> input_gains =
+      options.kind == EmmKind::spring_mass            ? std::vector<Eigen::Index>{2}
+      : options.kind == EmmKind::two_mode_spring_mass ? std::vector<Eigen::Index>{2, 5}
+                                                      : std::vector<Eigen::Index>{0, 1};
   bool responds = false;
   std::ostringstream gains;
   for (const Eigen::Index a : input_gains) {

@@ -90,6 +90,68 @@ TEST(IdentifyEmmFit, SpringMassModelFitsItsOwnData) {
 // A spring-mass model cannot answer the four-coefficient model's Omega term (its torque follows
 // Omega' through M s^2 / (s^2 + C s + K)); fitted to such data it ends with M = 0 at its bound,
 // and that must be flagged, not reported as a slosh mass of zero kilograms.
+// Two slosh modes at one lever arm, integrated here by RK4 (20 sub-steps per sample) with the
+// analytic rate Omega = A (1 - cos(nu t)), and the torque written as the masses' reaction
+// Gamma_s = -(z_1'' + z_2''): the two-mode fit must recover both modes. Hermite-Simpson on the
+// 2-sample intervals (h = 0.04 s) is Simpson's rule, global error about (w h)^4 / 180 = 2.9e-6 of
+// the torque at the faster mode (w = 3.77 rad/s); the weakly seen second mode's C_2 and M_2 carry a
+// few times that, so 3e-5 relative (ten times the scheme's error) bounds the recovery. (Measured
+// 7.4e-6, and 3.2e-6 at half the step: part of it is Ipopt's stopping point, not the scheme.)
+EmmHistory two_mode_history(const std::string& name, double amplitude, double nu,
+                            const Eigen::Matrix<double, 6, 1>& p) {
+  constexpr double kDt = 0.02;
+  constexpr int kSamples = 3001; // 60 s
+  constexpr int kSubsteps = 20;
+  using State = Eigen::Vector4d; // z_1, z_1', z_2, z_2'
+  const auto omega_dot = [&](double t) { return amplitude * nu * std::sin(nu * t); };
+  const auto rate = [&](const State& s, double t) {
+    const double u = omega_dot(t);
+    return State(s(1), -p(0) * s(0) - p(1) * s(1) - p(2) * u, s(3),
+                 -p(3) * s(2) - p(4) * s(3) - p(5) * u);
+  };
+  EmmHistory h{name, Eigen::VectorXd(kSamples), Eigen::VectorXd(kSamples),
+               Eigen::VectorXd(kSamples), Eigen::VectorXd(kSamples)};
+  State s = State::Zero();
+  const double step = kDt / kSubsteps;
+  for (int k = 0; k < kSamples; ++k) {
+    const double t = k * kDt;
+    const State d = rate(s, t);
+    h.time(k) = t;
+    h.rate(k) = amplitude * (1.0 - std::cos(nu * t));
+    h.rate_derivative(k) = omega_dot(t);
+    h.torque(k) = -(d(1) + d(3));
+    for (int n = 0; n < kSubsteps; ++n) {
+      const double tn = t + n * step;
+      const State k1 = rate(s, tn);
+      const State k2 = rate(s + step / 2 * k1, tn + step / 2);
+      const State k3 = rate(s + step / 2 * k2, tn + step / 2);
+      const State k4 = rate(s + step * k3, tn + step);
+      s += step / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+  }
+  return h;
+}
+
+TEST(IdentifyEmmFit, TwoModeSpringMassRecoversBothModes) {
+  Eigen::Matrix<double, 6, 1> truth;
+  truth << 3.553, 0.1885, 0.004, 14.2, 0.3, 0.0015; // 0.30 Hz and 0.60 Hz
+  EmmFitOptions options;
+  options.kind = EmmKind::two_mode_spring_mass;
+  options.lever_arm = 0.15;
+  const EmmFitResult fit = fit_emm(
+      {two_mode_history("slow", 0.3, 0.4, truth), two_mode_history("fast", 0.5, 0.7, truth)},
+      options);
+  const double error = ((fit.parameters - truth).cwiseQuotient(truth)).cwiseAbs().maxCoeff();
+  std::cout << "two-mode spring-mass: K_1 C_1 M_1 K_2 C_2 M_2 = " << fit.parameters.transpose()
+            << ", Ipopt " << fit.ipopt_status << ", " << fit.iterations
+            << " iterations; max relative error " << error << ", tolerance 3e-5\n";
+  EXPECT_TRUE(fit.converged);
+  EXPECT_LT(error, 3e-5);
+  EXPECT_TRUE(fit.degenerate.empty());
+  EXPECT_NEAR(fit.second_mode.natural_frequency, std::sqrt(truth(3)), 3e-5 * std::sqrt(truth(3)));
+  EXPECT_NEAR(fit.second_mode.slosh_mass, truth(5) / (0.15 * 0.15), 3e-5 * truth(5) / 0.0225);
+}
+
 TEST(IdentifyEmmFit, SpringMassOnFourCoefficientDataIsFlaggedDegenerate) {
   EmmFitOptions options;
   options.kind = EmmKind::spring_mass;

@@ -356,7 +356,7 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
   if (model == "sindy") {
     return fit_and_score_sindy(training, held_out);
   }
-  if (model != "four_coefficient" && model != "spring_mass") {
+  if (model != "four_coefficient" && model != "spring_mass" && model != "two_mode_spring_mass") {
     throw std::invalid_argument("campaign: unknown model '" + model + "'");
   }
   ModelResult result;
@@ -376,9 +376,11 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
       continue;
     }
     id::EmmFitOptions options;
-    options.kind =
-        model == "spring_mass" ? id::EmmKind::spring_mass : id::EmmKind::four_coefficient;
-    if (options.kind == id::EmmKind::spring_mass) {
+    options.kind = model == "spring_mass"            ? id::EmmKind::spring_mass
+                   : model == "two_mode_spring_mass" ? id::EmmKind::two_mode_spring_mass
+                                                     : id::EmmKind::four_coefficient;
+    const bool spring_mass = options.kind != id::EmmKind::four_coefficient;
+    if (spring_mass) {
       options.lever_arm = lever_arm(spacecraft.tank_centre, axis);
       if (options.lever_arm < kMinimumLeverArm) {
         tables << "Axis " << axis << ": the tank centre lies on the axis (lever arm "
@@ -408,9 +410,18 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
            << number_text(fit.natural_frequency_error, 2) << " rad/s), damping ratio "
            << number_text(fit.damping_ratio, 5) << " +- "
            << number_text(fit.damping_ratio_error, 2);
-    if (options.kind == id::EmmKind::spring_mass) {
+    if (spring_mass) {
       tables << ", slosh mass " << number_text(fit.slosh_mass, 6) << " kg at lever arm "
              << number_text(fit.lever_arm, 4) << " m";
+    }
+    if (options.kind == id::EmmKind::two_mode_spring_mass) {
+      const id::EmmMode& second = fit.second_mode;
+      tables << "; second mode " << number_text(second.natural_frequency / (2.0 * M_PI), 5)
+             << " Hz (" << number_text(second.natural_frequency, 6) << " +- "
+             << number_text(second.natural_frequency_error, 2) << " rad/s), damping ratio "
+             << number_text(second.damping_ratio, 5) << " +- "
+             << number_text(second.damping_ratio_error, 2) << ", slosh mass "
+             << number_text(second.slosh_mass, 6) << " kg";
     }
     tables << ".\n\n";
     for (std::size_t h = 0; h < histories.size(); ++h) {

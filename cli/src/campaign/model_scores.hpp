@@ -7,6 +7,7 @@
 //   four_coefficient  Gamma_s'' = -A_s Omega - B_s Omega' - C_s Gamma_s' - K_s Gamma_s
 //   spring_mass       the slosh mass on a spring at lever arm L, L the distance of the tank centre
 //                     from the axis (from the base case's tank.centre_from_cog)
+//   two_mode_spring_mass  two such masses (two slosh modes) at the same lever arm
 //   narx              one polynomial NARX of Gamma_s about x, y, z driven by Omega and Omega' about
 //                     x, y, z and their products (identify/narx.hpp), fitted over all training
 //                     histories at once and scored in free run; unstable or non-finite: a failure

@@ -126,8 +126,8 @@ Manoeuvre read_manoeuvre(const fs::path& file, const toml::table& table, std::si
 } // namespace
 
 const std::vector<std::string>& known_models() {
-  static const std::vector<std::string> models{"four_coefficient", "spring_mass", "narx", "sindy",
-                                               "nonlinear_emm"};
+  static const std::vector<std::string> models{
+      "four_coefficient", "spring_mass", "narx", "sindy", "nonlinear_emm", "two_mode_spring_mass"};
   return models;
 }
 

@@ -10,6 +10,11 @@
 //        z'' = -K z - C z' - M Omega',   Gamma_s = K z + C z' + M Omega',   K = w^2, C = 2 zeta w.
 //    A torque history fixes M = m L^2; the mass follows from the attachment point L the user gives.
 //    (A pendulum of length l behaves the same with w^2 = a/l for the apparent acceleration a.)
+//  - two_mode_spring_mass: two such masses at the same lever arm (two slosh modes),
+//        z_i'' = -K_i z_i - C_i z_i' - M_i Omega',   Gamma_s = sum_i (K_i z_i + C_i z_i' + M_i
+//        Omega'),
+//    parameters K_1 C_1 M_1 K_2 C_2 M_2; started from the one-mode equation error, the second mode
+//    at twice its frequency with a quarter of its inertia.
 //
 // Output error: the model, driven by the measured Omega and Omega', must reproduce the measured
 // Gamma_s. Direct collocation, separated Hermite-Simpson (Betts, "Practical Methods for Optimal
@@ -32,7 +37,7 @@
 
 namespace sloshkit::identify {
 
-enum class EmmKind { four_coefficient, spring_mass };
+enum class EmmKind { four_coefficient, spring_mass, two_mode_spring_mass };
 
 // One measured history of one axis, uniformly sampled.
 struct EmmHistory {
@@ -52,9 +57,21 @@ struct EmmFitOptions {
   int smoothing_half_window = 0; // Savitzky-Golay half window for the start; 0 = automatic
 };
 
+// One slosh mode of a fit: frequency and damping with their standard errors, and (spring-mass
+// models) the slosh mass M / L^2.
+struct EmmMode {
+  double natural_frequency = 0.0; // rad/s
+  double natural_frequency_error = 0.0;
+  double damping_ratio = 0.0;
+  double damping_ratio_error = 0.0;
+  double slosh_mass = 0.0; // kg
+};
+
 struct EmmFitResult {
   EmmKind kind = EmmKind::four_coefficient;
-  std::vector<std::string> parameter_names; // four_coefficient: A_s B_s C_s K_s; spring_mass: K C M
+  // four_coefficient: A_s B_s C_s K_s; spring_mass: K C M; two_mode_spring_mass: K_1 C_1 M_1 K_2
+  // C_2 M_2
+  std::vector<std::string> parameter_names;
   Eigen::VectorXd parameters;
   Eigen::VectorXd standard_errors;
   Eigen::VectorXd equation_error_start; // the equation-error estimate Ipopt started from
@@ -64,6 +81,7 @@ struct EmmFitResult {
   double damping_ratio_error = 0.0;
   double slosh_mass = 0.0; // spring_mass only: M / L^2, kg
   double lever_arm = 0.0;  // spring_mass only: L, m
+  EmmMode second_mode;     // two_mode_spring_mass only: K_2, C_2, M_2
   std::vector<std::string> history_names;
   std::vector<Eigen::VectorXd> fitted_time;   // samples used (an even count drops the last one)
   std::vector<Eigen::VectorXd> fitted_torque; // model output at those samples
