@@ -52,6 +52,36 @@ Prediction prediction(const std::string& model, const ManoeuvreHistory& history,
   return p;
 }
 
+// Scores a three-axis model's free run of every training and held-out history on Gamma_s of each
+// excited axis. simulate(h) returns the run at the times of h, Gamma_s x, y, z in its first three
+// columns, or an empty matrix when the model could not run (it has recorded the failure); a run
+// that is not finite is a failure ("<model>: the <run> of '<manoeuvre>' is not finite").
+template <class Simulate>
+void score_free_runs(ModelResult& result, const std::vector<ManoeuvreHistory>& training,
+                     const std::vector<ManoeuvreHistory>& held_out, const std::string& run,
+                     const Simulate& simulate) {
+  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
+    const Eigen::MatrixXd torque = simulate(h);
+    if (torque.size() == 0) {
+      return;
+    }
+    const Eigen::VectorXd time = h.data.column("time");
+    for (const std::string& axis : excited_axes(h.manoeuvre)) {
+      into.push_back(prediction(result.model, h, axis, time, torque.col(axis_index(axis))));
+    }
+    if (!torque.allFinite()) {
+      result.failures.push_back(result.model + ": the " + run + " of '" + h.manoeuvre.name +
+                                "' is not finite");
+    }
+  };
+  for (const ManoeuvreHistory& h : training) {
+    score(h, result.training_fit);
+  }
+  for (const ManoeuvreHistory& h : held_out) {
+    score(h, result.held_out);
+  }
+}
+
 /// Distance of the tank centre from the body axis through O: the lever of a tangential slosh mass.
 double lever_arm(const Eigen::Vector3d& tank_centre, const std::string& axis) {
   Eigen::Vector3d off_axis = tank_centre;
@@ -86,22 +116,9 @@ ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
   options.output_names = kNarxOutputs;
   options.input_names = kNarxInputs;
   const id::NarxModel narx = id::fit_narx(histories, options);
-  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
-    const Eigen::MatrixXd predicted = narx.simulate(narx_history(h).inputs);
-    const Eigen::VectorXd time = h.data.column("time");
-    for (const std::string& axis : excited_axes(h.manoeuvre)) {
-      into.push_back(prediction("narx", h, axis, time, predicted.col(axis_index(axis))));
-    }
-    if (!predicted.allFinite()) {
-      result.failures.push_back("narx: the free run of '" + h.manoeuvre.name + "' is not finite");
-    }
-  };
-  for (const ManoeuvreHistory& h : training) {
-    score(h, result.training_fit);
-  }
-  for (const ManoeuvreHistory& h : held_out) {
-    score(h, result.held_out);
-  }
+  score_free_runs(result, training, held_out, "free run", [&](const ManoeuvreHistory& h) {
+    return Eigen::MatrixXd(narx.simulate(narx_history(h).inputs));
+  });
   if (!narx.stable()) {
     result.failures.push_back("narx: the output recursion is unstable (spectral radius " +
                               number_text(narx.spectral_radius, 8) + " >= 1)");
@@ -186,30 +203,17 @@ ModelResult fit_and_score_sindy(const std::vector<ManoeuvreHistory>& training,
   options.derivative.method = id::DerivativeMethod::savitzky_golay;
   options.derivative.half_window = kSindyHalfWindow;
   const id::SindyModel sindy = id::fit_sindy(histories, options);
-  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
+  score_free_runs(result, training, held_out, "simulation", [&](const ManoeuvreHistory& h) {
     const id::SindyHistory history = sindy_history(h);
-    Eigen::MatrixXd simulated;
     try {
-      simulated = sindy.simulate(Eigen::VectorXd::Zero(6), history.time, history.inputs);
+      return Eigen::MatrixXd(
+          sindy.simulate(Eigen::VectorXd::Zero(6), history.time, history.inputs));
     } catch (const std::runtime_error& error) { // diverged: no prediction of this history
       result.failures.push_back("sindy: the simulation of '" + h.manoeuvre.name +
                                 "' failed: " + error.what());
-      return;
+      return Eigen::MatrixXd();
     }
-    for (const std::string& axis : excited_axes(h.manoeuvre)) {
-      into.push_back(prediction("sindy", h, axis, history.time, simulated.col(axis_index(axis))));
-    }
-    if (!simulated.allFinite()) {
-      result.failures.push_back("sindy: the simulation of '" + h.manoeuvre.name +
-                                "' is not finite");
-    }
-  };
-  for (const ManoeuvreHistory& h : training) {
-    score(h, result.training_fit);
-  }
-  for (const ManoeuvreHistory& h : held_out) {
-    score(h, result.held_out);
-  }
+  });
   result.coefficients_markdown = "SINDy with control, threshold " + number_text(sindy.threshold) +
                                  " (normalised), library: monomials of the states and inputs up to "
                                  "degree 2; Gamma_s' is the Savitzky-Golay derivative of the "
@@ -276,25 +280,11 @@ ModelResult fit_and_score_nonlinear_emm(const std::vector<ManoeuvreHistory>& tra
     result.failures.push_back("nonlinear_emm: Ipopt returned " + fit.ipopt_status + " after " +
                               std::to_string(fit.iterations) + " iterations");
   }
-  const auto score = [&](const ManoeuvreHistory& h, std::vector<Prediction>& into) {
-    const id::NonlinearEmmHistory history = nonlinear_emm_history(h);
-    const Eigen::MatrixXd torque =
-        id::simulate_nonlinear_emm(fit.parameters, spacecraft.total_mass, history).slosh_torque;
-    for (const std::string& axis : excited_axes(h.manoeuvre)) {
-      into.push_back(
-          prediction("nonlinear_emm", h, axis, history.time, torque.col(axis_index(axis))));
-    }
-    if (!torque.allFinite()) {
-      result.failures.push_back("nonlinear_emm: the simulation of '" + h.manoeuvre.name +
-                                "' is not finite");
-    }
-  };
-  for (const ManoeuvreHistory& h : training) {
-    score(h, result.training_fit);
-  }
-  for (const ManoeuvreHistory& h : held_out) {
-    score(h, result.held_out);
-  }
+  score_free_runs(result, training, held_out, "simulation", [&](const ManoeuvreHistory& h) {
+    return Eigen::MatrixXd(
+        id::simulate_nonlinear_emm(fit.parameters, spacecraft.total_mass, nonlinear_emm_history(h))
+            .slosh_torque);
+  });
   std::ostringstream tables;
   tables << "One slosh mass on springs along the body axes in the rotating frame, fitted to "
             "Gamma_s and F_s of the three axes over "
