@@ -68,3 +68,6 @@ file(GLOB fuzz_csv_seeds ${PROJECT_SOURCE_DIR}/fuzz/seeds/*.csv)
 add_test(NAME cli_mutation_fuzz_short COMMAND mutation_fuzz --count 2000 --seed 20
   ${fuzz_case_seeds} ${fuzz_csv_seeds})
 set_tests_properties(cli_mutation_fuzz_short PROPERTIES LABELS unit TIMEOUT 60)
+# `slosh run` with the nonlinear EMM file `slosh campaign` writes.
+sloshkit_add_test(NAME cli_nonlinear_emm_model_file_test SOURCES nonlinear_emm_model_file_test.cpp
+  LIBS sloshkit::identify LABELS validation RUNS_SLOSH TIMEOUT 120)
