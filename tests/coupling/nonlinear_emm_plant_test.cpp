@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 using namespace sloshkit;
 
@@ -103,4 +104,29 @@ TEST(NonlinearEmmPlant, LoopAgreesWithTheIdentificationModelAndConservesMomentum
   // 1e-6 at dt = 0.01 s, as the spring-mass plant's coupled test requires.
   std::printf("nonlinear EMM plant: peak angular momentum drift %.2e (bound 1e-6)\n", loop.drift);
   EXPECT_LT(loop.drift, 1e-6);
+}
+
+// A checkpoint restores the accepted state exactly: the restored plant's next step gives the same
+// loads, to the last bit, as the original's.
+TEST(NonlinearEmmPlant, CheckpointRestoresTheStateExactly) {
+  vof::FrameMotion a{};
+  a.angular_velocity = Eigen::Vector3d(0.2, -0.1, 0.3);
+  a.angular_acceleration = Eigen::Vector3d(0.05, 0.02, -0.04);
+  vof::FrameMotion b = a;
+  b.angular_velocity += 0.01 * a.angular_acceleration;
+  coupling::NonlinearEmmPlant original(params());
+  original.start(a);
+  for (int k = 0; k < 50; ++k) {
+    original.trial_step(a, b, 0.01);
+    original.accept();
+  }
+  std::stringstream checkpoint;
+  original.write_state(checkpoint);
+  coupling::NonlinearEmmPlant restored(params());
+  restored.read_state(checkpoint);
+  const coupling::SloshLoads expected = original.trial_step(a, b, 0.01);
+  const coupling::SloshLoads got = restored.trial_step(a, b, 0.01);
+  EXPECT_GT(original.displacement().norm(), 0.0);
+  EXPECT_EQ(got.slosh_torque, expected.slosh_torque);
+  EXPECT_EQ(got.slosh_force, expected.slosh_force);
 }
