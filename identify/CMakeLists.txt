@@ -7,9 +7,13 @@ add_library(sloshkit_identify
   src/emm_collocation.cpp
   src/emm_fit.cpp
   src/emm_model_file.cpp
+  src/ipopt_support.cpp
   src/feature_library.cpp
   src/low_pass.cpp
   src/narx.cpp
+  src/nonlinear_emm.cpp
+  src/nonlinear_emm_fit.cpp
+  src/nonlinear_emm_model_file.cpp
   src/scoring.cpp
   src/sindy.cpp
   src/sparse_regression.cpp

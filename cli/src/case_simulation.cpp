@@ -7,6 +7,7 @@
 #include "sloshkit/cli/mesher_inputs.hpp"
 #include "sloshkit/coupling/cfd_plant.hpp"
 #include "sloshkit/coupling/emm_plant.hpp"
+#include "sloshkit/coupling/nonlinear_emm_plant.hpp"
 #include "sloshkit/coupling/spring_mass_plant.hpp"
 #include "sloshkit/vof_solver/fluid_mass.hpp"
 #include "sloshkit/vof_solver/pad_pressures.hpp"
@@ -121,6 +122,17 @@ PlantOfCase plant_of_case(const Case& the_case, const mesher::Tank& tank, mesher
     p.plant =
         std::make_unique<coupling::EmmPlant>(read_emm_model(the_case.plant.model_file), p.liquid);
     p.loop_dry_body = p.dry;
+    return p;
+  }
+  if (the_case.plant.kind == PlantKind::nonlinear_emm) {
+    try {
+      p.plant = std::make_unique<coupling::NonlinearEmmPlant>(
+          read_nonlinear_emm_model(the_case.plant.model_file));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(the_case.plant.model_file.string() + ": " + e.what());
+    }
+    // The rest of the case's liquid is rigid with the dry body.
+    p.loop_dry_body = add_rigid_liquid(p.dry, p.liquid, p.plant->frozen_liquid());
     return p;
   }
   const coupling::SpringMassParams model =

@@ -1,5 +1,5 @@
 // `slosh run <case> [--output DIR] [--quiet] [--restart]`: runs the coupled spacecraft / slosh
-// simulation of a case (plant.kind = "cfd", "emm" or "pendulum") and writes
+// simulation of a case (plant.kind = "cfd", "emm", "pendulum" or "nonlinear_emm") and writes
 //   resolved.toml          the case with defaults, program version and thread count
 //   history.csv            one row per output.history_interval (columns: docs/coupling.md)
 //   sensors/gyro.csv, sensors/accelerometer.csv   timestamped sensor samples

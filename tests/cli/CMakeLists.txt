@@ -74,3 +74,7 @@ set_tests_properties(cli_mutation_fuzz_short PROPERTIES LABELS unit TIMEOUT 60)
 sloshkit_add_test(NAME cli_case_simulation_test SOURCES case_simulation_test.cpp
   LIBS sloshkit_run LABELS unit)
 target_compile_definitions(cli_case_simulation_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `slosh run` with the nonlinear EMM file `slosh campaign` writes.
+sloshkit_add_test(NAME cli_nonlinear_emm_model_file_test SOURCES nonlinear_emm_model_file_test.cpp
+  LIBS sloshkit::identify LABELS validation RUNS_SLOSH TIMEOUT 120)

@@ -42,3 +42,7 @@ foreach(variant validation long)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/vof_solver)
 endforeach()
 target_compile_definitions(coupling_cfd_loop_long_test PRIVATE SLOSHKIT_CFD_LOOP_LONG)
+
+# The nonlinear EMM plant in the loop against identify's simulation of the same model.
+sloshkit_add_test(NAME coupling_nonlinear_emm_plant_test SOURCES nonlinear_emm_plant_test.cpp
+  LIBS sloshkit::coupling sloshkit::identify LABELS validation)
