@@ -294,11 +294,14 @@ std::vector<Parameter> declare_case_schema() {
       "initial.state", [](auto& c) -> auto& { return c.initial.state; },
       {{"settled", InitialState::settled},
        {"both_ends", InitialState::both_ends},
+       {"menisci", InitialState::menisci},
        {"region", InitialState::region}},
       defaults("settled"),
       "settled: a flat surface normal to settle_direction; both_ends: gas in a slab across the "
-      "tank centre normal to its axis, liquid at both ends; region: the liquid (or the gas) fills "
-      "the part of the tank inside a given box or sphere"));
+      "tank centre normal to its axis, liquid at both ends; menisci: the zero-g equilibrium of "
+      "both_ends, the gas between two spherical caps meeting the cylinder wall at "
+      "fluid.contact_angle_deg (below 90); region: the liquid (or the gas) fills the part of the "
+      "tank inside a given box or sphere"));
   s.push_back(vector3(
       "initial.settle_direction", [](auto& c) -> auto& { return c.initial.settle_direction; }, "",
       any(), defaults(Eigen::Vector3d(0.0, 0.0, -1.0)),

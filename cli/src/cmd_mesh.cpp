@@ -57,6 +57,8 @@ const char* state_name(InitialState state) {
     return "settled";
   case InitialState::both_ends:
     return "both_ends";
+  case InitialState::menisci:
+    return "menisci";
   case InitialState::region:
     return "region";
   }

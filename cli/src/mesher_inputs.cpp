@@ -109,6 +109,16 @@ InitialLiquid initial_liquid(const Case& the_case, const mesher::Tank& tank) {
     liquid.region = mesher::both_ends_liquid(tank, *initial.fill_ratio);
     liquid.volume = mesher::liquid_volume(tank, liquid.region);
     return liquid;
+  case InitialState::menisci:
+    try {
+      liquid.region =
+          mesher::menisci_liquid(tank, *initial.fill_ratio,
+                                 the_case.fluid.contact_angle_deg * 3.14159265358979323846 / 180.0);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(the_case.file.string() + ": initial.state = \"menisci\": " + e.what());
+    }
+    liquid.volume = mesher::liquid_volume(tank, liquid.region);
+    return liquid;
   case InitialState::region:
     break;
   }

@@ -210,6 +210,12 @@ bool liquid_contains(const Tank& tank, const LiquidRegion& region, const Eigen::
     return region.up.normalized().dot(point - tank.spec().centre) <= region.level;
   case LiquidRegionKind::both_ends:
     return std::abs(tank.to_local(point)[0]) >= region.gas_half_width;
+  case LiquidRegionKind::menisci: {
+    const Eigen::Vector3d local = tank.to_local(point);
+    const double from_centre = std::abs(local[0]) + region.meniscus_centre_offset;
+    return from_centre * from_centre + local[1] * local[1] + local[2] * local[2] >=
+           region.meniscus_radius * region.meniscus_radius;
+  }
   case LiquidRegionKind::sphere:
     return (point - region.sphere_centre).norm() <= region.sphere_radius;
   case LiquidRegionKind::box:
@@ -308,6 +314,44 @@ LiquidRegion both_ends_liquid(const Tank& tank, double fill_ratio) {
   return region;
 }
 
+LiquidRegion menisci_liquid(const Tank& tank, double fill_ratio, double contact_angle) {
+  check_fill_ratio(fill_ratio);
+  constexpr double right_angle = 1.5707963267948966;
+  if (!(contact_angle > 0.0 && contact_angle < right_angle)) {
+    throw std::invalid_argument("menisci: the contact angle must lie in (0, 90) deg, got " +
+                                std::to_string(contact_angle / right_angle * 90.0) +
+                                " deg (at 90 deg the flat both_ends state is the equilibrium)");
+  }
+  // Gas = 2 pi [R^2 (e - d) + R_m^2 (R_m - e) - (R_m^3 - e^3) / 3], e = sqrt(R_m^2 - R^2): the
+  // band of the cylinder between the contact lines at s = +-(e - d) and the two caps beyond it.
+  const double pi = 2.0 * right_angle;
+  const double radius = tank.radius();
+  const double cap_radius = radius / std::cos(contact_angle);
+  const double e = std::sqrt(cap_radius * cap_radius - radius * radius);
+  const double gas = (1.0 - fill_ratio) * tank.volume();
+  const double cap_term =
+      cap_radius * cap_radius * (cap_radius - e) - (std::pow(cap_radius, 3) - std::pow(e, 3)) / 3.0;
+  const double band = gas / (2.0 * pi) - cap_term; // R^2 (e - d)
+  const double offset = e - band / (radius * radius);
+  if (!(band > 0.0)) {
+    throw std::invalid_argument(
+        "menisci: " + std::to_string(gas) + " m^3 of gas is too little for two caps of radius " +
+        std::to_string(cap_radius) + " m meeting the wall apart (" +
+        std::to_string(2.0 * pi * cap_term) + " m^3 and up); use a lower fill ratio or both_ends");
+  }
+  if (!(offset > -e) || cap_radius - offset > 0.5 * tank.spec().straight_length) {
+    throw std::invalid_argument("menisci: the gas reaches " + std::to_string(cap_radius - offset) +
+                                " m from the tank centre, beyond the cylindrical part (" +
+                                std::to_string(0.5 * tank.spec().straight_length) +
+                                " m); use a higher fill ratio or both_ends");
+  }
+  LiquidRegion region;
+  region.kind = LiquidRegionKind::menisci;
+  region.meniscus_radius = cap_radius;
+  region.meniscus_centre_offset = offset;
+  return region;
+}
+
 LiquidRegion sphere_liquid(const Eigen::Vector3d& centre, double radius) {
   if (!centre.allFinite() || !std::isfinite(radius) || !(radius > 0.0)) {
     throw std::invalid_argument("liquid sphere: radius = " + std::to_string(radius) +
@@ -375,8 +419,27 @@ struct LiquidIntegrator {
     }
     case LiquidRegionKind::settled:
       return settled_volume(box, tolerance);
-    case LiquidRegionKind::sphere:
-      return sphere_volume(box, 1e4 * tolerance); // nested quadrature: 1e-9 of a cell
+    case LiquidRegionKind::sphere: // nested quadrature: 1e-9 of a cell
+      return sphere_volume(box, local_sphere_centre, region.sphere_radius, 1e4 * tolerance);
+    case LiquidRegionKind::menisci: {
+      // The gas is the sphere centred at +d on the s < 0 side and the one at -d on the other.
+      const Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+      const double d = region.meniscus_centre_offset;
+      const double r = region.meniscus_radius;
+      const double whole = detail::box_tank_volume(tank, box, tolerance, radii, breaks);
+      double gas = 0.0;
+      if (box.s0 < 0.0) {
+        detail::LocalBox lower = box;
+        lower.s1 = std::min(box.s1, 0.0);
+        gas += sphere_volume(lower, d * axis, r, 1e4 * tolerance);
+      }
+      if (box.s1 > 0.0) {
+        detail::LocalBox upper = box;
+        upper.s0 = std::max(box.s0, 0.0);
+        gas += sphere_volume(upper, -d * axis, r, 1e4 * tolerance);
+      }
+      return std::max(whole - gas, 0.0);
+    }
     }
     return 0.0;
   }
@@ -426,10 +489,9 @@ struct LiquidIntegrator {
     return volume;
   }
 
-  // Nested: over s, over p, the exact length of [q0, q1] ∩ tank chord ∩ sphere chord.
-  double sphere_volume(detail::LocalBox box, double tolerance) {
-    const Eigen::Vector3d& c = local_sphere_centre;
-    const double r = region.sphere_radius;
+  // Nested: over s, over p, the exact length of [q0, q1] ∩ tank chord ∩ sphere chord, for the
+  // sphere of local centre c and radius r.
+  double sphere_volume(detail::LocalBox box, const Eigen::Vector3d& c, double r, double tolerance) {
     box.s0 = std::max(box.s0, c[0] - r);
     box.s1 = std::min(box.s1, c[0] + r);
     radii.clear();
@@ -521,6 +583,43 @@ int classify(const Tank& tank, const LiquidRegion& region, const Eigen::Vector3d
     }
     return (s0 >= -w && s1 <= w) ? -1 : 0;
   }
+  case LiquidRegionKind::menisci: {
+    // Liquid if each axial half of the box misses the sphere bounding the gas on that side; gas
+    // if every corner is gas (the gas in the tank is convex: a cylindrical band with a cap of a
+    // sphere at either end).
+    const int a = tank.axis_index();
+    const double mid = tank.spec().centre[a];
+    const double d = region.meniscus_centre_offset;
+    const double r = region.meniscus_radius;
+    bool touches_gas = false;
+    for (const double side : {-1.0, 1.0}) {
+      Eigen::Vector3d low = lower;
+      Eigen::Vector3d high = upper;
+      if (side < 0.0) {
+        high[a] = std::min(high[a], mid);
+      } else {
+        low[a] = std::max(low[a], mid);
+      }
+      if (!(high[a] >= low[a])) {
+        continue;
+      }
+      Eigen::Vector3d centre = tank.spec().centre;
+      centre[a] -= side * d; // the s < 0 side is bounded by the sphere centred at s = +d
+      touches_gas = touches_gas || (centre.cwiseMax(low).cwiseMin(high) - centre).norm() < r;
+    }
+    if (!touches_gas) {
+      return 1;
+    }
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d x((corner & 1) ? upper.x() : lower.x(),
+                              (corner & 2) ? upper.y() : lower.y(),
+                              (corner & 4) ? upper.z() : lower.z());
+      if (liquid_contains(tank, region, x) || !tank.contains(x)) {
+        return 0;
+      }
+    }
+    return -1;
+  }
   case LiquidRegionKind::sphere: {
     const Eigen::Vector3d nearest = region.sphere_centre.cwiseMax(lower).cwiseMin(upper);
     if ((nearest - region.sphere_centre).norm() >= region.sphere_radius) {
@@ -553,6 +652,24 @@ double liquid_volume(const Tank& tank, const LiquidRegion& region) {
   case LiquidRegionKind::both_ends:
     return tank.volume() - (tank.volume_below_axial(region.gas_half_width) -
                             tank.volume_below_axial(-region.gas_half_width));
+  case LiquidRegionKind::menisci: {
+    // The gas lies in the cylindrical part (menisci_liquid): its cross-sections are disks of
+    // radius min(R, sqrt(R_m^2 - (|s| + d)^2)), integrated by Gauss-Legendre over each smooth
+    // piece as a check of the closed form the builder inverted.
+    const double r = region.meniscus_radius;
+    const double d = region.meniscus_centre_offset;
+    const double wall = tank.radius();
+    const double e = std::sqrt(r * r - wall * wall);
+    const auto gas_area = [&](double s) {
+      const double from_centre = std::abs(s) + d;
+      return 3.14159265358979323846 * std::min(wall * wall, r * r - from_centre * from_centre);
+    };
+    double gas = 0.0;
+    for (const auto& [from, to] : {std::pair<double, double>{0.0, e - d}, {e - d, r - d}}) {
+      gas += 2.0 * detail::integrate_smoothed(gas_area, from, to, 1e-15 * tank.volume(), 0.0);
+    }
+    return tank.volume() - gas;
+  }
   case LiquidRegionKind::box: {
     std::vector<double> radii;
     std::vector<double> breaks;

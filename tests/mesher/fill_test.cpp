@@ -117,11 +117,48 @@ TEST(MesherFill, BothEndsAndRegionsHaveExactVolumes) {
                   tank.volume(), 1e-12);
 }
 
+// The zero-g equilibrium of "both ends" at 40 deg: the volume from the closed form the builder
+// inverts against Gauss-Legendre over the cross-sections (an independent path), and the angle the
+// boundary of liquid_contains makes with the wall, found by bisection at the wall and a little
+// inside it.
+TEST(MesherFill, MenisciMeetTheWallAtTheContactAngle) {
+  const Tank tank(spicesat_spec(TankAxis::x));
+  const double theta = 40.0 * pi / 180.0;
+  const LiquidRegion menisci = menisci_liquid(tank, 0.7, theta);
+  expect_relative("menisci volume", liquid_volume(tank, menisci), 0.7 * tank.volume(), 1e-12);
+  const Eigen::Vector3d c = tank.spec().centre;
+  // The gas-liquid boundary along the axial line at radius rho, on the s < 0 side.
+  auto boundary = [&](double rho) {
+    double liquid = -0.5 * tank.spec().straight_length, gas = 0.0;
+    for (int i = 0; i < 200; ++i) {
+      const double s = 0.5 * (liquid + gas);
+      (liquid_contains(tank, menisci, c + Eigen::Vector3d(s, 0.0, rho)) ? liquid : gas) = s;
+    }
+    return 0.5 * (liquid + gas);
+  };
+  const double wall = tank.radius() * (1.0 - 1e-12);
+  const double step = 1e-6; // m: the finite-difference error of the slope is ~ step / R_m = 2e-5
+  const double at_wall = boundary(wall);
+  const double inside = boundary(wall - step);
+  // Through the liquid (s < at_wall) from the wall, along -s, to the interface going inwards.
+  const double angle = std::atan2(step, at_wall - inside);
+  std::printf("menisci at 40 deg: d = %.4f mm, R_m = %.4f mm, contact line at s = %.4f mm; angle "
+              "at the wall measured %.5f deg, tolerance 0.01 deg\n",
+              menisci.meniscus_centre_offset / mm, menisci.meniscus_radius / mm, at_wall / mm,
+              angle * 180.0 / pi);
+  EXPECT_NEAR(angle * 180.0 / pi, 40.0, 0.01);
+  EXPECT_NEAR(menisci.meniscus_radius, tank.radius() / std::cos(theta), 1e-15);
+  // The gas touches the wall in a band: the liquid climbs the wall (wetting).
+  EXPECT_GT(boundary(0.0), -(menisci.meniscus_radius - menisci.meniscus_centre_offset) - 1e-9);
+  EXPECT_LT(boundary(0.0), at_wall);
+}
+
 TEST(MesherFill, CellFractionsReproduceTheTargetVolume) {
   const Tank tank(spicesat_spec(TankAxis::x));
   const SettledFill settled = settled_liquid(tank, 0.7, Eigen::Vector3d(0.0, 0.0, -1.0));
   const SettledFill oblique = settled_liquid(tank, 0.7, Eigen::Vector3d(1.0, 0.4, -0.3));
   const LiquidRegion ends = both_ends_liquid(tank, 0.7);
+  const LiquidRegion menisci = menisci_liquid(tank, 0.7, 40.0 * pi / 180.0);
   const Eigen::Vector3d c = tank.spec().centre;
   const LiquidRegion sphere = sphere_liquid(c + Eigen::Vector3d(0.06, 0.02, 0.0), 0.04);
   const LiquidRegion box =
@@ -143,6 +180,7 @@ TEST(MesherFill, CellFractionsReproduceTheTargetVolume) {
   } cases[] = {{"settled -z", settled.region},
                {"settled oblique", oblique.region},
                {"both ends", ends},
+               {"menisci", menisci},
                {"sphere", sphere},
                {"box", box}};
   for (const auto& item : cases) {
@@ -168,6 +206,10 @@ TEST(MesherFill, RejectsBadInput) {
   EXPECT_THROW(settled_liquid(tank, std::nan(""), Eigen::Vector3d::UnitZ()), std::invalid_argument);
   EXPECT_THROW(settled_liquid(tank, 0.5, Eigen::Vector3d::Zero()), std::invalid_argument);
   EXPECT_THROW(both_ends_liquid(tank, 1.5), std::invalid_argument);
+  EXPECT_THROW(menisci_liquid(tank, 0.7, pi / 2.0), std::invalid_argument); // flat: both_ends
+  EXPECT_THROW(menisci_liquid(tank, 0.7, 0.0), std::invalid_argument);
+  EXPECT_THROW(menisci_liquid(tank, 0.95, 0.7), std::invalid_argument); // less gas than the caps
+  EXPECT_THROW(menisci_liquid(tank, 0.05, 0.7), std::invalid_argument); // beyond the cylinder
   EXPECT_THROW(sphere_liquid(Eigen::Vector3d::Zero(), -1.0), std::invalid_argument);
   EXPECT_THROW(box_liquid(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 1.0)),
                std::invalid_argument);

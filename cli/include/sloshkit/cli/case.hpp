@@ -52,7 +52,7 @@ struct GridSpec {
   double tiny_cell_threshold = 0.0; ///< cut cells with a smaller open-volume fraction are closed
 };
 
-enum class InitialState { settled, both_ends, region };
+enum class InitialState { settled, both_ends, menisci, region };
 enum class RegionShape { box, sphere };
 enum class Phase { liquid, gas };
 
