@@ -2,24 +2,12 @@
 
 #include "face_accelerations.hpp"
 
-#include "surface_tension.hpp"
-
-#include "sloshkit/vof_solver/height_function.hpp"
-
 namespace sloshkit::vof::detail {
 
-void predict_velocity(const mesher::CutCellGrid& grid, const MacGeometry& mac, const Fluids& fluids,
-                      double dt, const std::vector<double>& c, const FaceArray& viscous_force,
-                      const FaceArray& face_mass, const FaceArray& body_acceleration,
-                      const FaceArray& beta, FaceArray& capillary, FaceArray& velocity) {
-  const bool with_capillary = fluids.surface_tension > 0.0;
-  if (with_capillary) {
-    // Curvature of c^{n+1}: the capillary force and the pressure gradient then act on the same
-    // interface with the same beta_f.
-    const CurvatureField kappa = vof::curvature(grid, c, fluids.contact_angle);
-    compute_surface_tension_acceleration(grid, mac, c, kappa, fluids.surface_tension, beta,
-                                         capillary);
-  }
+void predict_velocity(const mesher::CutCellGrid& grid, const MacGeometry& mac, double dt,
+                      const FaceArray& viscous_force, const FaceArray& face_mass,
+                      const FaceArray& body_acceleration, const FaceArray* capillary,
+                      FaceArray& velocity) {
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
     const std::vector<unsigned char>& open = mac.open[ue];
@@ -28,7 +16,7 @@ void predict_velocity(const mesher::CutCellGrid& grid, const MacGeometry& mac, c
     for (std::ptrdiff_t n = 0; n < faces; ++n) {
       const auto f = static_cast<std::size_t>(n);
       if (open[f]) {
-        const double capillary_acceleration = with_capillary ? capillary[ue][f] : 0.0;
+        const double capillary_acceleration = capillary != nullptr ? (*capillary)[ue][f] : 0.0;
         velocity[ue][f] += dt * (viscous_force[ue][f] / face_mass[ue][f] +
                                  body_acceleration[ue][f] + capillary_acceleration);
       }

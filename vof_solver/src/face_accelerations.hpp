@@ -8,17 +8,14 @@
 
 #include "mac_geometry.hpp"
 
-#include "sloshkit/vof_solver/fluid_state.hpp"
-
-#include <vector>
-
 namespace sloshkit::vof::detail {
 
-/// With surface tension, computes the capillary acceleration of `c` (= c^{n+1}) into `capillary`;
-/// then adds dt times the viscous, body and capillary accelerations to `velocity` on open faces.
-void predict_velocity(const mesher::CutCellGrid& grid, const MacGeometry& mac, const Fluids& fluids,
-                      double dt, const std::vector<double>& c, const FaceArray& viscous_force,
-                      const FaceArray& face_mass, const FaceArray& body_acceleration,
-                      const FaceArray& beta, FaceArray& capillary, FaceArray& velocity);
+/// Adds dt times the viscous (F_visc,f / M_f^{n+1}, `face_mass` = M^{n+1}), body and capillary
+/// accelerations to `velocity` on open faces; `capillary` is null without surface tension (its
+/// acceleration, from the curvature of c^{n+1}, comes from surface_tension.hpp).
+void predict_velocity(const mesher::CutCellGrid& grid, const MacGeometry& mac, double dt,
+                      const FaceArray& viscous_force, const FaceArray& face_mass,
+                      const FaceArray& body_acceleration, const FaceArray* capillary,
+                      FaceArray& velocity);
 
 } // namespace sloshkit::vof::detail

@@ -8,21 +8,32 @@
 //
 // MAC grid: c, p at cell centres, the normal velocity on faces (FAVOR cut cells: apertures weight
 // the face fluxes, open-volume fractions the cell balances; Hirt & Sicilian 1985). The step
-// (Arrufat et al. 2021 JCP 439:110377, Algorithm 1, with explicit viscosity):
-//   0. dt = min(dt_max, advective CFL, viscous, body-force, capillary limits)
-//   1. F_visc(u^n, mu(c^n)), a_f(u^n) on the faces
-//   2. split sweeps x(dt/2) y(dt/2) z(dt) y(dt/2) x(dt/2) (Weymouth & Yue 2010, in Strang's
-//      symmetric sequence): advect c and, with the same mass fluxes, the face momentum
-//      (momentum_transport.hpp) -> c^{n+1}, M^{n+1}, u~
-//   3. u* = u~ + dt (F_visc / M^{n+1} + a_f + beta_f sigma kappa_f (c_R - c_L) / h) with kappa
-//      from c^{n+1}   (balanced-force: a_f and the capillary term beside grad p / rho_f)
-//   4. projection: sum_f a_f h beta_f (p_nb - p_c) = sum_f a_f h^2 u*_out / dt, beta_f = 2 /
-//      (rho_L + rho_R),
-//      solved for the increment p^{n+1} - p^n, u^{n+1} = u* - dt beta_f (p_R - p_L) / h
-//   5. wall loads and the momentum-balance force, -(P^{n+1} - P^n)/dt + F_body
-// Each phase lives in its own file (time_step_control, fluid_advection, face_accelerations,
-// projection, wall_loads, step_diagnostics); step() below is the algorithm in that order. The state
-// passed in is only overwritten after every check has passed.
+// (Arrufat et al. 2021 JCP 439:110377, Algorithm 1, with explicit viscosity), one call per phase
+// in step() below and the same list in docs/vof_solver.md, "The step":
+//    1. properties of c^n: cell and face masses M^n, viscosities mu(c^n), the cell-centred
+//       indicator c_c of the sweeps and this step's small-cell groups
+//    2. F_visc(u^n, mu(c^n)) on the faces
+//    3. dt = min(dt_max, advective CFL, viscous, body-force, capillary limits)
+//    4. a_f(u^n): the body acceleration on the faces (the Coriolis step needs dt)
+//    5. split sweeps x(dt/2) y(dt/2) z(dt) y(dt/2) x(dt/2) (Weymouth & Yue 2010, in Strang's
+//       symmetric sequence): c and, with the same mass fluxes, the face momentum
+//       (momentum_transport.hpp) -> c^{n+1}, M^{n+1}, u~
+//    6. beta_f = 2 / (rho_L + rho_R) from c^{n+1}
+//    7. curvature kappa of c^{n+1} (height functions, contact angle; with sigma > 0)
+//    8. capillary acceleration beta_f sigma kappa_f (c_R - c_L) / h (with sigma > 0)
+//    9. predictor u* = u~ + dt (F_visc / M^{n+1} + a_f + capillary) (balanced-force: a_f and the
+//       capillary term beside grad p / rho_f with the same beta_f)
+//   10. projection: sum_f a_f h beta_f (p_nb - p_c) = sum_f a_f h^2 u*_out / dt, solved for the
+//       increment p^{n+1} - p^n, u^{n+1} = u* - dt beta_f (p_R - p_L) / h
+//   11. checks: no non-finite or runaway value in c^{n+1}, u^{n+1}, p^{n+1}
+//   12. loads: wall loads (with the contact-line load) and the momentum-balance force
+//       F_body - (P^{n+1} - P^n) / dt
+//   13. diagnostics: liquid volume change, kinetic energy, viscous and capillary work
+//   14. commit c^{n+1}, u^{n+1}, p^{n+1} to the state
+// Each phase lives in its own file (mac_geometry, viscous_stress and vof_advection 1;
+// viscous_stress 2; time_step_control 3; body_acceleration 4; fluid_advection 5; projection 6 and
+// 10; height_function 7; surface_tension 8; face_accelerations 9; step_diagnostics 11 and 13;
+// wall_loads 12). The state passed in is only overwritten after every check has passed.
 
 #include "sloshkit/vof_solver/flow_solver.hpp"
 
@@ -33,15 +44,17 @@
 #include "mac_geometry.hpp"
 #include "parallel_copy.hpp"
 #include "projection.hpp"
+#include "scoped_timer.hpp"
 #include "step_diagnostics.hpp"
+#include "surface_tension.hpp"
 #include "time_step_control.hpp"
 #include "viscous_stress.hpp"
 #include "wall_loads.hpp"
 
+#include "sloshkit/vof_solver/height_function.hpp"
 #include "sloshkit/vof_solver/pressure_poisson.hpp"
 #include "sloshkit/vof_solver/vof_advection.hpp"
 
-#include <chrono>
 #include <sstream>
 
 namespace sloshkit::vof {
@@ -64,6 +77,15 @@ const char* to_string(TimeStepLimit limit) {
   return "unknown";
 }
 
+/// What phase 1 keeps of the step start for the loads and diagnostics at the end.
+struct StepStart {
+  Eigen::Vector3d momentum; ///< P^n, kg m/s
+  double liquid_volume;     ///< m^3
+};
+
+/// The solver's fixed data and work arrays, with one member function per phase of step() (the
+/// numbers of the list at the top of this file). Superscripts in the names are time levels:
+/// `_n` of c^n, `_np1` of c^{n+1}.
 struct FlowSolver::Impl {
   mesher::CutCellGrid grid;
   Fluids fluids;
@@ -74,13 +96,16 @@ struct FlowSolver::Impl {
   PressurePoissonSolver poisson;
 
   // Work arrays, kept across steps to avoid reallocation.
-  std::vector<double> c;
+  std::vector<double> mass_n;   ///< cell masses of c^n
+  std::vector<double> mass_np1; ///< cell masses of c^{n+1}
+  FaceArray face_mass_n;        ///< M^n
+  FaceArray face_mass_np1;      ///< M^{n+1}
+  std::vector<double> c;        ///< c^{n+1}
   std::vector<double> indicator;
   std::vector<double> viscosity;
   std::vector<double> fluidity;
-  std::vector<double> pressure;
-  FaceArray velocity;
-  FaceArray face_mass;
+  std::vector<double> pressure; ///< p^{n+1}
+  FaceArray velocity;           ///< u~, then u*, then u^{n+1}
   FaceArray viscous_force;
   FaceArray acceleration;
   FaceArray capillary;
@@ -106,6 +131,176 @@ struct FlowSolver::Impl {
                                     "grid.face_count(d) entries");
       }
     }
+  }
+
+  bool with_surface_tension() const { return fluids.surface_tension > 0.0; }
+
+  // 1. Masses M^n and viscosities of c^n; c_c of Weymouth & Yue, fixed from c^n over the
+  // sweeps, and this step's small-cell groups.
+  StepStart properties_of_step_start(const FluidState& state, double& seconds) {
+    const detail::ScopedTimer timer(seconds);
+    detail::compute_cell_masses(grid, state.volume_fraction, fluids.liquid_density,
+                                fluids.gas_density, mass_n);
+    detail::compute_face_masses(grid, mac, mass_n, face_mass_n);
+    detail::compute_cell_viscosity(state.volume_fraction, fluids, viscosity);
+    detail::compute_edge_viscosity(grid, viscosity, fluidity, edge_viscosity);
+    cell_centred_indicator(state.volume_fraction, indicator);
+    update_sweep_merging(grid, indicator, merging);
+    return {detail::total_momentum(grid, face_mass_n, state.face_velocity),
+            vof::liquid_volume(grid, state.volume_fraction)};
+  }
+
+  // 2. Explicit viscous force of u^n; returns the operator's largest diagonal rate for the
+  // viscous limit of the time step.
+  double explicit_viscous_force(const FluidState& state, double& seconds) {
+    const detail::ScopedTimer timer(seconds);
+    return detail::compute_viscous_force(grid, mac, viscosity, edge_viscosity, options.wall,
+                                         state.face_velocity, face_mass_n, viscous_force);
+  }
+
+  // 3.
+  double time_step(const FluidState& state, double viscous_rate, const FrameMotion& frame,
+                   double dt_max, StepReport& report) const {
+    const detail::ScopedTimer timer(report.seconds.properties);
+    detail::choose_time_step(grid, merging, fluids, options, state.face_velocity, viscous_rate,
+                             frame, dt_max, report);
+    return report.dt;
+  }
+
+  // 4.
+  void body_acceleration(const FluidState& state, const FrameMotion& frame, double dt,
+                         double& seconds) {
+    const detail::ScopedTimer timer(seconds);
+    detail::compute_face_body_acceleration(grid, mac, frame, state.face_velocity, mass_n, dt,
+                                           acceleration);
+  }
+
+  // 5. c^{n+1}, M^{n+1} and u~ from copies of c^n, u^n.
+  detail::AdvectionResult advect(const FluidState& state, double dt, PhaseTimes& seconds) {
+    detail::parallel_copy(state.volume_fraction, c);
+    for (int e = 0; e < 3; ++e) {
+      detail::parallel_copy(state.face_velocity[static_cast<std::size_t>(e)],
+                            velocity[static_cast<std::size_t>(e)]);
+    }
+    detail::AdvectionResult result;
+    try {
+      result = detail::advect_fluid(grid, mac, merging, indicator, fluids, dt, state.face_velocity,
+                                    c, velocity, face_mass_n, face_mass_np1, mass_np1, advection);
+    } catch (const std::invalid_argument& error) {
+      throw SolverError(std::string("VOF sweep failed: ") + error.what(), state.step_index,
+                        state.time, dt);
+    }
+    seconds.vof += result.vof_seconds;
+    seconds.momentum += result.momentum_seconds;
+    return result;
+  }
+
+  // 6.
+  void face_density_coefficients(double& seconds) {
+    const detail::ScopedTimer timer(seconds);
+    detail::compute_face_density_coefficients(grid, mac, fluids, c, beta);
+  }
+
+  // 7. Of c^{n+1}: the capillary force and the pressure gradient then act on the same interface
+  // with the same beta_f.
+  CurvatureField curvature_np1(double& seconds) const {
+    const detail::ScopedTimer timer(seconds);
+    return vof::curvature(grid, c, fluids.contact_angle);
+  }
+
+  // 8.
+  void capillary_acceleration(const CurvatureField& kappa, double& seconds) {
+    const detail::ScopedTimer timer(seconds);
+    detail::compute_surface_tension_acceleration(grid, mac, c, kappa, fluids.surface_tension, beta,
+                                                 capillary);
+  }
+
+  // 9.
+  void predict_velocity(double dt, double& seconds) {
+    const detail::ScopedTimer timer(seconds);
+    detail::predict_velocity(grid, mac, dt, viscous_force, face_mass_np1, acceleration,
+                             with_surface_tension() ? &capillary : nullptr, velocity);
+  }
+
+  // 10. p^{n+1} and the divergence-free u^{n+1}.
+  void project(const FluidState& state, double dt, StepReport& report) {
+    const detail::ScopedTimer timer(report.seconds.poisson);
+    detail::ProjectionResult result;
+    try {
+      result = detail::project_velocity(grid, mac, poisson, beta, dt, state.pressure, velocity,
+                                        pressure, projection);
+    } catch (const PoissonSolverError& error) {
+      std::ostringstream message;
+      message << "pressure solve failed: " << error.what() << " (iterations "
+              << error.report().iterations << ", residual " << error.report().final_residual
+              << " of rhs norm " << error.report().rhs_norm << ")";
+      throw SolverError(message.str(), state.step_index, state.time, dt);
+    }
+    report.poisson_iterations = result.poisson.iterations;
+    report.poisson_direct_fallback = result.poisson.direct_fallback;
+    report.poisson_residual = result.relative_residual;
+  }
+
+  // 11.
+  void check_step_end(const FluidState& state, const StepReport& report) const {
+    const std::string bad =
+        detail::find_bad_value(grid, c, velocity, pressure, options.max_velocity);
+    if (!bad.empty()) {
+      std::ostringstream message;
+      message << "blow-up at step " << state.step_index << ", t = " << state.time
+              << " s, dt = " << report.dt << " s (" << to_string(report.active_limit)
+              << " limit, CFL " << report.cfl << ", Poisson " << report.poisson_iterations
+              << " iterations): " << bad;
+      throw SolverError(message.str(), state.step_index, state.time, report.dt);
+    }
+  }
+
+  // 12.
+  void loads(const FrameMotion& frame, const StepStart& start,
+             const detail::AdvectionResult& advection_result, StepReport& report) const {
+    const detail::ScopedTimer timer(report.seconds.properties);
+    const double dt = report.dt;
+    report.fluid_momentum = detail::total_momentum(grid, face_mass_np1, velocity);
+    report.body_force =
+        detail::total_body_force(grid, mac, frame, mass_np1, face_mass_np1, acceleration);
+    report.momentum_balance_force =
+        report.body_force - (report.fluid_momentum - start.momentum) / dt;
+    report.wall_loads =
+        detail::compute_wall_loads(grid, mac, walls, pressure, mass_np1, frame, viscous_force,
+                                   advection_result.wall_exchange, dt);
+    if (with_surface_tension()) {
+      detail::add_contact_line_load(detail::face_resultant(grid, mac, face_mass_np1, capillary),
+                                    report.wall_loads);
+    }
+  }
+
+  // 13.
+  void diagnostics(const FluidState& state, const StepStart& start, StepReport& report) const {
+    const detail::ScopedTimer timer(report.seconds.properties);
+    report.liquid_volume = vof::liquid_volume(grid, c);
+    report.liquid_volume_step_change =
+        start.liquid_volume > 0.0
+            ? (report.liquid_volume - start.liquid_volume) / start.liquid_volume
+            : 0.0;
+    const detail::KineticSummary kinetic = detail::kinetic_summary(face_mass_np1, velocity);
+    report.kinetic_energy = kinetic.kinetic_energy;
+    report.max_velocity = kinetic.max_velocity;
+    report.viscous_work =
+        report.dt * detail::face_power(nullptr, viscous_force, state.face_velocity);
+    if (with_surface_tension()) {
+      report.capillary_work = report.dt * detail::face_power(&face_mass_np1, capillary, velocity);
+    }
+  }
+
+  // 14.
+  void commit(FluidState& state, double dt) {
+    state.volume_fraction.swap(c);
+    for (int e = 0; e < 3; ++e) {
+      state.face_velocity[static_cast<std::size_t>(e)].swap(velocity[static_cast<std::size_t>(e)]);
+    }
+    state.pressure.swap(pressure);
+    state.time += dt;
+    state.step_index += 1;
   }
 };
 
@@ -210,147 +405,33 @@ FluidMomenta FlowSolver::momenta(const FluidState& state, const std::vector<doub
                                state.face_velocity, angular_velocity);
 }
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-} // namespace
-
 StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double dt_max) {
-  Impl& s = *impl_;
-  const mesher::CutCellGrid& grid = s.grid;
-  const Fluids& fluids = s.fluids;
   if (!(dt_max > 0.0) || !std::isfinite(dt_max)) {
     throw std::invalid_argument("FlowSolver::step: dt_max must be finite and > 0");
   }
+  Impl& s = *impl_;
   s.check_state(state);
-  const Clock::time_point start = Clock::now();
   StepReport report;
-
-  // 0. Properties of c^n (masses M^n, viscosities).
-  std::vector<double>& cell_mass = s.advection.cell_mass;
-  detail::compute_cell_masses(grid, state.volume_fraction, fluids.liquid_density,
-                              fluids.gas_density, cell_mass);
-  detail::compute_face_masses(grid, s.mac, cell_mass, s.face_mass);
-  detail::compute_cell_viscosity(state.volume_fraction, fluids, s.viscosity);
-  detail::compute_edge_viscosity(grid, s.viscosity, s.fluidity, s.edge_viscosity);
-  const Eigen::Vector3d momentum_before =
-      detail::total_momentum(grid, s.face_mass, state.face_velocity);
-  const double volume_before = vof::liquid_volume(grid, state.volume_fraction);
-  // c_c of Weymouth & Yue, fixed from c^n over the three sweeps, and this step's small-cell groups.
-  cell_centred_indicator(state.volume_fraction, s.indicator);
-  update_sweep_merging(grid, s.indicator, s.merging);
-
-  // 1. Explicit viscous force from the step-start velocity u^n; the same pass gives the
-  // operator's diagonal for the viscous limit of the time step, chosen next.
-  const Clock::time_point viscous_start = Clock::now();
-  const double viscous_rate =
-      detail::compute_viscous_force(grid, s.mac, s.viscosity, s.edge_viscosity, s.options.wall,
-                                    state.face_velocity, s.face_mass, s.viscous_force);
-  double momentum_seconds = seconds_since(viscous_start);
-  detail::choose_time_step(grid, s.merging, fluids, s.options, state.face_velocity, viscous_rate,
-                           frame, dt_max, report);
-  const double dt = report.dt;
-  const double properties_seconds = seconds_since(start) - momentum_seconds;
-
-  // 2. Body acceleration from u^n (the Coriolis step needs dt).
-  const Clock::time_point momentum_start = Clock::now();
-  detail::compute_face_body_acceleration(grid, s.mac, frame, state.face_velocity, cell_mass, dt,
-                                         s.acceleration);
-  momentum_seconds += seconds_since(momentum_start);
-
-  // 3. Reconstruct and advect c with the consistent momentum transport: c^{n+1}, M^{n+1}, u~.
-  detail::parallel_copy(state.volume_fraction, s.c);
-  for (int e = 0; e < 3; ++e) {
-    detail::parallel_copy(state.face_velocity[static_cast<std::size_t>(e)],
-                          s.velocity[static_cast<std::size_t>(e)]);
+  PhaseTimes& seconds = report.seconds;
+  {
+    const detail::ScopedTimer step_timer(seconds.total);
+    const StepStart start = s.properties_of_step_start(state, seconds.properties); // 1
+    const double viscous_rate = s.explicit_viscous_force(state, seconds.momentum); // 2
+    const double dt = s.time_step(state, viscous_rate, frame, dt_max, report);     // 3
+    s.body_acceleration(state, frame, dt, seconds.momentum);                       // 4
+    const detail::AdvectionResult advection = s.advect(state, dt, seconds);        // 5
+    s.face_density_coefficients(seconds.momentum);                                 // 6
+    if (s.with_surface_tension()) {
+      const CurvatureField curvature = s.curvature_np1(seconds.momentum); // 7
+      s.capillary_acceleration(curvature, seconds.momentum);              // 8
+    }
+    s.predict_velocity(dt, seconds.momentum); // 9
+    s.project(state, dt, report);             // 10
+    s.check_step_end(state, report);          // 11
+    s.loads(frame, start, advection, report); // 12
+    s.diagnostics(state, start, report);      // 13
+    s.commit(state, dt);                      // 14
   }
-  detail::AdvectionResult advection;
-  try {
-    advection =
-        detail::advect_fluid(grid, s.mac, s.merging, s.indicator, fluids, dt, state.face_velocity,
-                             s.c, s.velocity, s.face_mass, s.advection);
-  } catch (const std::invalid_argument& error) {
-    throw SolverError(std::string("VOF sweep failed: ") + error.what(), state.step_index,
-                      state.time, dt);
-  }
-  momentum_seconds += advection.momentum_seconds;
-
-  // 4. Predictor u* = u~ + dt (viscous, body and capillary face accelerations), with the
-  // projection's face coefficients beta_f of c^{n+1}.
-  const Clock::time_point predictor_start = Clock::now();
-  detail::compute_face_density_coefficients(grid, s.mac, fluids, s.c, s.beta);
-  detail::predict_velocity(grid, s.mac, fluids, dt, s.c, s.viscous_force, s.face_mass,
-                           s.acceleration, s.beta, s.capillary, s.velocity);
-  momentum_seconds += seconds_since(predictor_start);
-
-  // 5. Projection: p^{n+1} and the divergence-free u^{n+1}.
-  const Clock::time_point poisson_start = Clock::now();
-  detail::ProjectionResult projection;
-  try {
-    projection = detail::project_velocity(grid, s.mac, s.poisson, s.beta, dt, state.pressure,
-                                          s.velocity, s.pressure, s.projection);
-  } catch (const PoissonSolverError& error) {
-    std::ostringstream message;
-    message << "pressure solve failed: " << error.what() << " (iterations "
-            << error.report().iterations << ", residual " << error.report().final_residual
-            << " of rhs norm " << error.report().rhs_norm << ")";
-    throw SolverError(message.str(), state.step_index, state.time, dt);
-  }
-  report.poisson_iterations = projection.poisson.iterations;
-  report.poisson_direct_fallback = projection.poisson.direct_fallback;
-  report.poisson_residual = projection.relative_residual;
-  report.seconds.poisson = seconds_since(poisson_start);
-
-  // 6. Checks, wall loads and diagnostics.
-  const std::string bad =
-      detail::find_bad_value(grid, s.c, s.velocity, s.pressure, s.options.max_velocity);
-  if (!bad.empty()) {
-    std::ostringstream message;
-    message << "blow-up at step " << state.step_index << ", t = " << state.time << " s, dt = " << dt
-            << " s (" << to_string(report.active_limit) << " limit, CFL " << report.cfl
-            << ", Poisson " << report.poisson_iterations << " iterations): " << bad;
-    throw SolverError(message.str(), state.step_index, state.time, dt);
-  }
-  const Clock::time_point diagnostics_start = Clock::now();
-  report.fluid_momentum = detail::total_momentum(grid, s.face_mass, s.velocity);
-  report.body_force =
-      detail::total_body_force(grid, s.mac, frame, cell_mass, s.face_mass, s.acceleration);
-  report.momentum_balance_force =
-      report.body_force - (report.fluid_momentum - momentum_before) / dt;
-  report.wall_loads = detail::compute_wall_loads(grid, s.mac, s.walls, s.pressure, cell_mass, frame,
-                                                 s.viscous_force, advection.wall_exchange, dt);
-  if (fluids.surface_tension > 0.0) {
-    detail::add_contact_line_load(detail::face_resultant(grid, s.mac, s.face_mass, s.capillary),
-                                  report.wall_loads);
-  }
-  report.liquid_volume = vof::liquid_volume(grid, s.c);
-  report.liquid_volume_step_change =
-      volume_before > 0.0 ? (report.liquid_volume - volume_before) / volume_before : 0.0;
-  const detail::KineticSummary kinetic = detail::kinetic_summary(s.face_mass, s.velocity);
-  report.kinetic_energy = kinetic.kinetic_energy;
-  report.max_velocity = kinetic.max_velocity;
-  report.viscous_work = dt * detail::face_power(nullptr, s.viscous_force, state.face_velocity);
-  if (fluids.surface_tension > 0.0) {
-    report.capillary_work = dt * detail::face_power(&s.face_mass, s.capillary, s.velocity);
-  }
-  const double diagnostics_seconds = seconds_since(diagnostics_start);
-
-  // Commit.
-  state.volume_fraction.swap(s.c);
-  for (int e = 0; e < 3; ++e) {
-    state.face_velocity[static_cast<std::size_t>(e)].swap(s.velocity[static_cast<std::size_t>(e)]);
-  }
-  state.pressure.swap(s.pressure);
-  state.time += dt;
-  state.step_index += 1;
-  report.seconds.vof = advection.vof_seconds;
-  report.seconds.momentum = momentum_seconds;
-  report.seconds.total = seconds_since(start);
-  report.seconds.properties = properties_seconds + diagnostics_seconds;
   return report;
 }
 

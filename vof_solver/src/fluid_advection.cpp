@@ -5,38 +5,32 @@
 // (from c^{s+1}) and the momentum fluxes close the same mass balance (Arrufat et al. 2021, sec. 3).
 
 #include "fluid_advection.hpp"
+#include "scoped_timer.hpp"
 #include "vof_sweep.hpp"
 
-#include <chrono>
-
 namespace sloshkit::vof::detail {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-} // namespace
 
 AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                              const SweepMerging& merging, const std::vector<double>& indicator,
                              const Fluids& fluids, double dt, const FaceArray& velocity_step_start,
-                             std::vector<double>& c, FaceArray& velocity, FaceArray& face_mass,
-                             AdvectionWork& work) {
+                             std::vector<double>& c, FaceArray& velocity,
+                             const FaceArray& face_mass_n, FaceArray& face_mass_np1,
+                             std::vector<double>& cell_mass_np1, AdvectionWork& work) {
   const double h = grid.spacing;
   AdvectionResult result;
+  // The face masses before the sweep: M^n for the first, then those left by the previous sweep.
+  const FaceArray* mass_before = &face_mass_n;
   for (const SplitSweep& sweep : strang_sweeps) {
     const int d = sweep.direction;
     const auto ud = static_cast<std::size_t>(d);
     const double sweep_dt = sweep.fraction * dt;
-    const Clock::time_point vof_start = Clock::now();
-    // dt came from max_sweep_courant_number of velocity_step_start (choose_time_step).
-    advect_sweep_within_courant_limit(grid, d, velocity_step_start[ud], sweep_dt, indicator, c,
-                                      work.liquid_flux, &merging);
-    result.vof_seconds += seconds_since(vof_start);
-
-    const Clock::time_point transport_start = Clock::now();
+    {
+      const ScopedTimer timer(result.vof_seconds);
+      // dt came from max_sweep_courant_number of velocity_step_start (choose_time_step).
+      advect_sweep_within_courant_limit(grid, d, velocity_step_start[ud], sweep_dt, indicator, c,
+                                        work.liquid_flux, &merging);
+    }
+    const ScopedTimer timer(result.momentum_seconds);
     const std::vector<double>& aperture = grid.open_area_fraction[ud];
     const std::vector<double>& u = velocity_step_start[ud];
     const std::vector<unsigned char>& open = mac.open[ud];
@@ -50,15 +44,15 @@ AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry&
       work.mass_flux[f] = fluids.liquid_density * work.liquid_flux[f] +
                           fluids.gas_density * (volume - work.liquid_flux[f]);
     }
-    compute_cell_masses(grid, c, fluids.liquid_density, fluids.gas_density, work.cell_mass);
-    compute_face_masses(grid, mac, work.cell_mass, work.mass_after);
+    compute_cell_masses(grid, c, fluids.liquid_density, fluids.gas_density, cell_mass_np1);
+    compute_face_masses(grid, mac, cell_mass_np1, work.mass_after);
     const WallExchange exchange =
-        transport_momentum_sweep(grid, mac, d, work.mass_flux, face_mass, work.mass_after,
+        transport_momentum_sweep(grid, mac, d, work.mass_flux, *mass_before, work.mass_after,
                                  velocity_step_start, velocity, work.scratch);
     result.wall_exchange.momentum += exchange.momentum;
     result.wall_exchange.angular_momentum += exchange.angular_momentum;
-    face_mass.swap(work.mass_after);
-    result.momentum_seconds += seconds_since(transport_start);
+    face_mass_np1.swap(work.mass_after);
+    mass_before = &face_mass_np1;
   }
   return result;
 }

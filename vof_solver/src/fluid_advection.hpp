@@ -35,7 +35,6 @@ inline constexpr std::array<SplitSweep, 5> strang_sweeps{
 struct AdvectionWork {
   std::vector<double> liquid_flux;
   std::vector<double> mass_flux;
-  std::vector<double> cell_mass;
   FaceArray mass_after;
   FaceArray scratch;
 };
@@ -47,15 +46,16 @@ struct AdvectionResult {
 };
 
 /// Advances c (c^n in, c^{n+1} out; `indicator` its cell-centred indicator, `merging` updated
-/// with it) and the face velocity (u^n in `velocity` and in
-/// `velocity_step_start`, u~ out) through strang_sweeps; `face_mass` holds M^n on entry and
-/// M^{n+1} on return, `cell_mass` of `work` the cell masses of c^{n+1}. Throws
+/// with it) and the face velocity (u^n in `velocity` and in `velocity_step_start`, u~ out)
+/// through strang_sweeps. `face_mass_n` holds the face masses M^n; on return `face_mass_np1`
+/// holds M^{n+1} and `cell_mass_np1` the cell masses of c^{n+1}. Throws
 /// std::invalid_argument when a sweep is rejected (Courant number above 0.5, flow into closed
 /// cells or through the domain boundary).
 AdvectionResult advect_fluid(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                              const SweepMerging& merging, const std::vector<double>& indicator,
                              const Fluids& fluids, double dt, const FaceArray& velocity_step_start,
-                             std::vector<double>& c, FaceArray& velocity, FaceArray& face_mass,
-                             AdvectionWork& work);
+                             std::vector<double>& c, FaceArray& velocity,
+                             const FaceArray& face_mass_n, FaceArray& face_mass_np1,
+                             std::vector<double>& cell_mass_np1, AdvectionWork& work);
 
 } // namespace sloshkit::vof::detail

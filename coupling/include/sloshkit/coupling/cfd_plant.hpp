@@ -2,16 +2,16 @@
 // The CFD slosh plant: the two-phase VOF flow solver (vof_solver, docs/vof_solver.md) behind the
 // SloshPlant interface (slosh_plant.hpp, docs/coupling.md "The slosh plant interface").
 //
-// A coupling step [t, t + dt] sub-cycles FlowSolver::step with its own stability limits, in pairs
-// of steps (the VOF sweep order alternates between the two, cfd_plant.cpp); each sub-step sees the
-// frame motion interpolated linearly over the coupling step at the sub-step's start (the solver
-// evaluates the motion there). The returned loads are the time averages over the sub-steps of F,
-// M_O and of the slosh part from loads_from_total (per sub-step, with that sub-step's motion). F,
-// M_O are by default those of the fluid's discrete momentum balance (the rate of the momentum and
-// angular momentum that diagnostics() reports, cfd_plant.cpp), so that the coupled loop conserves
-// the total angular momentum; the wall integral of pressure and stress is the alternative
-// (CfdLoadEstimate::wall_integral) and is always available from last_wall_loads(). The slosh part
-// is
+// A coupling step [t, t + dt] sub-cycles FlowSolver::step in as few sub-steps as its stability
+// limits allow (each flow step is second order in its Strang-split sweeps on its own, so any count
+// will do; cfd_plant.cpp); each sub-step sees the frame motion interpolated linearly over the
+// coupling step at the sub-step's start (the solver evaluates the motion there). The returned loads
+// are the time averages over the sub-steps of F, M_O and of the slosh part from loads_from_total
+// (per sub-step, with that sub-step's motion). F, M_O are by default those of the fluid's discrete
+// momentum balance (the rate of the momentum and angular momentum that diagnostics() reports,
+// cfd_plant.cpp), so that the coupled loop conserves the total angular momentum; the wall integral
+// of pressure and stress is the alternative (CfdLoadEstimate::wall_integral) and is always
+// available from last_wall_loads(). The slosh part is
 //   F_s = F + m (a_O + w' x r_c0 + w x (w x r_c0)),  Gamma_s = M_O + J_0 w' + w x (J_0 w) + m r_c0
 //   x a_O.
 // The frozen part (m, r_c0, J_0 about O) is that of the whole fluid in the tank at t = 0 (cell

@@ -48,10 +48,11 @@ const char* to_string(TimeStepLimit limit);
 /// Wall-clock seconds spent in each phase of one step.
 struct PhaseTimes {
   double vof = 0.0;        ///< PLIC reconstruction and split advection of c
-  double momentum = 0.0;   ///< consistent momentum transport, viscous and body terms
+  double momentum = 0.0;   ///< viscous force, body acceleration, consistent momentum transport,
+                           ///< beta_f, curvature, capillary term and predictor
   double poisson = 0.0;    ///< pressure solve and velocity correction
-  double properties = 0.0; ///< masses, viscosities, dt limits, loads and checks (the rest)
-  double total = 0.0;
+  double properties = 0.0; ///< masses, viscosities, dt limits, loads and diagnostics
+  double total = 0.0;      ///< the whole step (with the copies and checks none of the above holds)
 };
 
 /// What one call of FlowSolver::step did.
