@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -62,6 +63,11 @@ std::string from_hex(const std::string& hex) {
   return bytes;
 }
 
+// Equal bits, not ==: the momenta of w = -0 and +0 may differ in the sign of a zero.
+bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0;
+}
+
 } // namespace
 
 FrozenLiquid frozen_fluid(const mesher::CutCellGrid& grid, const std::vector<double>& cell_mass) {
@@ -98,11 +104,46 @@ CfdPlant::CfdPlant(vof::FlowSolver solver, std::vector<double> initial_volume_fr
   if (!(initial_volume_ > 0.0)) {
     throw std::invalid_argument("CFD plant: the initial state holds no liquid");
   }
+  update_accepted_diagnostics(std::nullopt);
+}
+
+CfdPlant::FluidMassAndMomenta
+CfdPlant::mass_and_momenta(const vof::FluidState& state,
+                           const Eigen::Vector3d& angular_velocity) const {
+  const std::vector<double> mass = solver_.cell_masses(state);
+  FluidMassAndMomenta fluid;
+  fluid.angular_velocity = angular_velocity;
+  fluid.mass_properties = frozen_fluid(solver_.grid(), mass);
+  fluid.momenta = solver_.momenta(state, mass, angular_velocity);
+  return fluid;
+}
+
+CfdPlant::FluidMassAndMomenta
+CfdPlant::accepted_mass_and_momenta(const Eigen::Vector3d& angular_velocity) const {
+  return same_bits(accepted_fluid_.angular_velocity, angular_velocity)
+             ? accepted_fluid_
+             : mass_and_momenta(accepted_, angular_velocity);
+}
+
+void CfdPlant::update_accepted_diagnostics(const std::optional<FluidMassAndMomenta>& end_of_trial) {
+  const Eigen::Vector3d& w = motion_.angular_velocity;
+  accepted_fluid_ = end_of_trial && same_bits(end_of_trial->angular_velocity, w)
+                        ? *end_of_trial
+                        : mass_and_momenta(accepted_, w);
+  LiquidDiagnostics& d = accepted_diagnostics_;
+  d.centre_of_mass = accepted_fluid_.mass_properties.centre;
+  d.volume_error = (solver_.liquid_volume(accepted_) - initial_volume_) / initial_volume_;
+  d.has_momentum = true;
+  d.kinetic_energy = accepted_fluid_.momenta.kinetic_energy;
+  d.linear_momentum = accepted_fluid_.momenta.linear;
+  d.angular_momentum = accepted_fluid_.momenta.angular;
 }
 
 SloshLoads CfdPlant::start(const vof::FrameMotion& motion) {
   motion_ = motion;
   trial_motion_ = motion;
+  trial_end_fluid_.reset();
+  update_accepted_diagnostics(std::nullopt);
   // The pressure responds at once to w' and a_O (added mass), so the initial loads are those of a
   // flow step short enough to leave the fluid where it is (1e-9 s moves it by ~1e-9 |u| m); the
   // step is not committed. Wall-integrated: over so short a step the momentum difference of the
@@ -119,13 +160,16 @@ SloshLoads CfdPlant::start(const vof::FrameMotion& motion) {
 
 SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& start,
                              const vof::FrameMotion& end, double dt, SloshLoads& wall_mean) {
-  const mesher::CutCellGrid& grid = solver_.grid();
   SloshLoads mean;
   wall_mean = SloshLoads{};
   double t = 0.0;
   long substeps = 0;
-  std::vector<double> mass = solver_.cell_masses(state);
-  vof::FluidMomenta momenta = solver_.momenta(state, mass, start.angular_velocity);
+  const bool balance = estimate_ == CfdLoadEstimate::momentum_balance;
+  // The fluid at the start of the sub-step (momentum balance only).
+  std::optional<FluidMassAndMomenta> fluid;
+  if (balance) {
+    fluid = accepted_mass_and_momenta(start.angular_velocity);
+  }
   // Each flow sub-step is second order on its own (Strang-split sweeps), so the coupling step is
   // taken in as few sub-steps as the solver's stability limits allow: the first tries the whole
   // step; once a limit has cut one, the remainder is split evenly at that sub-step's length, so
@@ -153,13 +197,14 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
                                              report.wall_loads.moment_about_origin);
     Eigen::Vector3d force = wall.force;
     Eigen::Vector3d moment = wall.moment_about_origin;
-    if (estimate_ == CfdLoadEstimate::momentum_balance) {
+    if (balance) {
       // Balance over the sub-step with the motion the solver used (held from its start), the
       // rigid-rotation parts of P and L with w at either end, w x (.) by the trapezoid rule.
       const vof::FrameMotion next = interpolate(start, end, (t + report.dt) / dt);
-      mass = solver_.cell_masses(state);
-      const FrozenLiquid after = frozen_fluid(grid, mass);
-      const vof::FluidMomenta next_momenta = solver_.momenta(state, mass, next.angular_velocity);
+      const FluidMassAndMomenta after_step = mass_and_momenta(state, next.angular_velocity);
+      const FrozenLiquid& after = after_step.mass_properties;
+      const vof::FluidMomenta& momenta = fluid->momenta;
+      const vof::FluidMomenta& next_momenta = after_step.momenta;
       const Eigen::Vector3d& w_a = motion.angular_velocity;
       const Eigen::Vector3d& w_b = next.angular_velocity;
       const Eigen::Vector3d body = motion.gravity - motion.origin_acceleration;
@@ -168,7 +213,7 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
       moment = after.mass * after.centre.cross(body) -
                (next_momenta.angular - momenta.angular) / report.dt -
                0.5 * (w_a.cross(momenta.angular) + w_b.cross(next_momenta.angular));
-      momenta = next_momenta;
+      fluid = after_step;
     }
     const SloshLoads loads = loads_from_total(frozen_, motion, force, moment);
     mean.force += w * loads.force;
@@ -183,6 +228,7 @@ SloshLoads CfdPlant::advance(vof::FluidState& state, const vof::FrameMotion& sta
     ++substeps;
   }
   last_advance_substeps_ = substeps;
+  trial_end_fluid_ = fluid;
   return mean;
 }
 
@@ -218,20 +264,8 @@ void CfdPlant::accept() {
   statistics_.add_accepted(trial_statistics_);
   previous_ = trial_mean_;
   previous_lead_ = 0.5 * trial_dt_;
-}
-
-LiquidDiagnostics CfdPlant::diagnostics() const {
-  const std::vector<double> mass = solver_.cell_masses(accepted_);
-  const FrozenLiquid now = frozen_fluid(solver_.grid(), mass);
-  LiquidDiagnostics d;
-  d.centre_of_mass = now.centre;
-  d.volume_error = (solver_.liquid_volume(accepted_) - initial_volume_) / initial_volume_;
-  d.has_momentum = true;
-  const vof::FluidMomenta momenta = solver_.momenta(accepted_, mass, motion_.angular_velocity);
-  d.kinetic_energy = momenta.kinetic_energy;
-  d.linear_momentum = momenta.linear;
-  d.angular_momentum = momenta.angular;
-  return d;
+  update_accepted_diagnostics(trial_end_fluid_);
+  trial_end_fluid_.reset();
 }
 
 std::vector<double> CfdPlant::pad_pressures() const {
@@ -285,6 +319,8 @@ void CfdPlant::read_state(std::istream& in) {
   accepted_ = vof::read_checkpoint(fluid, solver_.grid());
   trial_ = accepted_;
   trial_motion_ = motion_;
+  trial_end_fluid_.reset();
+  update_accepted_diagnostics(std::nullopt);
 }
 
 } // namespace sloshkit::coupling

@@ -5,7 +5,9 @@
 //    the total angular momentum of structure, wheels and fluid (the fluid's own, from its faces)
 //    is conserved by the partitioned coupled step to 1e-6 (the demand of docs/coupling.md), with
 //    the plant's default momentum-balance loads; the wall-integrated loads are printed beside
-//    (their O(h) mismatch with the discrete momentum shows there).
+//    (their O(h) mismatch with the discrete momentum shows there);
+//  * diagnostics(), cached once per accepted state, equals the same quantities computed afresh
+//    from the accepted state after start, an unaccepted trial, accept and a checkpoint restore.
 #include "cfd_cylinder_tank.hpp"
 
 #include "sloshkit/coupling/cfd_plant.hpp"
@@ -143,6 +145,76 @@ TEST(CfdPlant, FlowStepStatisticsCountTheAcceptedSteps) {
   EXPECT_EQ(restored.flow_statistics().computed_steps, s.computed_steps);
   EXPECT_EQ(restored.flow_statistics().bound_by, s.bound_by);
   EXPECT_EQ(restored.flow_statistics().min_dt, s.min_dt);
+}
+
+// diagnostics() of `plant` computed afresh from its accepted state under the angular velocity w
+// (the plant caches them once per accepted state).
+LiquidDiagnostics recomputed_diagnostics(const CfdPlant& plant, double initial_volume,
+                                         const Eigen::Vector3d& w) {
+  const vof::FlowSolver& solver = plant.solver();
+  const std::vector<double> mass = solver.cell_masses(plant.state());
+  const vof::FluidMomenta momenta = solver.momenta(plant.state(), mass, w);
+  LiquidDiagnostics d;
+  d.centre_of_mass = frozen_fluid(solver.grid(), mass).centre;
+  d.volume_error = (solver.liquid_volume(plant.state()) - initial_volume) / initial_volume;
+  d.kinetic_energy = momenta.kinetic_energy;
+  d.linear_momentum = momenta.linear;
+  d.angular_momentum = momenta.angular;
+  return d;
+}
+
+// Exact equality: the cache must hold the very values the same functions give on the same state.
+void expect_same_diagnostics(const LiquidDiagnostics& cached, const LiquidDiagnostics& fresh,
+                             const char* when) {
+  SCOPED_TRACE(when);
+  EXPECT_TRUE(cached.has_momentum);
+  EXPECT_EQ(cached.centre_of_mass, fresh.centre_of_mass);
+  EXPECT_EQ(cached.volume_error, fresh.volume_error);
+  EXPECT_EQ(cached.kinetic_energy, fresh.kinetic_energy);
+  EXPECT_EQ(cached.linear_momentum, fresh.linear_momentum);
+  EXPECT_EQ(cached.angular_momentum, fresh.angular_momentum);
+}
+
+TEST(CfdPlant, DiagnosticsFollowTheAcceptedStateAndMotion) {
+  // Water sloshing in a spinning box: the momenta hold w x r, so a stale w or a stale state shows.
+  // Both load estimates (the momentum balance hands its step-end momenta to accept()).
+  mesher::CutCellGrid grid =
+      mesher::make_box_grid(Eigen::Vector3i(6, 6, 6), 0.01, Eigen::Vector3d(0.02, 0.05, -0.03));
+  const std::vector<double> c = lower_half_full(grid);
+  for (const CfdLoadEstimate estimate :
+       {CfdLoadEstimate::momentum_balance, CfdLoadEstimate::wall_integral}) {
+    SCOPED_TRACE(estimate == CfdLoadEstimate::momentum_balance ? "momentum balance"
+                                                               : "wall integral");
+    CfdPlant plant(vof::FlowSolver(grid, water_air()), c, estimate);
+    const double volume = plant.solver().liquid_volume(plant.state());
+    vof::FrameMotion a;
+    a.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+    a.origin_acceleration = Eigen::Vector3d(2.0, 0.0, 0.0);
+    a.angular_velocity = Eigen::Vector3d(0.1, -0.2, 0.3);
+    vof::FrameMotion b = a;
+    b.angular_velocity = Eigen::Vector3d(0.15, -0.1, 0.35);
+    plant.start(a);
+    expect_same_diagnostics(plant.diagnostics(),
+                            recomputed_diagnostics(plant, volume, a.angular_velocity), "start");
+    plant.trial_step(a, b, 0.02);
+    expect_same_diagnostics(plant.diagnostics(),
+                            recomputed_diagnostics(plant, volume, a.angular_velocity),
+                            "trial not accepted");
+    plant.accept();
+    expect_same_diagnostics(plant.diagnostics(),
+                            recomputed_diagnostics(plant, volume, b.angular_velocity), "accept");
+    plant.trial_step(b, b, 0.02);
+    plant.accept();
+    expect_same_diagnostics(plant.diagnostics(),
+                            recomputed_diagnostics(plant, volume, b.angular_velocity),
+                            "second accept");
+    std::stringstream stream;
+    plant.write_state(stream);
+    CfdPlant restored(vof::FlowSolver(grid, water_air()), c, estimate);
+    restored.read_state(stream);
+    expect_same_diagnostics(restored.diagnostics(), plant.diagnostics(), "restore");
+    EXPECT_GT(plant.diagnostics().kinetic_energy, 0.0) << "the test needs a moving fluid";
+  }
 }
 
 // A 7 kg spacecraft whose centre of mass, with the fluid's, is at O; it spins with the wheels spun

@@ -75,8 +75,9 @@ class CfdPlant final : public SloshPlant {
   void accept() override;
   /// Fluid centre of mass, liquid volume error (V - V_0)/V_0, kinetic energy relative to B and the
   /// momentum (linear, and angular about O) including the rigid rotation w x r, all from the cells
-  /// and faces of the accepted state.
-  LiquidDiagnostics diagnostics() const override;
+  /// and faces of the accepted state; computed once per accepted state (at accept(), start() and
+  /// read_state()), so asking again costs nothing.
+  LiquidDiagnostics diagnostics() const override { return accepted_diagnostics_; }
   /// The accepted fluid fields (vof::write_checkpoint, hex-encoded) and frame motion.
   void write_state(std::ostream& out) const override;
   void read_state(std::istream& in) override;
@@ -99,8 +100,23 @@ class CfdPlant final : public SloshPlant {
   const SloshLoads& last_mean_loads() const { return trial_mean_; }
 
  private:
-  // Sub-cycles the solver on `state` over [0, dt]; returns the mean loads of the chosen estimate
-  // and the wall-integrated ones in `wall_mean`.
+  // The mass properties and momenta of one fluid state, the momenta with the rigid rotation of
+  // one angular velocity w.
+  struct FluidMassAndMomenta {
+    Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(); // w, rad/s
+    FrozenLiquid mass_properties;
+    vof::FluidMomenta momenta;
+  };
+  FluidMassAndMomenta mass_and_momenta(const vof::FluidState& state,
+                                       const Eigen::Vector3d& angular_velocity) const;
+  // Those of the accepted state under `angular_velocity`: the cached ones when w has the same bits.
+  FluidMassAndMomenta accepted_mass_and_momenta(const Eigen::Vector3d& angular_velocity) const;
+  // Caches diagnostics() of the accepted state under motion_, from `end_of_trial` (those of the
+  // last trial's end state) when its w has the same bits as motion_'s.
+  void update_accepted_diagnostics(const std::optional<FluidMassAndMomenta>& end_of_trial);
+
+  // Sub-cycles the solver on `state` (the accepted state on entry) over [0, dt]; returns the mean
+  // loads of the chosen estimate and the wall-integrated ones in `wall_mean`.
   SloshLoads advance(vof::FluidState& state, const vof::FrameMotion& start,
                      const vof::FrameMotion& end, double dt, SloshLoads& wall_mean);
 
@@ -123,6 +139,9 @@ class CfdPlant final : public SloshPlant {
   long trial_substeps_ = 0;
   long total_substeps_ = 0;
   std::optional<vof::PadSampler> pads_;
+  FluidMassAndMomenta accepted_fluid_;                 // of accepted_ under motion_
+  LiquidDiagnostics accepted_diagnostics_;             // of accepted_ under motion_
+  std::optional<FluidMassAndMomenta> trial_end_fluid_; // of trial_'s end (momentum balance only)
 };
 
 } // namespace sloshkit::coupling
