@@ -2,16 +2,16 @@
 // The CFD slosh plant: the two-phase VOF flow solver (vof_solver, docs/vof_solver.md) behind the
 // SloshPlant interface (slosh_plant.hpp, docs/coupling.md "The slosh plant interface").
 //
-// A coupling step [t, t + dt] sub-cycles FlowSolver::step with its own stability limits, in pairs
-// of steps (the VOF sweep order alternates between the two, cfd_plant.cpp); each sub-step sees the
-// frame motion interpolated linearly over the coupling step at the sub-step's start (the solver
-// evaluates the motion there). The returned loads are the time averages over the sub-steps of F,
-// M_O and of the slosh part from loads_from_total (per sub-step, with that sub-step's motion). F,
-// M_O are by default those of the fluid's discrete momentum balance (the rate of the momentum and
-// angular momentum that diagnostics() reports, cfd_plant.cpp), so that the coupled loop conserves
-// the total angular momentum; the wall integral of pressure and stress is the alternative
-// (CfdLoadEstimate::wall_integral) and is always available from last_wall_loads(). The slosh part
-// is
+// A coupling step [t, t + dt] sub-cycles FlowSolver::step in as few sub-steps as its stability
+// limits allow (each flow step is second order in its Strang-split sweeps on its own, so any count
+// will do; cfd_plant.cpp); each sub-step sees the frame motion interpolated linearly over the
+// coupling step at the sub-step's start (the solver evaluates the motion there). The returned loads
+// are the time averages over the sub-steps of F, M_O and of the slosh part from loads_from_total
+// (per sub-step, with that sub-step's motion). F, M_O are by default those of the fluid's discrete
+// momentum balance (the rate of the momentum and angular momentum that diagnostics() reports,
+// cfd_plant.cpp), so that the coupled loop conserves the total angular momentum; the wall integral
+// of pressure and stress is the alternative (CfdLoadEstimate::wall_integral) and is always
+// available from last_wall_loads(). The slosh part is
 //   F_s = F + m (a_O + w' x r_c0 + w x (w x r_c0)),  Gamma_s = M_O + J_0 w' + w x (J_0 w) + m r_c0
 //   x a_O.
 // The frozen part (m, r_c0, J_0 about O) is that of the whole fluid in the tank at t = 0 (cell
@@ -75,8 +75,9 @@ class CfdPlant final : public SloshPlant {
   void accept() override;
   /// Fluid centre of mass, liquid volume error (V - V_0)/V_0, kinetic energy relative to B and the
   /// momentum (linear, and angular about O) including the rigid rotation w x r, all from the cells
-  /// and faces of the accepted state.
-  LiquidDiagnostics diagnostics() const override;
+  /// and faces of the accepted state; computed once per accepted state (at accept(), start() and
+  /// read_state()), so asking again costs nothing.
+  LiquidDiagnostics diagnostics() const override { return accepted_diagnostics_; }
   /// The accepted fluid fields (vof::write_checkpoint, hex-encoded) and frame motion.
   void write_state(std::ostream& out) const override;
   void read_state(std::istream& in) override;
@@ -99,8 +100,23 @@ class CfdPlant final : public SloshPlant {
   const SloshLoads& last_mean_loads() const { return trial_mean_; }
 
  private:
-  // Sub-cycles the solver on `state` over [0, dt]; returns the mean loads of the chosen estimate
-  // and the wall-integrated ones in `wall_mean`.
+  // The mass properties and momenta of one fluid state, the momenta with the rigid rotation of
+  // one angular velocity w.
+  struct FluidMassAndMomenta {
+    Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(); // w, rad/s
+    FrozenLiquid mass_properties;
+    vof::FluidMomenta momenta;
+  };
+  FluidMassAndMomenta mass_and_momenta(const vof::FluidState& state,
+                                       const Eigen::Vector3d& angular_velocity) const;
+  // Those of the accepted state under `angular_velocity`: the cached ones when w has the same bits.
+  FluidMassAndMomenta accepted_mass_and_momenta(const Eigen::Vector3d& angular_velocity) const;
+  // Caches diagnostics() of the accepted state under motion_, from `end_of_trial` (those of the
+  // last trial's end state) when its w has the same bits as motion_'s.
+  void update_accepted_diagnostics(const std::optional<FluidMassAndMomenta>& end_of_trial);
+
+  // Sub-cycles the solver on `state` (the accepted state on entry) over [0, dt]; returns the mean
+  // loads of the chosen estimate and the wall-integrated ones in `wall_mean`.
   SloshLoads advance(vof::FluidState& state, const vof::FrameMotion& start,
                      const vof::FrameMotion& end, double dt, SloshLoads& wall_mean);
 
@@ -123,6 +139,9 @@ class CfdPlant final : public SloshPlant {
   long trial_substeps_ = 0;
   long total_substeps_ = 0;
   std::optional<vof::PadSampler> pads_;
+  FluidMassAndMomenta accepted_fluid_;                 // of accepted_ under motion_
+  LiquidDiagnostics accepted_diagnostics_;             // of accepted_ under motion_
+  std::optional<FluidMassAndMomenta> trial_end_fluid_; // of trial_'s end (momentum balance only)
 };
 
 } // namespace sloshkit::coupling
