@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -66,6 +67,12 @@ struct IdentifyOptions {
   double threshold = 0.05;
   std::string optimizer = "stlsq";
   std::string derivative = "finite_difference";
+  std::vector<std::string> derivative_columns; // given state derivatives, one per state
+  int sg_window = 2 * id::DerivativeOptions{}.half_window + 1;
+  int sg_order = id::DerivativeOptions{}.polynomial_order;
+  bool sg_given = false;
+  double ridge = 0.0;
+  bool no_constant = false;
   bool weak = false;
   int weak_window = 101;
   int cv_folds = 0;
@@ -77,6 +84,9 @@ struct IdentifyOptions {
   double min_frequency = 0.0;
   double split_time = std::numeric_limits<double>::quiet_NaN(); // NaN: no --split-time
   bool split_time_given = false;
+  double from = -std::numeric_limits<double>::infinity(); // --from / --to: the time window kept
+  double to = std::numeric_limits<double>::infinity();
+  bool window_given = false;
   std::string output;
 };
 
@@ -122,7 +132,8 @@ model_columns(const IdentifyOptions& options, const table::NumericTable& history
       }
     }
   } else {
-    for (const auto* names : {&options.states, &options.inputs, &options.channels}) {
+    for (const auto* names :
+         {&options.states, &options.inputs, &options.channels, &options.derivative_columns}) {
       for (const std::string& name : *names) {
         columns.emplace_back(name, std::nullopt);
       }
@@ -170,6 +181,33 @@ id::Dataset load_history(const std::string& path, const IdentifyOptions& options
                     " s (linear interpolation; set --dt to choose)");
   }
   return uniform;
+}
+
+// --from / --to: the samples with from <= t <= to, at least 3 of them.
+id::Dataset windowed(const id::Dataset& data, const IdentifyOptions& options) {
+  if (!options.window_given) {
+    return data;
+  }
+  const Eigen::VectorXd t = data.column(options.time);
+  Eigen::Index inside = 0;
+  for (Eigen::Index i = 0; i < t.size(); ++i) {
+    inside += t(i) >= options.from && t(i) <= options.to ? 1 : 0;
+  }
+  if (inside < 3) {
+    throw InputError("--from " + fixed(options.from, 6) + " --to " + fixed(options.to, 6) +
+                     " keeps " + std::to_string(inside) + " samples of " + data.source +
+                     ", whose time runs from " + fixed(t(0), 6) + " s to " +
+                     fixed(t(t.size() - 1), 6) + " s; a history needs at least 3");
+  }
+  id::Dataset out = id::time_window(data, options.time, options.from, options.to);
+  // A window that cuts the start is named like the test part of a split: it starts mid-record.
+  if (options.from > t(0)) {
+    out.source += " (t >= " + fixed(options.from, 6) + " s)";
+  }
+  if (options.to < t(t.size() - 1)) {
+    out.source += " (t <= " + fixed(options.to, 6) + " s)";
+  }
+  return out;
 }
 
 // --split-time T must be a finite time inside the history: first time < T < last time.
@@ -246,13 +284,17 @@ struct Histories {
 
 Histories load_histories(const IdentifyOptions& options) {
   Histories h;
+  if (options.window_given && !(options.from < options.to)) {
+    throw InputError("--from " + fixed(options.from, 6) + " --to " + fixed(options.to, 6) +
+                     ": the time window needs from < to");
+  }
   for (const std::string& path : options.train) {
-    id::Dataset data = load_history(path, options, h.notes);
+    id::Dataset data = windowed(load_history(path, options, h.notes), options);
     if (options.split_time_given) {
       check_split_time(options, data);
       auto [before, after] = id::split_at_time(data, options.time, options.split_time);
-      before.source = path + " (t < " + fixed(options.split_time, 6) + " s)";
-      after.source = path + " (t >= " + fixed(options.split_time, 6) + " s)";
+      before.source = data.source + " (t < " + fixed(options.split_time, 6) + " s)";
+      after.source = data.source + " (t >= " + fixed(options.split_time, 6) + " s)";
       h.train.push_back(before);
       h.test.push_back(after);
     } else {
@@ -260,7 +302,7 @@ Histories load_histories(const IdentifyOptions& options) {
     }
   }
   for (const std::string& path : options.test) {
-    h.test.push_back(load_history(path, options, h.notes));
+    h.test.push_back(windowed(load_history(path, options, h.notes), options));
   }
   return h;
 }
@@ -274,7 +316,7 @@ id::EmmHistory emm_history(const id::Dataset& data, const IdentifyOptions& optio
     h.rate_derivative = data.column(options.rate_derivative);
   }
   h.torque = data.column(options.torque);
-  if (std::isfinite(options.split_time) && h.time(0) > 0.0) {
+  if ((std::isfinite(options.split_time) || options.window_given) && h.time(0) > 0.0) {
     h.time = h.time.array() - h.time(0);
   }
   return h;
@@ -400,28 +442,115 @@ std::vector<std::string> run_emm(const IdentifyOptions& options, const Histories
   return failures;
 }
 
-void run_sindy(const IdentifyOptions& options, const Histories& histories, OutputFiles& files,
-               std::ostream& report, std::vector<Scored>& scored) {
+// Refuses the SINDy settings that contradict each other or are out of range.
+void check_sindy_options(const IdentifyOptions& options) {
   if (options.states.empty()) {
     throw InputError("--model sindy needs --states (the columns whose derivatives are modelled)");
   }
+  if (!options.derivative_columns.empty()) {
+    if (options.derivative_columns.size() != options.states.size()) {
+      throw InputError("--derivative-columns names " +
+                       std::to_string(options.derivative_columns.size()) + " columns for " +
+                       std::to_string(options.states.size()) +
+                       " --states; give one derivative column per state, in the same order");
+    }
+    if (options.weak) {
+      throw InputError("--derivative-columns and --weak exclude each other: the weak form "
+                       "never uses derivatives");
+    }
+  }
+  if (options.sg_given) {
+    if (options.derivative != "savitzky_golay") {
+      throw InputError("--sg-window and --sg-order apply to --derivative savitzky_golay, not " +
+                       options.derivative);
+    }
+    if (options.sg_window < 3 || options.sg_window % 2 == 0) {
+      throw InputError("--sg-window " + std::to_string(options.sg_window) +
+                       ": the Savitzky-Golay window must be an odd number of samples >= 3");
+    }
+    if (options.sg_order < 1 || options.sg_order >= options.sg_window) {
+      throw InputError("--sg-order " + std::to_string(options.sg_order) +
+                       ": the Savitzky-Golay polynomial order must be >= 1 (a derivative) and "
+                       "below the window (" +
+                       std::to_string(options.sg_window) + " samples)");
+    }
+  }
+  if (!std::isfinite(options.ridge) || options.ridge < 0.0) {
+    throw InputError("--ridge " + fixed(options.ridge, 6) +
+                     ": the ridge weight must be a finite number >= 0");
+  }
+  if (options.ridge > 0.0 && options.optimizer != "stlsq") {
+    throw InputError("--ridge applies to --optimizer stlsq (SR3 has its own relaxation)");
+  }
+}
+
+// Terms kept per threshold (SindyModel::path): the user sees which terms a threshold drops.
+void write_threshold_path(std::ostream& report, const id::SindyModel& model) {
+  const bool cv = !model.cv_errors.empty();
+  report << "### Threshold path\n\nThe model refitted on all rows at every threshold "
+            "(normalised: the share of a derivative's RMS one term must explain); terms kept per "
+            "equation, and the terms dropped on the way from the threshold above."
+         << (cv ? " CV error: mean normalised validation MSE." : "") << "\n\n| threshold |";
+  for (const std::string& s : model.state_names) {
+    report << " " << s << "' terms |";
+  }
+  report << (cv ? " CV error |" : "") << " dropped |\n|---|";
+  for (std::size_t i = 0; i < model.state_names.size() + (cv ? 2 : 1); ++i) {
+    report << "---|";
+  }
+  report << "\n";
+  for (std::size_t k = 0; k < model.path_thresholds.size(); ++k) {
+    const Eigen::MatrixXd& xi = model.path_coefficients[k];
+    report << "| " << fixed(model.path_thresholds[k], 4)
+           << (model.path_thresholds[k] == model.threshold ? " (used)" : "") << " |";
+    for (Eigen::Index i = 0; i < xi.cols(); ++i) {
+      report << " " << (xi.col(i).array() != 0.0).count() << " |";
+    }
+    if (cv) {
+      report << " " << fixed(model.cv_errors[k], 4) << " |";
+    }
+    std::string dropped;
+    for (Eigen::Index i = 0; k > 0 && i < xi.cols(); ++i) {
+      for (Eigen::Index j = 0; j < xi.rows(); ++j) {
+        if (model.path_coefficients[k - 1](j, i) != 0.0 && xi(j, i) == 0.0) {
+          dropped += (dropped.empty() ? "" : ", ") +
+                     model.state_names[static_cast<std::size_t>(i)] +
+                     "': " + model.feature_names[static_cast<std::size_t>(j)];
+        }
+      }
+    }
+    report << " " << (dropped.empty() ? "-" : dropped) << " |\n";
+  }
+  report << "\n";
+}
+
+// Returns a message per history whose simulation diverged; the model file is staged regardless,
+// so the fitted coefficients are never lost.
+std::vector<std::string> run_sindy(const IdentifyOptions& options, const Histories& histories,
+                                   OutputFiles& files, std::ostream& report,
+                                   std::vector<Scored>& scored) {
+  check_sindy_options(options);
   id::SindyOptions sindy;
   sindy.state_names = options.states;
   sindy.input_names = options.inputs;
   sindy.library.polynomial_degree = options.degree;
   sindy.library.fourier_harmonics = options.fourier;
+  sindy.library.include_constant = !options.no_constant;
   std::vector<std::string> variables = options.states;
   variables.insert(variables.end(), options.inputs.begin(), options.inputs.end());
   for (const std::string& text : options.terms) {
     sindy.library.custom_terms.push_back(id::parse_custom_term(text, variables));
   }
   sindy.threshold = options.threshold;
+  sindy.ridge = options.ridge;
+  sindy.threshold_path = true;
   sindy.optimizer =
       options.optimizer == "sr3" ? id::SindyOptimizer::sr3 : id::SindyOptimizer::stlsq;
-  sindy.derivative.method =
-      options.derivative == "savitzky_golay"    ? id::DerivativeMethod::savitzky_golay
-      : options.derivative == "total_variation" ? id::DerivativeMethod::total_variation
-                                                : id::DerivativeMethod::finite_difference;
+  sindy.derivative.method = options.derivative == "savitzky_golay"
+                                ? id::DerivativeMethod::savitzky_golay
+                                : id::DerivativeMethod::finite_difference;
+  sindy.derivative.half_window = (options.sg_window - 1) / 2;
+  sindy.derivative.polynomial_order = options.sg_order;
   sindy.weak_form = options.weak;
   sindy.weak_window_samples = options.weak_window;
   sindy.cross_validation_folds = options.cv_folds;
@@ -432,6 +561,9 @@ void run_sindy(const IdentifyOptions& options, const Histories& histories, Outpu
     h.states = id::select_columns(d, options.states).values;
     h.inputs = options.inputs.empty() ? Eigen::MatrixXd(h.time.size(), 0)
                                       : id::select_columns(d, options.inputs).values;
+    if (!options.derivative_columns.empty()) {
+      h.state_derivatives = id::select_columns(d, options.derivative_columns).values;
+    }
     return h;
   };
   std::vector<id::SindyHistory> train;
@@ -458,8 +590,17 @@ void run_sindy(const IdentifyOptions& options, const Histories& histories, Outpu
   });
   report << "## Model: SINDy" << (options.inputs.empty() ? "" : " with control") << "\n\n";
   report << "Threshold " << model.threshold << (options.cv_folds >= 2 ? " (cross-validated)" : "")
-         << ", fit " << fixed(seconds, 3) << " s.\n\n```\n"
+         << ", fit " << fixed(seconds, 3) << " s; derivatives "
+         << (options.weak                          ? "none (weak form)"
+             : !options.derivative_columns.empty() ? "given (--derivative-columns)"
+             : options.derivative == "savitzky_golay"
+                 ? "Savitzky-Golay, order " + std::to_string(options.sg_order) + " over " +
+                       std::to_string(options.sg_window) + " samples"
+                 : "second-order finite differences")
+         << (options.no_constant ? "; no constant term" : "")
+         << (options.ridge > 0.0 ? "; ridge " + fixed(options.ridge, 6) : "") << ".\n\n```\n"
          << model.equations() << "```\n\n";
+  write_threshold_path(report, model);
   if (model.inclusion_probability.size() != 0) {
     report << "| term | ";
     for (const std::string& s : model.state_names) {
@@ -484,9 +625,19 @@ void run_sindy(const IdentifyOptions& options, const Histories& histories, Outpu
     training_peak = std::max(training_peak, h.inputs.size() ? h.inputs.cwiseAbs().maxCoeff()
                                                             : h.states.cwiseAbs().maxCoeff());
   }
+  std::vector<std::string> failures;
   auto score_all = [&](const id::Dataset& d, const std::string& role) {
     const id::SindyHistory h = to_history(d);
-    const Eigen::MatrixXd simulated = model.simulate(h.states.row(0).transpose(), h.time, h.inputs);
+    Eigen::MatrixXd simulated;
+    try {
+      simulated = model.simulate(h.states.row(0).transpose(), h.time, h.inputs);
+    } catch (const std::runtime_error& e) {
+      // A model that diverges is unusable for that history, but its coefficients are kept.
+      report << "**Simulation failed** (" << role << " history `" << d.source << "`): " << e.what()
+             << "; the model file keeps the fitted coefficients.\n\n";
+      failures.push_back("the SINDy model's simulation of " + d.source + " failed: " + e.what());
+      return;
+    }
     for (std::size_t i = 0; i < options.states.size(); ++i) {
       const auto c = static_cast<Eigen::Index>(i);
       Scored s = make_scored(d.source, role, options.states[i], d.unit(options.states[i]), h.time,
@@ -506,6 +657,7 @@ void run_sindy(const IdentifyOptions& options, const Histories& histories, Outpu
     score_all(d, "held-out");
   }
   report << "Every history is simulated (RK4) from its first state with its measured inputs.\n\n";
+  return failures;
 }
 
 // Returns the fit's failure (dmd_failure), empty when the model file was staged.
@@ -533,6 +685,7 @@ std::vector<std::string> run_dmd(const IdentifyOptions& options, const Histories
   Eigen::VectorXd frequencies;
   Eigen::VectorXd damping;
   Eigen::VectorXcd eigenvalues;
+  Eigen::VectorXcd continuous;
   std::function<Eigen::MatrixXd(const id::Dataset&)> predict;
   std::string failure;
   const auto start = std::chrono::steady_clock::now();
@@ -543,6 +696,7 @@ std::vector<std::string> run_dmd(const IdentifyOptions& options, const Histories
     frequencies = model.frequencies_hz();
     damping = model.damping_ratios();
     eigenvalues = model.eigenvalues;
+    continuous = model.continuous_eigenvalues();
     model_text << std::setprecision(17) << "# DMDc, dt = " << dt << " s: x_k+1 = A x_k + B u_k\n"
                << "# A\n"
                << model.state_matrix << "\n# B\n"
@@ -564,6 +718,7 @@ std::vector<std::string> run_dmd(const IdentifyOptions& options, const Histories
     frequencies = model.frequencies_hz();
     damping = model.damping_ratios();
     eigenvalues = model.eigenvalues;
+    continuous = model.continuous_eigenvalues();
     model_text << std::setprecision(17) << "# DMD (" << options.dmd_variant << "), dt = " << dt
                << " s, rank " << model.rank << ", delays " << model.delays
                << ", reconstruction error " << model.reconstruction_error
@@ -590,11 +745,16 @@ std::vector<std::string> run_dmd(const IdentifyOptions& options, const Histories
   if (!failure.empty()) {
     report << "**Failed:** " << failure << "; no model file is written.\n\n";
   }
-  report << "| eigenvalue | frequency [Hz] | damping ratio |\n|---|---|---|\n";
+  // Continuous s = log(lambda) / dt beside the discrete lambda: what a physical mode is.
+  report << "Continuous eigenvalue s = log(lambda) / dt, frequency = abs(Im s) / (2 pi), damping "
+            "ratio = -Re s / abs(s).\n\n| discrete eigenvalue | continuous eigenvalue [1/s] | "
+            "frequency [Hz] | damping ratio |\n|---|---|---|---|\n";
+  const auto complex_text = [](std::complex<double> z) {
+    return fixed(z.real(), 8) + (z.imag() < 0 ? " - " : " + ") + fixed(std::abs(z.imag()), 8) + "i";
+  };
   for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
-    report << "| " << fixed(eigenvalues(i).real(), 8) << (eigenvalues(i).imag() < 0 ? " - " : " + ")
-           << fixed(std::abs(eigenvalues(i).imag()), 8) << "i | " << fixed(frequencies(i), 6)
-           << " | " << fixed(damping(i), 5) << " |\n";
+    report << "| " << complex_text(eigenvalues(i)) << " | " << complex_text(continuous(i)) << " | "
+           << fixed(frequencies(i), 6) << " | " << fixed(damping(i), 5) << " |\n";
   }
   report << "\n";
   const double training_peak = data.cwiseAbs().maxCoeff();
@@ -646,7 +806,7 @@ void run_identify(const IdentifyOptions& options) {
   if (options.model == "four_coefficient" || options.model == "spring_mass") {
     failures = run_emm(options, histories, files, report, scored);
   } else if (options.model == "sindy") {
-    run_sindy(options, histories, files, report, scored);
+    failures = run_sindy(options, histories, files, report, scored);
   } else {
     failures = run_dmd(options, histories, files, report, scored);
   }
@@ -666,8 +826,11 @@ void run_identify(const IdentifyOptions& options) {
     for (const std::string& failure : failures) {
       message += (message.empty() ? "" : "; ") + failure;
     }
-    throw std::runtime_error(message + "; no model file written (see " +
-                             (fs::path(options.output) / "report.md").string() + ")");
+    // SINDy writes its model file whatever its simulations did; the others only a usable fit.
+    throw std::runtime_error(
+        message +
+        (options.model == "sindy" ? "; the model file is written" : "; no model file written") +
+        " (see " + (fs::path(options.output) / "report.md").string() + ")");
   }
 }
 
@@ -732,8 +895,40 @@ void add_identify_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--optimizer", options->optimizer, "SINDy: stlsq or sr3")
       ->check(CLI::IsMember({"stlsq", "sr3"}));
-  cmd->add_option("--derivative", options->derivative, "SINDy: derivative method")
-      ->check(CLI::IsMember({"finite_difference", "savitzky_golay", "total_variation"}));
+  cmd->add_option("--derivative", options->derivative,
+                  "SINDy: derivative method, finite_difference or savitzky_golay")
+      ->check(CLI::Validator(
+          [](const std::string& value) -> std::string {
+            if (value == "total_variation") {
+              return "total_variation is not offered: its regulariser assumes a piecewise-"
+                     "constant derivative and its weight has no data-independent default; for "
+                     "noisy data use savitzky_golay (--sg-window, --sg-order) or --weak";
+            }
+            return value == "finite_difference" || value == "savitzky_golay"
+                       ? std::string()
+                       : value + " is not a derivative method; allowed: finite_difference, "
+                                 "savitzky_golay";
+          },
+          "finite_difference|savitzky_golay"))
+      ->capture_default_str();
+  cmd->add_option("--derivative-columns", options->derivative_columns,
+                  "SINDy: columns holding the states' known derivatives, one per --states entry")
+      ->delimiter(',');
+  CLI::Option* sg_window = cmd->add_option("--sg-window", options->sg_window,
+                                           "SINDy savitzky_golay: window, an odd number of samples")
+                               ->capture_default_str();
+  CLI::Option* sg_order = cmd->add_option("--sg-order", options->sg_order,
+                                          "SINDy savitzky_golay: polynomial order (< window)")
+                              ->capture_default_str();
+  cmd->add_option("--ridge", options->ridge,
+                  "SINDy stlsq: ridge weight on the normalised coefficients (0: plain least "
+                  "squares)")
+      ->capture_default_str();
+  cmd->add_flag("--no-constant", options->no_constant, "SINDy: leave the constant term out");
+  CLI::Option* from = cmd->add_option(
+      "--from", options->from, "Keep only the samples at t >= this time of every history [s]");
+  CLI::Option* to = cmd->add_option("--to", options->to,
+                                    "Keep only the samples at t <= this time of every history [s]");
   cmd->add_flag("--weak", options->weak, "SINDy: weak (integral) form");
   cmd->add_option("--weak-window", options->weak_window, "SINDy: samples per weak-form window");
   cmd->add_option("--cv-folds", options->cv_folds, "SINDy: choose the threshold by K-fold CV")
@@ -748,8 +943,16 @@ void add_identify_command(CLI::App& app) {
                   "DMD: exact, forward_backward, "
                   "total_least_squares")
       ->check(CLI::IsMember({"exact", "forward_backward", "total_least_squares"}));
-  cmd->callback([options, split_time] {
+  cmd->callback([options, split_time, sg_window, sg_order, from, to] {
     options->split_time_given = split_time->count() > 0;
+    options->sg_given = sg_window->count() + sg_order->count() > 0;
+    options->window_given = from->count() + to->count() > 0;
+    for (const auto& [option, value] : {std::pair{from, options->from}, {to, options->to}}) {
+      if (option->count() > 0 && !std::isfinite(value)) {
+        throw InputError(option->get_name() + " " + fixed(value, 6) +
+                         ": the time window's ends must be finite numbers of seconds");
+      }
+    }
     run_identify(*options);
   });
 }

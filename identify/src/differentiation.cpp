@@ -1,8 +1,7 @@
-// Finite differences, Savitzky-Golay and total-variation regularised differentiation.
+// Finite differences and Savitzky-Golay differentiation.
 // Equations and references in differentiation.hpp.
 #include "sloshkit/identify/differentiation.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -73,93 +72,6 @@ Eigen::VectorXd savitzky_golay_weights(int lo, int hi, int order, int derivative
   return (evaluate.transpose() * pseudo_inverse).transpose() / std::pow(dt, derivative);
 }
 
-// Trapezoidal cumulative integral (A u)_i = int_0^{t_i} u, and its adjoint.
-Eigen::VectorXd integrate(const Eigen::VectorXd& u, double dt) {
-  Eigen::VectorXd out(u.size());
-  out(0) = 0.0;
-  for (Eigen::Index i = 1; i < u.size(); ++i) {
-    out(i) = out(i - 1) + 0.5 * dt * (u(i - 1) + u(i));
-  }
-  return out;
-}
-
-Eigen::VectorXd integrate_adjoint(const Eigen::VectorXd& r, double dt) {
-  // u_0 enters every (A u)_i, i >= 1, with weight dt/2; u_j (j >= 1) enters (A u)_j with dt/2 and
-  // every later (A u)_i with dt.
-  const Eigen::Index n = r.size();
-  Eigen::VectorXd out(n);
-  double tail = 0.0; // sum_{i > j} r_i
-  for (Eigen::Index j = n - 1; j >= 1; --j) {
-    out(j) = 0.5 * dt * r(j) + dt * tail;
-    tail += r(j);
-  }
-  out(0) = 0.5 * dt * tail;
-  return out;
-}
-
-Eigen::VectorXd total_variation(const Eigen::VectorXd& f, double dt, double alpha_relative,
-                                int iterations) {
-  const Eigen::Index n = f.size();
-  if (n < 3) {
-    throw std::invalid_argument("total-variation differentiation needs at least 3 samples");
-  }
-  const Eigen::VectorXd data = f.array() - f(0);
-  // Scale-free weight: alpha |D u| and |A u - f|^2 both carry units of f^2 when alpha is
-  // tv_alpha * n * rms(f) * T, so tv_alpha compares with the squared relative noise level.
-  const double span = dt * static_cast<double>(n - 1);
-  const double rms = std::max(data.norm() / std::sqrt(static_cast<double>(n)), 1e-300);
-  const double alpha = alpha_relative * static_cast<double>(n) * rms * span;
-  Eigen::VectorXd u = finite_difference(f, dt, 2);
-  const double epsilon = 1e-6 * std::max(u.cwiseAbs().maxCoeff(), 1e-300);
-  for (int iteration = 0; iteration < iterations; ++iteration) {
-    // weights of the lagged diffusivity L = D^T diag(1/sqrt((D u)^2 + eps^2)) D / dt.
-    Eigen::VectorXd weight(n - 1);
-    for (Eigen::Index i = 0; i + 1 < n; ++i) {
-      const double du = u(i + 1) - u(i);
-      weight(i) = 1.0 / std::sqrt(du * du + epsilon * epsilon);
-    }
-    auto apply_l = [&](const Eigen::VectorXd& v) {
-      Eigen::VectorXd out = Eigen::VectorXd::Zero(n);
-      for (Eigen::Index i = 0; i + 1 < n; ++i) {
-        const double flux = weight(i) * (v(i + 1) - v(i));
-        out(i) -= flux;
-        out(i + 1) += flux;
-      }
-      return out;
-    };
-    auto apply_h = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-      return integrate_adjoint(integrate(v, dt), dt) + alpha * apply_l(v);
-    };
-    const Eigen::VectorXd gradient =
-        integrate_adjoint(integrate(u, dt) - data, dt) + alpha * apply_l(u);
-    // Conjugate gradients for H s = -g, Jacobi-preconditioned.
-    Eigen::VectorXd diagonal(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double left = i > 0 ? weight(i - 1) : 0.0;
-      const double right = i + 1 < n ? weight(i) : 0.0;
-      diagonal(i) = alpha * (left + right) + dt * dt * static_cast<double>(n - i);
-    }
-    Eigen::VectorXd step = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd residual = -gradient;
-    Eigen::VectorXd z = residual.cwiseQuotient(diagonal);
-    Eigen::VectorXd direction = z;
-    double rz = residual.dot(z);
-    const double stop = 1e-10 * gradient.norm();
-    for (int k = 0; k < 400 && residual.norm() > stop; ++k) {
-      const Eigen::VectorXd h_direction = apply_h(direction);
-      const double step_length = rz / direction.dot(h_direction);
-      step += step_length * direction;
-      residual -= step_length * h_direction;
-      z = residual.cwiseQuotient(diagonal);
-      const double rz_new = residual.dot(z);
-      direction = z + (rz_new / rz) * direction;
-      rz = rz_new;
-    }
-    u += step;
-  }
-  return u;
-}
-
 } // namespace
 
 Eigen::VectorXd savitzky_golay(const Eigen::VectorXd& signal, double dt, int half_window,
@@ -208,9 +120,6 @@ Eigen::MatrixXd differentiate(const Eigen::MatrixXd& signal, double dt,
       break;
     case DerivativeMethod::savitzky_golay:
       out.col(j) = savitzky_golay(f, dt, options.half_window, options.polynomial_order, 1);
-      break;
-    case DerivativeMethod::total_variation:
-      out.col(j) = total_variation(f, dt, options.tv_alpha, options.tv_iterations);
       break;
     }
   }

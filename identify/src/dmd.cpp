@@ -223,6 +223,9 @@ DmdModel fit_dmd(const Eigen::MatrixXd& data, double dt, const DmdOptions& optio
   return model;
 }
 
+Eigen::VectorXcd DmdcModel::continuous_eigenvalues() const {
+  return to_continuous(eigenvalues, dt);
+}
 Eigen::VectorXd DmdcModel::frequencies_hz() const {
   return frequencies(eigenvalues, dt);
 }

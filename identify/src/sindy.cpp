@@ -154,6 +154,16 @@ Eigen::MatrixXd rows_of(const Eigen::MatrixXd& m, const std::vector<Eigen::Index
   return out;
 }
 
+// 25 log-spaced thresholds from 1e-4 to 1 (normalised: from a term explaining 0.01 % of a
+// target's RMS to one explaining all of it).
+std::vector<double> default_thresholds() {
+  std::vector<double> grid;
+  for (int i = 0; i < 25; ++i) {
+    grid.push_back(std::pow(10.0, -4.0 + 4.0 * i / 24.0));
+  }
+  return grid;
+}
+
 std::string format_number(double value, int precision) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(precision) << value;
@@ -207,9 +217,7 @@ SindyModel fit_sindy(const std::vector<SindyHistory>& histories, const SindyOpti
   if (options.cross_validation_folds >= 2) {
     model.cv_thresholds = options.cv_thresholds;
     if (model.cv_thresholds.empty()) {
-      for (int i = 0; i < 25; ++i) {
-        model.cv_thresholds.push_back(std::pow(10.0, -4.0 + 4.0 * i / 24.0));
-      }
+      model.cv_thresholds = default_thresholds();
     }
     const int folds = options.cross_validation_folds;
     if (rows < 2 * folds * theta.cols()) {
@@ -243,6 +251,25 @@ SindyModel fit_sindy(const std::vector<SindyHistory>& histories, const SindyOpti
       if (model.cv_errors[i] <= 1.1 * best + 1e-14) {
         model.threshold = model.cv_thresholds[i];
       }
+    }
+  }
+
+  const auto to_physical = [&](const Eigen::MatrixXd& xi) -> Eigen::MatrixXd {
+    return column_scale.cwiseInverse().asDiagonal() * xi * target_scale.asDiagonal();
+  };
+  if (options.threshold_path) {
+    model.path_thresholds = model.cv_thresholds;
+    if (model.path_thresholds.empty()) {
+      model.path_thresholds = default_thresholds();
+      model.path_thresholds.push_back(model.threshold);
+      std::sort(model.path_thresholds.begin(), model.path_thresholds.end());
+      model.path_thresholds.erase(
+          std::unique(model.path_thresholds.begin(), model.path_thresholds.end()),
+          model.path_thresholds.end());
+    }
+    for (const double threshold : model.path_thresholds) {
+      model.path_coefficients.push_back(
+          to_physical(solve_normalised(theta, target, threshold, options)));
     }
   }
 
@@ -280,8 +307,7 @@ SindyModel fit_sindy(const std::vector<SindyHistory>& histories, const SindyOpti
   } else {
     xi_normalised = solve_normalised(theta, target, model.threshold, options);
   }
-  model.coefficients =
-      column_scale.cwiseInverse().asDiagonal() * xi_normalised * target_scale.asDiagonal();
+  model.coefficients = to_physical(xi_normalised);
   return model;
 }
 

@@ -19,6 +19,9 @@ sloshkit_add_test(NAME identify_command_test
   SOURCES identify_command_test.cpp ${PROJECT_SOURCE_DIR}/cli/src/cmd_identify.cpp
   LIBS sloshkit::identify sloshkit::case_file CLI11::CLI11 LABELS validation RUNS_SLOSH)
 target_include_directories(identify_command_test PRIVATE ${PROJECT_SOURCE_DIR}/cli/src)
+# The SINDy and DMD settings of `slosh identify`, through the binary, against analytic answers.
+sloshkit_add_test(NAME identify_options_test SOURCES identify_options_test.cpp
+  LIBS sloshkit::identify LABELS validation RUNS_SLOSH)
 # Polynomial NARX in free run against an independent RK4 integrator with rate products.
 sloshkit_add_test(NAME identify_narx_test SOURCES narx_test.cpp LIBS sloshkit::identify
   LABELS validation)

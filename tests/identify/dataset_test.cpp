@@ -12,7 +12,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <random>
 #include <sstream>
 
 namespace sloshkit::identify {
@@ -97,30 +96,6 @@ TEST(IdentifyDerivatives, SavitzkyGolayIsExactOnCubics) {
   EXPECT_LT(error, 1e-9);
   const Eigen::VectorXd d2 = savitzky_golay(f, dt, 4, 3, 2);
   EXPECT_LT((d2 - 6.0 * t).cwiseAbs().maxCoeff(), 1e-8);
-}
-
-TEST(IdentifyDerivatives, TotalVariationBeatsFiniteDifferencesOnNoise) {
-  const int n = 1000;
-  const double dt = 0.01;
-  std::mt19937_64 generator(4);
-  std::normal_distribution<double> normal(0.0, 0.01);
-  Eigen::MatrixXd f(n, 1);
-  Eigen::VectorXd exact(n);
-  for (int i = 0; i < n; ++i) {
-    const double t = dt * i;
-    f(i, 0) = std::sin(t) + normal(generator);
-    exact(i) = std::cos(t);
-  }
-  DerivativeOptions fd;
-  DerivativeOptions tv;
-  tv.method = DerivativeMethod::total_variation;
-  tv.tv_alpha = 1e-4;
-  const double fd_error = (differentiate(f, dt, fd).col(0) - exact).norm() / exact.norm();
-  const double tv_error = (differentiate(f, dt, tv).col(0) - exact).norm() / exact.norm();
-  std::cout << "derivative of sin(t) + 1% noise, relative L2 error: finite differences " << fd_error
-            << ", total variation measured " << tv_error << ", tolerance 0.1\n";
-  EXPECT_LT(tv_error, 0.1);
-  EXPECT_LT(tv_error, 0.2 * fd_error);
 }
 
 TEST(IdentifyScoring, DominantFrequencyAndNrmse) {

@@ -5,24 +5,20 @@
 // differentiated
 //   (Savitzky and Golay, Anal. Chem. 36 (1964) 1627); also gives the smoothed signal (derivative
 //   0);
-// - total variation: Chartrand's regularised derivative u minimising
-//   alpha * sum |D u| + 1/2 |A u - (f - f0)|^2, A the trapezoidal integral (Chartrand, ISRN Appl.
-//   Math. 2011, 164564), by lagged-diffusivity iterations with conjugate gradients.
+// For noisy data the weak form of SINDy (sindy.hpp) avoids differentiating at all.
 #pragma once
 
 #include <Eigen/Dense>
 
 namespace sloshkit::identify {
 
-enum class DerivativeMethod { finite_difference, savitzky_golay, total_variation };
+enum class DerivativeMethod { finite_difference, savitzky_golay };
 
 struct DerivativeOptions {
   DerivativeMethod method = DerivativeMethod::finite_difference;
   int finite_difference_order = 2; // 2 or 4
   int half_window = 10;            // Savitzky-Golay: window of 2*half_window+1 samples
   int polynomial_order = 3;        // Savitzky-Golay polynomial order
-  double tv_alpha = 1e-3;          // total variation weight, relative to |f|^2 (scale-free)
-  int tv_iterations = 20;          // lagged-diffusivity iterations
 };
 
 // Derivative of every column of `signal`.

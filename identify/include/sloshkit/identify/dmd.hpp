@@ -84,6 +84,7 @@ struct DmdcModel {
   double fit_error = 0.0;       // |Y - A X - B U|_F / |Y|_F
   Eigen::Index fitted_snapshots = 0;
   std::string failure() const; // as DmdModel::failure, on A's eigenvalues and fit error
+  Eigen::VectorXcd continuous_eigenvalues() const;
   Eigen::VectorXd frequencies_hz() const;
   Eigen::VectorXd damping_ratios() const;
   // x_k+1 = A x_k + B u_k from x_0; samples x states.

@@ -3,7 +3,7 @@
 // Model: x' = Xi^T theta(x, u), theta a library of candidate functions of the states x and inputs u
 // (Brunton, Proctor and Kutz, PNAS 113 (2016) 3932; with control: IFAC-PapersOnLine 49 (2016) 710).
 // Regression Theta Xi = X' with
-//  - X' from given derivatives, finite differences, Savitzky-Golay or total variation, or
+//  - X' from given derivatives, finite differences or Savitzky-Golay, or
 //  - the weak form: for test functions phi_k supported on windows [a_k, b_k],
 //      int phi_k x' dt = -int phi_k' x dt,  so  (int phi_k theta dt) Xi = -(int phi_k' x dt),
 //    with phi = ((t - a)(b - t))^p (Messenger and Bortz, J. Comput. Phys. 443 (2021) 110525),
@@ -15,7 +15,9 @@
 //    solve for xi and hard thresholding of w (Zheng et al., IEEE Access 7 (2019) 1404; Champion et
 //    al., IEEE Access 8 (2020) 169259); the threshold on w is `threshold`, and the model is
 //    refitted by least squares on the support of w.
-// The threshold may be chosen by K-fold cross-validation over contiguous blocks; bagging ensembles
+// The threshold may be chosen by K-fold cross-validation over contiguous blocks, and the threshold
+// path (the model fitted on all rows at every threshold of a grid) shows which terms each
+// threshold drops; bagging ensembles
 // (bootstrap resamples of the rows) give each term's inclusion probability and median coefficients
 // (Fasel et al., Proc. R. Soc. A 478 (2022) 20210904).
 #pragma once
@@ -80,6 +82,7 @@ struct SindyOptions {
   int cross_validation_folds = 0;    // 0: use `threshold`; >= 2: choose it from `cv_thresholds`
   std::vector<double> cv_thresholds; // empty: 25 values from 1e-4 to 1, log-spaced
   int ensemble_models = 0;           // 0: no bagging
+  bool threshold_path = false;       // also fit every threshold of the grid (SindyModel::path)
   unsigned seed = 12345;             // bootstrap seed (results are reproducible)
 };
 
@@ -93,6 +96,10 @@ struct SindyModel {
   double threshold = 0.0;                // the threshold used (chosen by CV if requested)
   std::vector<double> cv_thresholds;
   std::vector<double> cv_errors; // mean normalised validation MSE per threshold
+  // With options.threshold_path: the grid (cv_thresholds when cross-validated, else the default
+  // grid and `threshold`, ascending) and the coefficients (features x states) fitted at each.
+  std::vector<double> path_thresholds;
+  std::vector<Eigen::MatrixXd> path_coefficients;
 
   // "x' = -10.000 x + 10.000 y", one line per state.
   std::string equations(int precision = 3) const;
