@@ -158,7 +158,7 @@ TEST(IdentifyOptions, SavitzkyGolayWindowAndOrderMatchTheClosedForm) {
   EXPECT_NEAR(coefficient(model, "u", 0), 1.0, 1e-9);
   EXPECT_NEAR(coefficient(model, "x", 0), 0.0, 1e-9);
 
-  const int m = 10; // --sg-window 21
+  const int m = 7; // --sg-window 15 (not the default 21)
   Eigen::MatrixXd theta(n, 2);
   Eigen::VectorXd estimate(n);
   for (int k = 0; k < n; ++k) {
@@ -169,11 +169,11 @@ TEST(IdentifyOptions, SavitzkyGolayWindowAndOrderMatchTheClosedForm) {
     estimate(k) = 2.0 * dt * centre;
   }
   const Eigen::Vector2d expected = theta.colPivHouseholderQr().solve(estimate);
-  result = identify(dir, with({"--sg-window", "21", "--sg-order", "1"}));
+  result = identify(dir, with({"--sg-window", "15", "--sg-order", "1"}));
   ASSERT_EQ(result.exit_code, 0) << result.output();
   const double x_term = coefficient(model, "x", 0);
   const double u_term = coefficient(model, "u", 0);
-  std::cout << "Savitzky-Golay order 1 over 21 samples on t^2: coefficients of x / u measured "
+  std::cout << "Savitzky-Golay order 1 over 15 samples on t^2: coefficients of x / u measured "
             << x_term << " / " << u_term << ", closed form " << expected(0) << " / " << expected(1)
             << ", tolerance 1e-9 (round-off)\n";
   EXPECT_NEAR(x_term, expected(0), 1e-9);
