@@ -12,6 +12,8 @@
 // (the rate's coefficients indistinguishable from zero, emm_fit.hpp), and a DMD or DMDc fit that
 // is not finite or unstable (dmd_failure, dmd.hpp), is a solver failure:
 // report.md and plot.svg are still written, the model file is not, and the exit status is 3.
+// A SINDy model whose simulation of a history diverges keeps its model file (the coefficients are
+// the fit's result); the report records the failure and the exit status is 3.
 #include "commands.hpp"
 #include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/cli/output_files.hpp"

@@ -1,6 +1,5 @@
 // Unit tests: history datasets from CSV, resampling, windows, alignment;
-// derivatives (Savitzky-Golay exact on polynomials, total variation beating finite differences on
-// noisy data); scores; the SVG writer.
+// derivatives (Savitzky-Golay exact on polynomials); scores; the SVG writer.
 #include "sloshkit/identify/dataset.hpp"
 #include "sloshkit/identify/differentiation.hpp"
 #include "sloshkit/identify/scoring.hpp"
