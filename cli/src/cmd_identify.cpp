@@ -60,6 +60,7 @@ struct IdentifyOptions {
   std::string axis; // the axis being fitted (set per axis from `axes`)
   double lever_arm = 0.15;
   int max_iterations = id::EmmFitOptions{}.max_iterations;
+  std::vector<double> emm_start; // Ipopt's starting coefficients (empty: equation error)
   std::vector<std::string> states;
   std::vector<std::string> inputs;
   std::vector<std::string> channels;
@@ -350,6 +351,8 @@ id::EmmFitResult run_emm_axis(const IdentifyOptions& given, const Histories& his
       options.model == "spring_mass" ? id::EmmKind::spring_mass : id::EmmKind::four_coefficient;
   fit_options.lever_arm = options.lever_arm;
   fit_options.max_iterations = options.max_iterations;
+  fit_options.start = Eigen::Map<const Eigen::VectorXd>(
+      options.emm_start.data(), static_cast<Eigen::Index>(options.emm_start.size()));
   const auto start = std::chrono::steady_clock::now();
   const id::EmmFitResult fit = id::fit_emm(train, fit_options);
   const double seconds =
@@ -371,7 +374,10 @@ id::EmmFitResult run_emm_axis(const IdentifyOptions& given, const Histories& his
   }
   report << "## Model: " << options.model << " (axis " << options.axis << ")\n\n";
   report << "Output-error fit, Hermite-Simpson collocation, Ipopt (MUMPS): **" << fit.ipopt_status
-         << "** after " << fit.iterations << " iterations, " << fixed(seconds, 3) << " s.\n\n";
+         << "** after " << fit.iterations << " iterations, " << fixed(seconds, 3) << " s"
+         << (options.emm_start.empty() ? ", from the equation-error start"
+                                       : ", from the --emm-start values")
+         << ".\n\n";
   if (!fit.converged) {
     report << "**Not converged** (--max-iterations " << options.max_iterations
            << "): the coefficients below are Ipopt's last iterate, not a fit; no model file is "
@@ -880,6 +886,11 @@ void add_identify_command(CLI::App& app) {
                   "solver failure (exit status 3, report written, no model file)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
+  cmd->add_option("--emm-start", options->emm_start,
+                  "EMM: Ipopt's starting coefficients, comma-separated in the model's order "
+                  "(four_coefficient: A_s,B_s,C_s,K_s; spring_mass: K,C,M); default: the "
+                  "equation-error estimate")
+      ->delimiter(',');
   cmd->add_option("--states", options->states, "SINDy/DMDc: state columns")->delimiter(',');
   cmd->add_option("--inputs", options->inputs, "SINDy/DMDc: input columns")->delimiter(',');
   cmd->add_option("--channels", options->channels, "DMD: columns to decompose")->delimiter(',');

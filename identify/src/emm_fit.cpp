@@ -289,6 +289,32 @@ class EmmProblem : public Ipopt::TNLP {
   detail::Triplets triplets_;
 };
 
+// A user's start, checked against the count of coefficients and their bounds.
+Eigen::VectorXd given_start(const BilinearModel& model, const Eigen::VectorXd& start) {
+  std::string names;
+  for (const std::string& name : model.parameter_names) {
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  if (start.size() != static_cast<Eigen::Index>(model.parameter_names.size())) {
+    throw std::invalid_argument("EMM fit: the start needs " +
+                                std::to_string(model.parameter_names.size()) + " values (" + names +
+                                "), got " + std::to_string(start.size()));
+  }
+  for (Eigen::Index a = 0; a < start.size(); ++a) {
+    const std::string& name = model.parameter_names[static_cast<std::size_t>(a)];
+    // K must be > 0 (a frequency), C and M >= 0 (dissipation, inertia); A_s and B_s are free.
+    const bool stiffness = name[0] == 'K';
+    const bool bounded = stiffness || name[0] == 'C' || name[0] == 'M';
+    if (!std::isfinite(start(a)) || (stiffness && !(start(a) > 0.0)) ||
+        (bounded && start(a) < 0.0)) {
+      throw std::invalid_argument("EMM fit: start value " + name + " = " +
+                                  std::to_string(start(a)) + " is outside its bound (" + names +
+                                  "; K > 0, C >= 0, M >= 0, all finite)");
+    }
+  }
+  return start;
+}
+
 // The initial state whose simulation fits the measured output best: the output is affine in it.
 Eigen::VectorXd best_initial_state(const BilinearModel& model, const Eigen::VectorXd& parameters,
                                    const CollocationHistory& history) {
@@ -359,6 +385,9 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
     start.conservativeResize(6);
     start.tail<3>() << 4.0 * start(0), 2.0 * start(1), 0.25 * start(2);
     result.equation_error_start = start;
+  }
+  if (options.start.size() != 0) {
+    start = given_start(model, options.start);
   }
   std::vector<Eigen::MatrixXd> start_states;
   Eigen::VectorXd state_square_sum = Eigen::VectorXd::Zero(model.states);

@@ -115,6 +115,48 @@ TEST(IdentifyCommand, IterationLimitIsSolverFailure) {
   EXPECT_FALSE(fs::exists(out / "emm_model.toml"));
 }
 
+// --emm-start: with no Ipopt iteration allowed the reported coefficients are the given start
+// exactly (so it is what Ipopt starts from); with the default limit the fit from that start still
+// recovers the truth; a start of the wrong length or outside the bounds exits with 2.
+TEST(IdentifyCommand, EmmStartIsWhereIpoptStarts) {
+  const test_support::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
+  const test::EmmTruth truth;
+  write_history(dir / "a.csv",
+                test::make_emm_history("a", {0.004, 10.0, 30.0}, truth, 70.0, 0.02, 0.0, 1), false);
+  const fs::path out = dir / "out";
+  auto identify = [&](const std::string& start, const std::string& iterations) {
+    return test_support::run_slosh({"identify", "--train", (dir / "a.csv").string(), "--axis", "x",
+                                    "--emm-start", start, "--max-iterations", iterations, "-o",
+                                    out.string()});
+  };
+  test_support::CommandResult result = identify("0.01,0.03,0.3,5", "0");
+  EXPECT_EQ(result.exit_code, 3) << result.output();
+  std::string report = test_support::read_file(out / "report.md");
+  for (const char* row : {"| A_s | 0.01 |", "| B_s | 0.03 |", "| C_s | 0.3 |", "| K_s | 5 |"}) {
+    EXPECT_NE(report.find(row), std::string::npos) << row << "\n" << report;
+  }
+  EXPECT_NE(report.find("from the --emm-start values"), std::string::npos);
+  result = identify("0.01,0.03,0.3,5", "300");
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+  const std::string model = test_support::read_file(out / "emm_model.toml");
+  const double error = std::max(std::abs(value_of(model, "K_s") / truth.k - 1.0),
+                                std::abs(value_of(model, "C_s") / truth.c - 1.0));
+  std::cout << "EMM fit from --emm-start 0.01,0.03,0.3,5 (truth A 0.02, B 0.05, C " << truth.c
+            << ", K " << truth.k << "): max relative error of C_s, K_s measured " << error
+            << ", tolerance 1e-6 (as from the equation-error start)\n";
+  EXPECT_LT(error, 1e-6);
+  for (const char* bad : {"0.01,0.03,0.3", "0.01,0.03,0.3,0", "0.01,0.03,-0.1,5"}) {
+    result = identify(bad, "300");
+    EXPECT_EQ(result.exit_code, 2) << result.output();
+    EXPECT_TRUE(result.err.find("EMM fit: the start needs 4 values (A_s, B_s, C_s, K_s)") !=
+                    std::string::npos ||
+                result.err.find("is outside its bound") != std::string::npos)
+        << result.err;
+    std::cout << "refused --emm-start " << bad << ": " << result.err;
+  }
+}
+
 // Forward-backward DMD at a rank beyond the data's (two damped waves on 16 points have rank 4):
 // the fit is not finite, so `slosh identify` reports it, writes no model file and exits with 3.
 TEST(IdentifyCommand, NonFiniteDmdIsSolverFailure) {

@@ -55,6 +55,9 @@ struct EmmFitOptions {
   int max_iterations = 300;      // Ipopt max_iter
   int print_level = 0;           // Ipopt print_level (0 = silent)
   int smoothing_half_window = 0; // Savitzky-Golay half window for the start; 0 = automatic
+  // Ipopt's starting coefficients, in the order of EmmFitResult::parameter_names, within the
+  // bounds (K > 0, C >= 0, M >= 0); empty: the equation-error estimate.
+  Eigen::VectorXd start;
 };
 
 // One slosh mode of a fit: frequency and damping with their standard errors, and (spring-mass
