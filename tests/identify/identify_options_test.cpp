@@ -70,6 +70,17 @@ double coefficient(const fs::path& model_file, const std::string& feature, int s
   return std::nan("");
 }
 
+// `first` then `then`: common arguments and one case's.
+std::vector<std::string> joined(std::vector<std::string> first,
+                                const std::vector<std::string>& then) {
+  first.insert(first.end(), then.begin(), then.end());
+  return first;
+}
+
+// A library of the variables alone (no constant, no products) fitted by plain least squares.
+const std::vector<std::string> kLinearExactLibrary{"--degree", "1", "--no-constant", "--threshold",
+                                                   "0"};
+
 CommandResult identify(const fs::path& dir, const std::vector<std::string>& extra) {
   std::vector<std::string> arguments{"identify", "--model", "sindy", "-o", (dir / "out").string()};
   arguments.insert(arguments.end(), extra.begin(), extra.end());
@@ -132,24 +143,11 @@ TEST(IdentifyOptions, SavitzkyGolayWindowAndOrderMatchTheClosedForm) {
   const double dt = 0.01;
   write_csv(dir / "square.csv", n, dt,
             {{"x", [](double t) { return t * t; }}, {"u", [](double t) { return 2.0 * t; }}});
-  const std::vector<std::string> common{"--train",
-                                        (dir / "square.csv").string(),
-                                        "--states",
-                                        "x",
-                                        "--inputs",
-                                        "u",
-                                        "--degree",
-                                        "1",
-                                        "--no-constant",
-                                        "--threshold",
-                                        "0",
-                                        "--derivative",
-                                        "savitzky_golay"};
-  auto with = [&](std::vector<std::string> extra) {
-    extra.insert(extra.begin(), common.begin(), common.end());
-    return extra;
-  };
-  CommandResult result = identify(dir, with({"--sg-window", "7", "--sg-order", "2"}));
+  const std::vector<std::string> common =
+      joined({"--train", (dir / "square.csv").string(), "--states", "x", "--inputs", "u",
+              "--derivative", "savitzky_golay"},
+             kLinearExactLibrary);
+  CommandResult result = identify(dir, joined(common, {"--sg-window", "7", "--sg-order", "2"}));
   ASSERT_EQ(result.exit_code, 0) << result.output();
   const fs::path model = dir / "out" / "sindy_model.txt";
   std::cout << "Savitzky-Golay order 2 on t^2: coefficients of u / x measured "
@@ -169,7 +167,7 @@ TEST(IdentifyOptions, SavitzkyGolayWindowAndOrderMatchTheClosedForm) {
     estimate(k) = 2.0 * dt * centre;
   }
   const Eigen::Vector2d expected = theta.colPivHouseholderQr().solve(estimate);
-  result = identify(dir, with({"--sg-window", "15", "--sg-order", "1"}));
+  result = identify(dir, joined(common, {"--sg-window", "15", "--sg-order", "1"}));
   ASSERT_EQ(result.exit_code, 0) << result.output();
   const double x_term = coefficient(model, "x", 0);
   const double u_term = coefficient(model, "u", 0);
@@ -185,7 +183,7 @@ TEST(IdentifyOptions, SavitzkyGolayWindowAndOrderMatchTheClosedForm) {
                                              {"--sg-window", "1"},
                                              {"--sg-window", "7", "--sg-order", "7"},
                                              {"--sg-order", "0"}}) {
-    result = identify(dir, with(bad));
+    result = identify(dir, joined(common, bad));
     EXPECT_EQ(result.exit_code, 2) << result.output();
     EXPECT_NE(result.err.find("Savitzky-Golay"), std::string::npos) << result.err;
   }
@@ -206,22 +204,10 @@ TEST(IdentifyOptions, TimeWindowKeepsOnlyItsSamples) {
   };
   auto x_dot = [&](double t) { return (t <= 1.0 ? -2.0 : -5.0) * x(t); };
   write_csv(dir / "two_laws.csv", 301, 0.01, {{"x", x}, {"x_dot", x_dot}});
-  const std::vector<std::string> common{"--train",
-                                        (dir / "two_laws.csv").string(),
-                                        "--states",
-                                        "x",
-                                        "--derivative-columns",
-                                        "x_dot",
-                                        "--degree",
-                                        "1",
-                                        "--no-constant",
-                                        "--threshold",
-                                        "0"};
-  auto with = [&](std::vector<std::string> extra) {
-    extra.insert(extra.begin(), common.begin(), common.end());
-    return extra;
-  };
-  CommandResult result = identify(dir, with({"--from", "1.195", "--to", "2.805"}));
+  const std::vector<std::string> common = joined({"--train", (dir / "two_laws.csv").string(),
+                                                  "--states", "x", "--derivative-columns", "x_dot"},
+                                                 kLinearExactLibrary);
+  CommandResult result = identify(dir, joined(common, {"--from", "1.195", "--to", "2.805"}));
   ASSERT_EQ(result.exit_code, 0) << result.output();
   const double windowed = coefficient(dir / "out" / "sindy_model.txt", "x", 0);
   EXPECT_NE(test_support::read_file(dir / "out" / "report.md").find("(161 samples)"),
@@ -236,7 +222,7 @@ TEST(IdentifyOptions, TimeWindowKeepsOnlyItsSamples) {
 
   for (const auto& bad : std::vector<std::vector<std::string>>{
            {"--from", "2", "--to", "1"}, {"--from", "nan"}, {"--to", "inf"}, {"--from", "2.995"}}) {
-    result = identify(dir, with(bad));
+    result = identify(dir, joined(common, bad));
     EXPECT_EQ(result.exit_code, 2) << result.output();
     EXPECT_NE(result.err.find("--"), std::string::npos) << result.err;
     std::cout << "refused: " << result.err;
