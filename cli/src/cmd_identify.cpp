@@ -60,7 +60,8 @@ struct IdentifyOptions {
   std::string axis; // the axis being fitted (set per axis from `axes`)
   double lever_arm = 0.15;
   int max_iterations = id::EmmFitOptions{}.max_iterations;
-  std::vector<double> emm_start; // Ipopt's starting coefficients (empty: equation error)
+  std::vector<double> emm_start;      // Ipopt's starting coefficients (empty: equation error)
+  std::string initial_state = "free"; // EMM: "free" (fitted) or "rest" (zero at the first sample)
   std::vector<std::string> states;
   std::vector<std::string> inputs;
   std::vector<std::string> channels;
@@ -351,6 +352,7 @@ id::EmmFitResult run_emm_axis(const IdentifyOptions& given, const Histories& his
       options.model == "spring_mass" ? id::EmmKind::spring_mass : id::EmmKind::four_coefficient;
   fit_options.lever_arm = options.lever_arm;
   fit_options.max_iterations = options.max_iterations;
+  fit_options.initial_state_at_rest = options.initial_state == "rest";
   fit_options.start = Eigen::Map<const Eigen::VectorXd>(
       options.emm_start.data(), static_cast<Eigen::Index>(options.emm_start.size()));
   const auto start = std::chrono::steady_clock::now();
@@ -377,6 +379,9 @@ id::EmmFitResult run_emm_axis(const IdentifyOptions& given, const Histories& his
          << "** after " << fit.iterations << " iterations, " << fixed(seconds, 3) << " s"
          << (options.emm_start.empty() ? ", from the equation-error start"
                                        : ", from the --emm-start values")
+         << (fit_options.initial_state_at_rest
+                 ? "; every training history's initial slosh state held at rest"
+                 : "; initial slosh states fitted")
          << ".\n\n";
   if (!fit.converged) {
     report << "**Not converged** (--max-iterations " << options.max_iterations
@@ -891,6 +896,11 @@ void add_identify_command(CLI::App& app) {
                   "(four_coefficient: A_s,B_s,C_s,K_s; spring_mass: K,C,M); default: the "
                   "equation-error estimate")
       ->delimiter(',');
+  cmd->add_option("--initial-state", options->initial_state,
+                  "EMM: the slosh state at each training history's first sample: free (fitted) or "
+                  "rest (held at zero)")
+      ->check(CLI::IsMember({"free", "rest"}))
+      ->capture_default_str();
   cmd->add_option("--states", options->states, "SINDy/DMDc: state columns")->delimiter(',');
   cmd->add_option("--inputs", options->inputs, "SINDy/DMDc: input columns")->delimiter(',');
   cmd->add_option("--channels", options->channels, "DMD: columns to decompose")->delimiter(',');

@@ -64,6 +64,7 @@ class Collocation {
   int observations() const { return observations_; }
   int parameter_count() const { return static_cast<int>(model_.parameter_names.size()); }
   const BilinearModel& model() const { return model_; }
+  int histories() const { return static_cast<int>(state_offset_.size()); }
   int state_variable(int history, int sample, int state) const {
     return state_offset_[static_cast<std::size_t>(history)] + sample * model_.states + state;
   }

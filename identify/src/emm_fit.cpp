@@ -182,8 +182,10 @@ Eigen::VectorXd equation_error_start(EmmKind kind, const std::vector<Collocation
 // Ipopt view of the collocation problem.
 class EmmProblem : public Ipopt::TNLP {
  public:
-  EmmProblem(const detail::Collocation& collocation, Eigen::VectorXd start)
-      : collocation_(collocation), start_(std::move(start)), solution_(start_) {
+  EmmProblem(const detail::Collocation& collocation, Eigen::VectorXd start,
+             bool initial_state_at_rest)
+      : collocation_(collocation), start_(std::move(start)), solution_(start_),
+        initial_state_at_rest_(initial_state_at_rest) {
     detail::Triplets triplets;
     collocation_.constraint_jacobian(start_.data(), triplets);
     jacobian_rows_ = triplets.rows;
@@ -214,6 +216,13 @@ class EmmProblem : public Ipopt::TNLP {
       const double bound = model.parameter_lower_bounds[static_cast<std::size_t>(a)];
       if (std::isfinite(bound)) {
         x_l[a] = bound; // scales are positive, so a zero bound stays zero
+      }
+    }
+    for (int h = 0; initial_state_at_rest_ && h < collocation_.histories(); ++h) {
+      for (int state = 0; state < model.states; ++state) {
+        const int at = collocation_.state_variable(h, 0, state);
+        x_l[at] = 0.0;
+        x_u[at] = 0.0;
       }
     }
     std::fill(g_l, g_l + m, 0.0);
@@ -284,6 +293,7 @@ class EmmProblem : public Ipopt::TNLP {
   const detail::Collocation& collocation_;
   Eigen::VectorXd start_;
   Eigen::VectorXd solution_;
+  bool initial_state_at_rest_ = false;
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
   std::vector<int> jacobian_rows_, jacobian_cols_, hessian_rows_, hessian_cols_;
   detail::Triplets triplets_;
@@ -394,8 +404,10 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
   double output_square_sum = 0.0;
   Eigen::Index observations = 0;
   for (const CollocationHistory& history : data) {
-    start_states.push_back(detail::simulate_collocation(model, start, history,
-                                                        best_initial_state(model, start, history)));
+    const Eigen::VectorXd initial = options.initial_state_at_rest
+                                        ? Eigen::VectorXd(Eigen::VectorXd::Zero(model.states))
+                                        : best_initial_state(model, start, history);
+    start_states.push_back(detail::simulate_collocation(model, start, history, initial));
     state_square_sum += start_states.back().colwise().squaredNorm().transpose();
     output_square_sum += history.measured.squaredNorm();
     observations += history.time.size();
@@ -422,7 +434,8 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = detail::ipopt_application(
       {options.tolerance, options.max_iterations, options.print_level, true}, "EMM fit");
-  Ipopt::SmartPtr<EmmProblem> problem = new EmmProblem(collocation, v0);
+  Ipopt::SmartPtr<EmmProblem> problem =
+      new EmmProblem(collocation, v0, options.initial_state_at_rest);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
   result.ipopt_status = detail::ipopt_status_text(status);
   result.converged =
@@ -446,9 +459,12 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
   const Eigen::VectorXd& v = problem->solution();
   result.parameters = collocation.parameters(v);
 
-  // Gauss-Newton covariance of (parameters, initial states), in scaled units.
+  // Gauss-Newton covariance of (parameters, initial states), in scaled units; of the parameters
+  // alone when the initial states are held at rest.
   const Eigen::VectorXd residual = collocation.residuals(v.data());
-  const Eigen::MatrixXd jacobian = collocation.sensitivity(v);
+  const Eigen::MatrixXd sensitivity = collocation.sensitivity(v);
+  const Eigen::MatrixXd jacobian =
+      options.initial_state_at_rest ? Eigen::MatrixXd(sensitivity.leftCols(np)) : sensitivity;
   const auto dof = static_cast<double>(collocation.observations() - jacobian.cols());
   const double variance = residual.squaredNorm() / std::max(dof, 1.0);
   const Eigen::MatrixXd information = jacobian.transpose() * jacobian;

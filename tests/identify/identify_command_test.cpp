@@ -157,6 +157,38 @@ TEST(IdentifyCommand, EmmStartIsWhereIpoptStarts) {
   }
 }
 
+// --initial-state rest holds the slosh state at the first sample at zero. A noise-free history
+// that starts at rest is fitted exactly that way; cut at t = 20 s (--from 20), mid-manoeuvre, it
+// starts in motion: a free initial state still recovers the truth, one held at rest cannot.
+TEST(IdentifyCommand, InitialStateAtRestIsHeldAtZero) {
+  const test_support::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
+  const test::EmmTruth truth;
+  write_history(dir / "a.csv",
+                test::make_emm_history("a", {0.004, 10.0, 30.0}, truth, 70.0, 0.02, 0.0, 1), false);
+  const fs::path out = dir / "out";
+  auto error_of = [&](const std::string& initial_state, const std::string& from) {
+    const test_support::CommandResult result = test_support::run_slosh(
+        {"identify", "--train", (dir / "a.csv").string(), "--axis", "x", "--initial-state",
+         initial_state, "--from", from, "-o", out.string()});
+    EXPECT_EQ(result.exit_code, 0) << result.output();
+    const std::string model = test_support::read_file(out / "emm_model.toml");
+    return std::max(std::abs(value_of(model, "K_s") / truth.k - 1.0),
+                    std::abs(value_of(model, "C_s") / truth.c - 1.0));
+  };
+  const double rest_from_rest = error_of("rest", "0");
+  const double free_in_motion = error_of("free", "20");
+  const double rest_in_motion = error_of("rest", "20");
+  std::cout << "max relative error of C_s, K_s: held at rest on a record from rest "
+            << rest_from_rest << " (tolerance 1e-6), free from t = 20 s " << free_in_motion
+            << " (tolerance 1e-6), held at rest from t = 20 s " << rest_in_motion
+            << " (must exceed 1e-2)\n";
+  EXPECT_LT(rest_from_rest, 1e-6);
+  EXPECT_LT(free_in_motion, 1e-6);
+  EXPECT_GT(rest_in_motion, 1e-2);
+  EXPECT_NE(test_support::read_file(out / "report.md").find("held at rest"), std::string::npos);
+}
+
 // Forward-backward DMD at a rank beyond the data's (two damped waves on 16 points have rank 4):
 // the fit is not finite, so `slosh identify` reports it, writes no model file and exits with 3.
 TEST(IdentifyCommand, NonFiniteDmdIsSolverFailure) {

@@ -58,6 +58,9 @@ struct EmmFitOptions {
   // Ipopt's starting coefficients, in the order of EmmFitResult::parameter_names, within the
   // bounds (K > 0, C >= 0, M >= 0); empty: the equation-error estimate.
   Eigen::VectorXd start;
+  // The states at every history's first sample held at zero (the liquid at rest when the record
+  // starts) instead of fitted; the standard errors are then those of the coefficients alone.
+  bool initial_state_at_rest = false;
 };
 
 // One slosh mode of a fit: frequency and damping with their standard errors, and (spring-mass
