@@ -115,18 +115,26 @@ TEST(IdentifyCommand, IterationLimitIsSolverFailure) {
   EXPECT_FALSE(fs::exists(out / "emm_model.toml"));
 }
 
+// One bang-stop-bang manoeuvre from rest, noise-free, 70 s at 0.02 s, in a scratch directory.
+class IdentifyEmmCommand : public ::testing::Test {
+ protected:
+  IdentifyEmmCommand() {
+    write_history(history,
+                  test::make_emm_history("a", {0.004, 10.0, 30.0}, truth, 70.0, 0.02, 0.0, 1),
+                  false);
+  }
+  const test_support::ScratchDirectory scratch;
+  const test::EmmTruth truth;
+  const fs::path history = scratch.path() / "a.csv";
+  const fs::path out = scratch.path() / "out";
+};
+
 // --emm-start: with no Ipopt iteration allowed the reported coefficients are the given start
 // exactly (so it is what Ipopt starts from); with the default limit the fit from that start still
 // recovers the truth; a start of the wrong length or outside the bounds exits with 2.
-TEST(IdentifyCommand, EmmStartIsWhereIpoptStarts) {
-  const test_support::ScratchDirectory scratch;
-  const fs::path& dir = scratch.path();
-  const test::EmmTruth truth;
-  write_history(dir / "a.csv",
-                test::make_emm_history("a", {0.004, 10.0, 30.0}, truth, 70.0, 0.02, 0.0, 1), false);
-  const fs::path out = dir / "out";
+TEST_F(IdentifyEmmCommand, EmmStartIsWhereIpoptStarts) {
   auto identify = [&](const std::string& start, const std::string& iterations) {
-    return test_support::run_slosh({"identify", "--train", (dir / "a.csv").string(), "--axis", "x",
+    return test_support::run_slosh({"identify", "--train", history.string(), "--axis", "x",
                                     "--emm-start", start, "--max-iterations", iterations, "-o",
                                     out.string()});
   };
@@ -160,17 +168,11 @@ TEST(IdentifyCommand, EmmStartIsWhereIpoptStarts) {
 // --initial-state rest holds the slosh state at the first sample at zero. A noise-free history
 // that starts at rest is fitted exactly that way; cut at t = 20 s (--from 20), mid-manoeuvre, it
 // starts in motion: a free initial state still recovers the truth, one held at rest cannot.
-TEST(IdentifyCommand, InitialStateAtRestIsHeldAtZero) {
-  const test_support::ScratchDirectory scratch;
-  const fs::path& dir = scratch.path();
-  const test::EmmTruth truth;
-  write_history(dir / "a.csv",
-                test::make_emm_history("a", {0.004, 10.0, 30.0}, truth, 70.0, 0.02, 0.0, 1), false);
-  const fs::path out = dir / "out";
+TEST_F(IdentifyEmmCommand, InitialStateAtRestIsHeldAtZero) {
   auto error_of = [&](const std::string& initial_state, const std::string& from) {
     const test_support::CommandResult result = test_support::run_slosh(
-        {"identify", "--train", (dir / "a.csv").string(), "--axis", "x", "--initial-state",
-         initial_state, "--from", from, "-o", out.string()});
+        {"identify", "--train", history.string(), "--axis", "x", "--initial-state", initial_state,
+         "--from", from, "-o", out.string()});
     EXPECT_EQ(result.exit_code, 0) << result.output();
     const std::string model = test_support::read_file(out / "emm_model.toml");
     return std::max(std::abs(value_of(model, "K_s") / truth.k - 1.0),
