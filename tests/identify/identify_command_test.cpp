@@ -115,6 +115,82 @@ TEST(IdentifyCommand, IterationLimitIsSolverFailure) {
   EXPECT_FALSE(fs::exists(out / "emm_model.toml"));
 }
 
+// One bang-stop-bang manoeuvre from rest, noise-free, 70 s at 0.02 s, in a scratch directory.
+class IdentifyEmmCommand : public ::testing::Test {
+ protected:
+  IdentifyEmmCommand() {
+    write_history(history,
+                  test::make_emm_history("a", {0.004, 10.0, 30.0}, truth, 70.0, 0.02, 0.0, 1),
+                  false);
+  }
+  const test_support::ScratchDirectory scratch;
+  const test::EmmTruth truth;
+  const fs::path history = scratch.path() / "a.csv";
+  const fs::path out = scratch.path() / "out";
+};
+
+// --emm-start: with no Ipopt iteration allowed the reported coefficients are the given start
+// exactly (so it is what Ipopt starts from); with the default limit the fit from that start still
+// recovers the truth; a start of the wrong length or outside the bounds exits with 2.
+TEST_F(IdentifyEmmCommand, EmmStartIsWhereIpoptStarts) {
+  auto identify = [&](const std::string& start, const std::string& iterations) {
+    return test_support::run_slosh({"identify", "--train", history.string(), "--axis", "x",
+                                    "--emm-start", start, "--max-iterations", iterations, "-o",
+                                    out.string()});
+  };
+  test_support::CommandResult result = identify("0.01,0.03,0.3,5", "0");
+  EXPECT_EQ(result.exit_code, 3) << result.output();
+  std::string report = test_support::read_file(out / "report.md");
+  for (const char* row : {"| A_s | 0.01 |", "| B_s | 0.03 |", "| C_s | 0.3 |", "| K_s | 5 |"}) {
+    EXPECT_NE(report.find(row), std::string::npos) << row << "\n" << report;
+  }
+  EXPECT_NE(report.find("from the --emm-start values"), std::string::npos);
+  result = identify("0.01,0.03,0.3,5", "300");
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+  const std::string model = test_support::read_file(out / "emm_model.toml");
+  const double error = std::max(std::abs(value_of(model, "K_s") / truth.k - 1.0),
+                                std::abs(value_of(model, "C_s") / truth.c - 1.0));
+  std::cout << "EMM fit from --emm-start 0.01,0.03,0.3,5 (truth A 0.02, B 0.05, C " << truth.c
+            << ", K " << truth.k << "): max relative error of C_s, K_s measured " << error
+            << ", tolerance 1e-6 (as from the equation-error start)\n";
+  EXPECT_LT(error, 1e-6);
+  for (const char* bad : {"0.01,0.03,0.3", "0.01,0.03,0.3,0", "0.01,0.03,-0.1,5"}) {
+    result = identify(bad, "300");
+    EXPECT_EQ(result.exit_code, 2) << result.output();
+    EXPECT_TRUE(result.err.find("EMM fit: the start needs 4 values (A_s, B_s, C_s, K_s)") !=
+                    std::string::npos ||
+                result.err.find("is outside its bound") != std::string::npos)
+        << result.err;
+    std::cout << "refused --emm-start " << bad << ": " << result.err;
+  }
+}
+
+// --initial-state rest holds the slosh state at the first sample at zero. A noise-free history
+// that starts at rest is fitted exactly that way; cut at t = 20 s (--from 20), mid-manoeuvre, it
+// starts in motion: a free initial state still recovers the truth, one held at rest cannot.
+TEST_F(IdentifyEmmCommand, InitialStateAtRestIsHeldAtZero) {
+  auto error_of = [&](const std::string& initial_state, const std::string& from) {
+    const test_support::CommandResult result = test_support::run_slosh(
+        {"identify", "--train", history.string(), "--axis", "x", "--initial-state", initial_state,
+         "--from", from, "-o", out.string()});
+    EXPECT_EQ(result.exit_code, 0) << result.output();
+    const std::string model = test_support::read_file(out / "emm_model.toml");
+    return std::max(std::abs(value_of(model, "K_s") / truth.k - 1.0),
+                    std::abs(value_of(model, "C_s") / truth.c - 1.0));
+  };
+  const double rest_from_rest = error_of("rest", "0");
+  const double free_in_motion = error_of("free", "20");
+  const double rest_in_motion = error_of("rest", "20");
+  std::cout << "max relative error of C_s, K_s: held at rest on a record from rest "
+            << rest_from_rest << " (tolerance 1e-6), free from t = 20 s " << free_in_motion
+            << " (tolerance 1e-6), held at rest from t = 20 s " << rest_in_motion
+            << " (must exceed 1e-2)\n";
+  EXPECT_LT(rest_from_rest, 1e-6);
+  EXPECT_LT(free_in_motion, 1e-6);
+  EXPECT_GT(rest_in_motion, 1e-2);
+  EXPECT_NE(test_support::read_file(out / "report.md").find("held at rest"), std::string::npos);
+}
+
 // Forward-backward DMD at a rank beyond the data's (two damped waves on 16 points have rank 4):
 // the fit is not finite, so `slosh identify` reports it, writes no model file and exits with 3.
 TEST(IdentifyCommand, NonFiniteDmdIsSolverFailure) {
