@@ -25,7 +25,7 @@ add_library(sloshkit::case_file ALIAS sloshkit_case)
 target_include_directories(sloshkit_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sloshkit_case PUBLIC Eigen3::Eigen sloshkit::mesher
-  PRIVATE tomlplusplus::tomlplusplus sloshkit_warnings)
+  PRIVATE sloshkit::coupling tomlplusplus::tomlplusplus sloshkit_warnings)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_executable(slosh

@@ -7,12 +7,17 @@
 #include "case_loading.hpp"
 #include "sloshkit/cli/case_schema.hpp"
 #include "sloshkit/cli/input_error.hpp"
+#include "sloshkit/coupling/coupled_simulation.hpp"
+#include "sloshkit/coupling/sensors.hpp"
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <sstream>
+#include <utility>
 
 namespace sloshkit::cli {
 namespace {
@@ -66,6 +71,106 @@ std::string number_short(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", x);
   return text;
+}
+
+// The bound on a run's work and memory. Steps: the EMM plant, the fastest, takes about a
+// microsecond per coupling step, so 1e9 steps are a quarter of an hour of the cheapest plant and
+// days of any CFD case; the shipped cases take 1e4. Records: the history and the sensor samples
+// stay in memory until the run ends (and go into every checkpoint); 2 GB of them is a history.csv
+// of about 6 GB, and with the growth of their arrays (a copy while one doubles) up to three times
+// that in memory, within a 16 GB workstation beside the flow solver's own.
+constexpr double kMaxSteps = 1e9;
+constexpr double kMaxRecordBytes = 2e9;
+const std::string kMaxStepsText = "1e9";
+const std::string kMaxRecordText = "2 GB";
+
+/// The columns of history.csv, counted on the header that the run writes.
+int history_columns() {
+  std::ostringstream header;
+  coupling::write_history_csv(header, {});
+  const std::string text = header.str();
+  return 1 + static_cast<int>(std::count(text.begin(), text.end(), ','));
+}
+
+/// One kind of record a run keeps: how many, their bytes, and the key that sets how many.
+struct RecordCount {
+  double count = 0.0;
+  double bytes = 0.0;
+  std::string key;
+};
+
+/// Fails when the case's run exceeds the bound above, naming the figures; the location is the
+/// key that sets the largest count.
+void check_run_work(const RuleContext& r) {
+  const Case& c = r.c();
+  // The last step is shortened to end at run.duration (coupled_simulation.cpp).
+  const double steps = std::ceil(c.run.duration / c.run.dt_max - 1e-9);
+  const std::string steps_key = r.given("run.dt_max") ? "run.dt_max" : "run.duration";
+  const double history_steps = std::max(1.0, std::round(c.output.history_interval / c.run.dt_max));
+  const bool pads = c.pads.enabled && c.plant.kind == PlantKind::cfd;
+  const double pad_count =
+      pads ? c.pads.pads_per_strip * (c.pads.wall_strips + (c.pads.cap_strips ? 2.0 : 0.0)) : 0.0;
+  const double pad_values = pad_count > 0.0 ? 8.0 * pad_count : 0.0;
+  // A sensor samples at most once per coupling step.
+  const auto samples = [&](double rate) {
+    return std::min(steps, std::floor(c.run.duration * rate)) + 1.0;
+  };
+  std::vector<RecordCount> records;
+  const double rows = std::floor(steps / history_steps) + 1.0;
+  records.push_back(
+      {rows, rows * (sizeof(coupling::HistoryRow) + sizeof(coupling::PadSample) + pad_values),
+       r.given("output.history_interval") ? "output.history_interval" : steps_key});
+  const double gyro = samples(c.sensors.gyro_rate);
+  records.push_back({gyro, gyro * sizeof(coupling::SensorSample), "sensors.gyro_rate"});
+  const double accelerometer = samples(c.sensors.accelerometer_rate);
+  records.push_back({accelerometer, accelerometer * sizeof(coupling::SensorSample),
+                     "sensors.accelerometer_rate"});
+  if (pads) {
+    const double pad = samples(c.sensors.pad_rate);
+    records.push_back({pad, pad * (sizeof(coupling::PadSample) + pad_values), "sensors.pad_rate"});
+  }
+  double bytes = 0.0;
+  const RecordCount* largest = &records.front();
+  for (const RecordCount& record : records) {
+    bytes += record.bytes;
+    if (record.bytes > largest->bytes) {
+      largest = &record;
+    }
+  }
+  const std::string held =
+      "a history of ~" + number_short(rows) + " rows x " + std::to_string(history_columns()) +
+      " columns and " + number_short(gyro + accelerometer) + " gyro and accelerometer samples, ~" +
+      number_short(bytes / 1e9) + " GB held in memory";
+  if (steps > kMaxSteps) {
+    r.fail(steps_key, r.value("run.duration") + " / " + r.value("run.dt_max") + " = " +
+                          number_short(steps) + " coupling steps, with " + held +
+                          "; allowed: at most " + kMaxStepsText + " steps and " + kMaxRecordText +
+                          " of records (a shorter run.duration or a longer run.dt_max)");
+  }
+  const std::vector<std::pair<std::string, double>> rates = {
+      {"sensors.gyro_rate", c.sensors.gyro_rate},
+      {"sensors.accelerometer_rate", c.sensors.accelerometer_rate},
+      {"sensors.pad_rate", pads ? c.sensors.pad_rate : 0.0}};
+  for (const auto& [key, rate] : rates) {
+    const double instants = c.run.duration * rate;
+    if (instants > kMaxSteps) {
+      r.fail(key, r.value(key) + " over " + r.value("run.duration") + " is " +
+                      number_short(instants) + " sample instants; allowed: at most " +
+                      kMaxStepsText +
+                      " (the sample clock steps through each instant; it samples "
+                      "at most once per coupling step, so a rate above 1 / run.dt_max = " +
+                      number_short(1.0 / c.run.dt_max) + " Hz adds no samples)");
+    }
+  }
+  if (bytes > kMaxRecordBytes) {
+    r.fail(largest->key, r.value(largest->key) + " with " + r.value("run.duration") + " and " +
+                             r.value("run.dt_max") + " gives " + held +
+                             " until the run ends; "
+                             "allowed: at most " +
+                             kMaxRecordText +
+                             " of records (a shorter run.duration, a longer "
+                             "output.history_interval or lower sensor rates)");
+  }
 }
 
 struct Rule {
@@ -319,6 +424,14 @@ const std::vector<Rule>& rules() {
                                     number(r.c().run.duration) + " s");
          }
        }},
+      {"The run's work and memory are bounded before it starts: at most " + kMaxStepsText +
+           " coupling steps (`run.duration` / `run.dt_max`), at most " + kMaxStepsText +
+           " sample instants per sensor (`run.duration` x its rate: the sample clock steps "
+           "through each), and at most " +
+           kMaxRecordText +
+           " of records held in memory until the run ends (the history rows, one per "
+           "`output.history_interval`, and the sensor samples).",
+       [](const RuleContext& r) { check_run_work(r); }},
       {"`sensors.pad_threshold` must be below `sensors.pad_full_scale`.",
        [](const RuleContext& r) {
          if (!(r.c().sensors.pad_threshold < r.c().sensors.pad_full_scale)) {
