@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace sloshkit::cli {
 namespace {
@@ -298,6 +299,13 @@ std::string at(const fs::path& file, const std::optional<SourcePosition>& positi
          std::to_string(position->column);
 }
 
+std::string key_location(const Case& the_case, const std::string& key) {
+  const auto found = the_case.positions.find(key);
+  return at(the_case.file, found == the_case.positions.end()
+                               ? std::nullopt
+                               : std::optional<SourcePosition>(found->second));
+}
+
 Case load_case(const fs::path& directory) {
   const std::string case_is = "a case is a directory holding case.toml";
   if (!fs::exists(directory)) {
@@ -371,6 +379,7 @@ Case load_case(const fs::path& directory) {
     }
   }
   check_case_rules(result, positions);
+  result.positions = std::move(positions);
   return result;
 }
 

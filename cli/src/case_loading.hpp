@@ -11,14 +11,6 @@
 
 namespace sloshkit::cli {
 
-struct SourcePosition {
-  int line = 0;
-  int column = 0;
-};
-
-/// Where each key given in case.toml was written; keys left at their default are absent.
-using KeyPositions = std::map<std::string, SourcePosition>;
-
 /// "cases/x/case.toml:12:5" or, without a position, "cases/x/case.toml".
 std::string at(const std::filesystem::path& file, const std::optional<SourcePosition>& position);
 

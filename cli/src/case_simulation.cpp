@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -33,9 +34,22 @@ coupling::DryBody dry_body_of_case(const Case& the_case, const FrozenLiquid& liq
   dry.inertia = s.inertia_includes_liquid ? Eigen::Matrix3d(s.inertia - liquid.inertia) : s.inertia;
   dry.centre_of_mass =
       s.dry_com_offset ? *s.dry_com_offset : Eigen::Vector3d(-liquid.mass / s.mass * liquid.centre);
-  if (dry.inertia.eigenvalues().real().minCoeff() <= 0.0) {
-    throw InputError(the_case.file.string() +
-                     ": spacecraft.inertia minus the frozen liquid's inertia J_l0 is not positive "
+  const Eigen::Vector3d moments =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(dry.inertia, Eigen::EigenvaluesOnly)
+          .eigenvalues();
+  if (!(moments.minCoeff() > 0.0)) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "the frozen %s's inertia J_l0 about O (%.4g kg, diagonal [%.4g, %.4g, %.4g] kg "
+                  "m^2) leaves principal moments [%.4g, %.4g, %.4g] kg m^2",
+                  the_case.plant.kind == PlantKind::cfd ? "fluid" : "liquid", liquid.mass,
+                  liquid.inertia(0, 0), liquid.inertia(1, 1), liquid.inertia(2, 2), moments.x(),
+                  moments.y(), moments.z());
+    throw InputError(key_location(the_case, "spacecraft.inertia") +
+                     ": spacecraft.inertia (I_sat, with spacecraft.inertia_includes_liquid = true) "
+                     "minus " +
+                     text +
+                     " for the dry structure; allowed: I_sat - J_l0 positive "
                      "definite (is inertia_includes_liquid right?)");
   }
   return dry;
@@ -106,18 +120,28 @@ struct PlantOfCase {
   std::vector<std::string> pad_names;
 };
 
+/// The liquid frozen at rest that I_sat counts (CaseSimulation::liquid), from the grid before any
+/// plant is built: for the CFD plant its whole fluid, liquid and gas, as CfdPlant computes it
+/// (the cells closed on the grid hold no mass either way).
+FrozenLiquid frozen_part_of_case(const Case& the_case, const mesher::CutCellGrid& grid,
+                                 const std::vector<double>& fraction) {
+  if (the_case.plant.kind == PlantKind::cfd) {
+    return coupling::frozen_fluid(grid, vof::cell_masses(grid, the_case.fluid.liquid_density,
+                                                         the_case.fluid.gas_density, fraction));
+  }
+  return frozen_liquid_of_case(the_case, grid, fraction);
+}
+
 PlantOfCase plant_of_case(const Case& the_case, const mesher::Tank& tank, mesher::CutCellGrid grid,
                           std::vector<double> fraction) {
   PlantOfCase p;
+  p.liquid = frozen_part_of_case(the_case, grid, fraction);
+  p.dry = dry_body_of_case(the_case, p.liquid);
   if (the_case.plant.kind == PlantKind::cfd) {
     p.plant = cfd_plant_of_case(the_case, tank, std::move(grid), std::move(fraction), p.pad_names);
-    p.liquid = p.plant->frozen_liquid();
-    p.dry = dry_body_of_case(the_case, p.liquid);
     p.loop_dry_body = p.dry;
     return p;
   }
-  p.liquid = frozen_liquid_of_case(the_case, grid, fraction);
-  p.dry = dry_body_of_case(the_case, p.liquid);
   if (the_case.plant.kind == PlantKind::emm) {
     p.plant =
         std::make_unique<coupling::EmmPlant>(read_emm_model(the_case.plant.model_file), p.liquid);
@@ -215,6 +239,11 @@ coupling::PadSensorParams pad_sensor_of_case(const SensorsSpec& sensors) {
   return pad_sensor;
 }
 
+/// The controller's sample period: the gyro period, at least one coupling step, s.
+double controller_period_of_case(const Case& the_case) {
+  return std::max(the_case.run.dt_max, 1.0 / the_case.sensors.gyro_rate);
+}
+
 } // namespace
 
 FrozenLiquid frozen_liquid_of_case(const Case& the_case, const mesher::CutCellGrid& grid,
@@ -223,6 +252,28 @@ FrozenLiquid frozen_liquid_of_case(const Case& the_case, const mesher::CutCellGr
   // CFD plant split I_sat alike (docs/equations.md, "The fluid's mass properties on the grid").
   return coupling::frozen_fluid(
       grid, vof::cell_masses(grid, the_case.fluid.liquid_density, 0.0, liquid_fraction));
+}
+
+void check_simulation(const Case& the_case, const TableReader& read_table) {
+  const mesher::Tank tank = make_tank(the_case);
+  mesher::CutCellGrid grid = build_case_grid(the_case, tank);
+  std::vector<double> fraction =
+      initial_liquid_fraction(initial_liquid(the_case, tank), tank, grid);
+  Eigen::Matrix3d inertia_sat;
+  if (the_case.plant.kind == PlantKind::cfd) {
+    // What plant_of_case checks before it builds the flow solver (the costly part).
+    const FrozenLiquid liquid = frozen_part_of_case(the_case, grid, fraction);
+    inertia_sat = dry_body_of_case(the_case, liquid).inertia + liquid.inertia;
+    if (the_case.pads.enabled) {
+      pads_of_case(the_case, tank); // the pad strips fit their wall parts
+    }
+  } else {
+    const PlantOfCase p = plant_of_case(the_case, tank, std::move(grid), std::move(fraction));
+    inertia_sat = p.dry.inertia + p.liquid.inertia;
+  }
+  const double period = controller_period_of_case(the_case);
+  config_of_case(the_case, period, read_table);
+  controller_of_case(the_case, tank, inertia_sat, period, read_table);
 }
 
 CaseSimulation build_simulation(const Case& the_case, const TableReader& read_table) {
@@ -236,7 +287,7 @@ CaseSimulation build_simulation(const Case& the_case, const TableReader& read_ta
   CaseSimulation result;
   result.liquid = p.liquid;
   result.pad_names = std::move(p.pad_names);
-  result.controller_period = std::max(the_case.run.dt_max, 1.0 / the_case.sensors.gyro_rate);
+  result.controller_period = controller_period_of_case(the_case);
   coupling::SimulationConfig config =
       config_of_case(the_case, result.controller_period, read_table);
   config.dry_body = p.loop_dry_body;

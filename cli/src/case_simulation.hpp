@@ -39,6 +39,12 @@ struct CaseSimulation {
 /// names (excitation.table_file).
 CaseSimulation build_simulation(const Case& the_case, const TableReader& read_table);
 
+/// What build_simulation checks, without building the CFD plant's flow solver (the costly part):
+/// the mesh, the dry body (I_sat - J_l0 positive definite with inertia_includes_liquid), the pad
+/// layout, the model plant and its file, the tables the case names (read with `read_table`) and
+/// the controller. The same InputError as build_simulation for a case it refuses.
+void check_simulation(const Case& the_case, const TableReader& read_table);
+
 /// The case's initial liquid frozen at rest on its cut-cell grid: the liquid of each cell as a
 /// point mass at the cell centre (coupling::frozen_fluid).
 coupling::FrozenLiquid frozen_liquid_of_case(const Case& the_case, const mesher::CutCellGrid& grid,

@@ -1,11 +1,13 @@
-// `slosh check <case>`: loads and checks a case (every key, every rule between keys) and reports
-// what it found, and lays the CFD plant's pads out on the tank as `slosh run` does; writes
-// nothing. Exit status 2 with the message when the case is bad.
-#include "case_pads.hpp"
+// `slosh check <case>`: loads and checks a case (every key, every rule between keys, among them
+// the bound on the run's work), then runs the checks of `slosh run` that need the mesh or the
+// files the case names (case_simulation.hpp: the dry body, the pads, the model and table files,
+// the controller) without building the flow solver, and reports what it found; writes nothing.
+// Exit status 2 with the message when the case is bad.
+#include "case_simulation.hpp"
+#include "command_support.hpp"
 #include "commands.hpp"
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/case_schema.hpp"
-#include "sloshkit/cli/mesher_inputs.hpp"
 
 #include <iostream>
 #include <memory>
@@ -19,11 +21,7 @@ void add_check_command(CLI::App& app) {
   command->add_option("case", *directory, "case directory (holding case.toml)")->required();
   command->callback([directory] {
     const Case the_case = load_case(*directory);
-    // `slosh run` lays the pads out for the CFD plant and for the governor's pad bound.
-    if (the_case.pads.enabled &&
-        (the_case.plant.kind == PlantKind::cfd || the_case.controller.governor)) {
-      pads_of_case(the_case, make_tank(the_case)); // the pad strips fit their wall parts
-    }
+    check_simulation(the_case, read_table_file);
     std::size_t absent = 0;
     for (const Parameter& p : case_schema()) {
       if (!p.fetch(the_case)) {

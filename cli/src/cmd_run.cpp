@@ -55,28 +55,6 @@ struct RunOptions {
   bool restart = false;
 };
 
-// ---------------------------------------------------------------------------------------------
-// Tables (CSV); the model files (TOML) are read in model_file.cpp.
-
-/// Reads the table of `kind` named by the case key `what` and says on stdout which columns it
-/// used and how it converted their units.
-coupling::VectorTable read_table_file(const fs::path& file, const std::string& what,
-                                      const coupling::VectorTableKind& kind) {
-  std::ifstream in(file);
-  if (!in) {
-    throw InputError("cannot open " + what + " file " + file.string());
-  }
-  try {
-    coupling::VectorTable rows = coupling::read_vector_table_csv(in, file.string(), kind);
-    std::cout << "table    " << what << " = " << file.string() << ": " << rows.columns << "\n";
-    return rows;
-  } catch (const std::invalid_argument& e) {
-    const std::string p = kind.prefix;
-    throw InputError(std::string(e.what()) + " (" + what + ", a " + kind.name + ": time, " + p +
-                     "_x, " + p + "_y, " + p + "_z)");
-  }
-}
-
 constexpr double kPascalPerPsi = 6894.757293168;
 
 // ---------------------------------------------------------------------------------------------

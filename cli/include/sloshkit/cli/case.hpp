@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -178,6 +179,15 @@ struct CaseInfo {
   std::string description;
 };
 
+/// Where a key was written in case.toml (1-based).
+struct SourcePosition {
+  int line = 0;
+  int column = 0;
+};
+
+/// Where each key given in case.toml was written; keys left at their default are absent.
+using KeyPositions = std::map<std::string, SourcePosition>;
+
 struct Case {
   std::filesystem::path directory; ///< the case directory, as given
   std::filesystem::path file;      ///< directory / "case.toml"
@@ -195,7 +205,12 @@ struct Case {
   PadsSpec pads;
   RunSpec run;
   OutputSpec output;
+  KeyPositions positions; ///< of the keys' values
 };
+
+/// "cases/x/case.toml:12:5" where `key` was written, or the file alone for a key left at its
+/// default: the start of a message about that key.
+std::string key_location(const Case& the_case, const std::string& key);
 
 /// 1 for each body axis in the set, 0 for the others: AxisSet::xz -> (1, 0, 1).
 Eigen::Vector3d axis_mask(AxisSet axes);
