@@ -117,6 +117,8 @@ struct Probe {
   std::function<std::vector<std::string>(const fs::path&)> prepare;
   int exit_code;
   std::string message; ///< expected in stderr
+  /// `slosh check` of the probe's case ends with the same status and message as its `run`.
+  bool check_agrees = false;
 };
 
 std::vector<Probe> probes() {
@@ -190,7 +192,7 @@ std::vector<Probe> probes() {
          fs::create_symlink("rate.csv", d / "rate.csv");
          return std::vector<std::string>{"run", d.string(), "--quiet"};
        },
-       2, "rate.csv: a loop of symbolic links"},
+       2, "rate.csv: a loop of symbolic links", true},
       {"Courant number above the split sweeps' bound",
        [](const fs::path& d) {
          write_file(d / "case.toml",
@@ -215,12 +217,63 @@ std::vector<Probe> probes() {
          return std::vector<std::string>{"check", d.string()};
        },
        2, " characters left out ...] "},
+      {"run of 2e7 s: 2e9 coupling steps",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run", emm_case(d, {{"duration = 100.0", "duration = 100.0e7"}}), "--quiet"};
+       },
+       2,
+       "case.toml:62:10: run.duration = 2e+07 s / run.dt_max = 0.01 s = 2e+09 coupling steps, "
+       "with a history of ~2e+09 rows x 41 columns and 4e+09 gyro and accelerometer samples, "
+       "~864 GB held in memory; allowed: at most 1e9 steps and 2 GB of records",
+       true},
+      {"coupling step of 1e-300 s",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run", emm_case(d, {{"dt_max = 0.01 ", "dt_max = 1e-300 "}}), "--quiet"};
+       },
+       2, "case.toml:62:10: run.duration = 2.0 s / run.dt_max = 1e-300 s = 2e+300 coupling steps",
+       true},
+      {"gyro sampled at 1e15 Hz",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run", emm_case(d, {{"[output]", "[sensors]\ngyro_rate = 1e15\n\n[output]"}}),
+             "--quiet"};
+       },
+       2,
+       "case.toml:66:13: sensors.gyro_rate = 1e+15 Hz over run.duration = 2.0 s is 2e+15 sample "
+       "instants; allowed: at most 1e9",
+       true},
+      {"history of 2e7 rows held in memory",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run", emm_case(d, {{"duration = 100.0", "duration = 100.0e5"}}), "--quiet"};
+       },
+       2,
+       "case.toml:67:20: output.history_interval = 0.01 s with run.duration = 2e+05 s and "
+       "run.dt_max = 0.01 s gives a history of ~2e+07 rows x 41 columns and 4e+07 gyro and "
+       "accelerometer samples, ~8.64 GB held in memory until the run ends; allowed: at most 2 GB",
+       true},
+      {"I_sat less J_l0 not positive definite",
+       [](const fs::path& d) {
+         return std::vector<std::string>{
+             "run",
+             emm_case(d, {{"[[0.058, 0.0, 0.0], [0.0, 0.058, 0.0], [0.0, 0.0, 0.058]]",
+                           "[[0.01, 0.0, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]]"}}),
+             "--quiet"};
+       },
+       2,
+       "case.toml:38:11: spacecraft.inertia (I_sat, with spacecraft.inertia_includes_liquid = "
+       "true) minus the frozen liquid's inertia J_l0 about O (0.658 kg, diagonal [0.01545, "
+       "0.002004, 0.01681] kg m^2) leaves principal moments [-0.006809, -0.005446, 0.007996] kg "
+       "m^2 for the dry structure; allowed: I_sat - J_l0 positive definite",
+       true},
       {"torque table without a header",
        [](const fs::path& d) {
          return std::vector<std::string>{"run", table_case(d, "0,0,0,0\n1,0.006,0,0\n2,0,0,0\n"),
                                          "--quiet"};
        },
-       2, "torque.csv:1: no header: the first line is numbers, not column names"},
+       2, "torque.csv:1: no header: the first line is numbers, not column names", true},
       {"torque table time in hours",
        [](const fs::path& d) {
          return std::vector<std::string>{
@@ -231,7 +284,8 @@ std::vector<Probe> probes() {
        },
        2,
        "torque.csv: column 'time' has the unit 'h', not a unit of a time that sloshkit knows; "
-       "allowed for a time: s, ms, min"},
+       "allowed for a time: s, ms, min",
+       true},
       {"rate columns in a torque table",
        [](const fs::path& d) {
          return std::vector<std::string>{
@@ -242,7 +296,8 @@ std::vector<Probe> probes() {
        },
        2,
        "torque.csv: no column 'torque_x'; columns present: time, omega_x, omega_y, omega_z "
-       "(excitation.table_file, a torque table: time, torque_x, torque_y, torque_z)"},
+       "(excitation.table_file, a torque table: time, torque_x, torque_y, torque_z)",
+       true},
       {"torque column in rad/s",
        [](const fs::path& d) {
          return std::vector<std::string>{
@@ -253,13 +308,14 @@ std::vector<Probe> probes() {
        },
        2,
        "torque.csv: column 'torque_x' is in rad/s, a rate, but a torque is expected here; "
-       "allowed for a torque: N m, mN m, uN m"},
+       "allowed for a torque: N m, mN m, uN m",
+       true},
       {"torque table time not finite",
        [](const fs::path& d) {
          return std::vector<std::string>{
              "run", table_case(d, kTorqueHeader + "0,0,0,0\nnan,0,0,0\n"), "--quiet"};
        },
-       2, "torque.csv:3: column 'time' is nan; every sample must be finite"},
+       2, "torque.csv:3: column 'time' is nan; every sample must be finite", true},
       {"rate table time not increasing",
        [](const fs::path& d) {
          return std::vector<std::string>{
@@ -270,7 +326,8 @@ std::vector<Probe> probes() {
                         true),
              "--quiet"};
        },
-       2, "rate.csv:4: column 'time' must increase strictly from row to row, but is 1 after 1"},
+       2, "rate.csv:4: column 'time' must increase strictly from row to row, but is 1 after 1",
+       true},
       {"identify torque in kg",
        [](const fs::path& d) {
          return identify_history(d, "time [s],omega_x [rad/s],gamma_s_x [kg]", {});
@@ -366,6 +423,13 @@ TEST(CliBadInputCatalogue, EachProbeEndsWithItsStatusAndOneMessage) {
         << probe.kind << ": " << result.err;
     EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << probe.kind << ": not one line";
     EXPECT_LT(result.err.size(), 1100u) << probe.kind << ": a message of a kilobyte or more";
+    if (probe.check_agrees) {
+      const CommandResult check = run_slosh({"check", probe.prepare(directory / "check")[1]});
+      EXPECT_EQ(check.exit_code, result.exit_code) << probe.kind << ": check: " << check.err;
+      EXPECT_EQ(check.err,
+                edited_text(result.err, {{directory.string(), (directory / "check").string()}}))
+          << probe.kind << ": check and run differ";
+    }
     if (probe.kind.rfind("restart", 0) != 0) { // the restart probes ran once before
       EXPECT_FALSE(fs::exists(directory / "out" / "history.csv")) << probe.kind << ": wrote output";
     }
