@@ -73,12 +73,14 @@ std::string number_short(double x) {
   return text;
 }
 
-// The bound on a run's work and memory. Steps: the EMM plant, the fastest, takes about a
-// microsecond per coupling step, so 1e9 steps are a quarter of an hour of the cheapest plant and
-// days of any CFD case; the shipped cases take 1e4. Records: the history and the sensor samples
-// stay in memory until the run ends (and go into every checkpoint); 2 GB of them is a history.csv
-// of about 6 GB, and with the growth of their arrays (a copy while one doubles) up to three times
-// that in memory, within a 16 GB workstation beside the flow solver's own.
+// The bound on a run's work and memory. Steps: the EMM plant, the cheapest, takes about 7 us per
+// coupling step (cases/spicesat-emm-x: 1e4 steps in 0.071 s), so 1e9 steps are two hours of the
+// cheapest plant and far more than any CFD run can take; the shipped cases take 1e4. Records:
+// the history and the sensor samples stay in memory until the run ends (and go into every
+// checkpoint); 2 GB of them is a history.csv of about 2 GB (434 bytes a row), and with the growth
+// of their arrays (a copy while one doubles) up to three times that in memory, within a 16 GB
+// workstation beside the flow solver's own. Measured: 2e5 more rows of the EMM case raised the
+// peak resident memory by 94 MB against the 82 MB estimated here.
 constexpr double kMaxSteps = 1e9;
 constexpr double kMaxRecordBytes = 2e9;
 const std::string kMaxStepsText = "1e9";
