@@ -261,7 +261,7 @@ void check_simulation(const Case& the_case, const TableReader& read_table) {
       initial_liquid_fraction(initial_liquid(the_case, tank), tank, grid);
   Eigen::Matrix3d inertia_sat;
   if (the_case.plant.kind == PlantKind::cfd) {
-    // What plant_of_case checks before it builds the flow solver (the costly part).
+    // What plant_of_case checks before it builds the flow solver.
     const FrozenLiquid liquid = frozen_part_of_case(the_case, grid, fraction);
     inertia_sat = dry_body_of_case(the_case, liquid).inertia + liquid.inertia;
     if (the_case.pads.enabled) {

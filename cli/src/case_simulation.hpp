@@ -39,7 +39,7 @@ struct CaseSimulation {
 /// names (excitation.table_file).
 CaseSimulation build_simulation(const Case& the_case, const TableReader& read_table);
 
-/// What build_simulation checks, without building the CFD plant's flow solver (the costly part):
+/// What build_simulation checks, without building the CFD plant's flow solver:
 /// the mesh, the dry body (I_sat - J_l0 positive definite with inertia_includes_liquid), the pad
 /// layout, the model plant and its file, the tables the case names (read with `read_table`) and
 /// the controller. The same InputError as build_simulation for a case it refuses.
