@@ -14,6 +14,7 @@
 #include "run_observers.hpp"
 
 #include "sloshkit/cli/case.hpp"
+#include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/cli/mesher_inputs.hpp"
 #include "sloshkit/coupling/cfd_plant.hpp"
 
@@ -127,11 +128,41 @@ TEST(CaseSimulation, ClosedLoopCfdCase) {
               built.liquid.mass, mass_error, bound);
   EXPECT_LE(mass_error, bound);
   EXPECT_EQ(plant.frozen_liquid().mass, built.liquid.mass);
+  // build_simulation takes the frozen part from the grid before it builds the plant; the plant
+  // computes it from its own solver state: the same numbers.
+  EXPECT_TRUE(plant.frozen_liquid().centre == built.liquid.centre);
+  EXPECT_TRUE(plant.frozen_liquid().inertia == built.liquid.inertia);
 
   EXPECT_DOUBLE_EQ(built.controller_period, 1.0 / 40.0);
   EXPECT_DOUBLE_EQ(simulation.config().controller_period, 1.0 / 40.0);
   EXPECT_EQ(simulation.config().control_gyro, 0);
   EXPECT_EQ(simulation.config().end_time, 3.0);
+}
+
+/// The message of the InputError that `f` throws ("" when it throws none).
+template <class F> std::string input_error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// With I_sat below the CFD plant's frozen fluid inertia, check_simulation (slosh check) refuses
+// the case with build_simulation's message (slosh run), at the key's position.
+TEST(CaseSimulation, CheckRefusesADryBodyThatIsNotPositiveDefiniteAsTheRunDoes) {
+  Case the_case = load_case(kCases / "spicesat-x-coarse");
+  the_case.spacecraft.inertia = 0.01 * Eigen::Matrix3d::Identity();
+  const std::string built = input_error_of([&] { build_simulation(the_case, no_table); });
+  const std::string checked = input_error_of([&] { check_simulation(the_case, no_table); });
+  std::printf("  %s\n", built.c_str());
+  EXPECT_NE(built.find("spicesat-x-coarse/case.toml:39:11: spacecraft.inertia (I_sat, with "
+                       "spacecraft.inertia_includes_liquid = true) minus the frozen fluid's "
+                       "inertia J_l0 about O"),
+            std::string::npos)
+      << built;
+  EXPECT_EQ(checked, built);
 }
 
 TEST(CaseSimulation, ControllerPeriodIsAtLeastOneCouplingStep) {
