@@ -39,6 +39,13 @@ fs::path emm_case(const fs::path& directory, Edits edits) {
   return directory;
 }
 
+/// A probe's preparation: `slosh run --quiet` of the EMM case with `edits`.
+std::function<std::vector<std::string>(const fs::path&)> emm_run(const Edits& edits) {
+  return [edits](const fs::path& d) {
+    return std::vector<std::string>{"run", emm_case(d, edits), "--quiet"};
+  };
+}
+
 /// The EMM case driven by the torque table `table` (written as torque.csv), or with
 /// `rate_table` by the prescribed rate of that table (rate.csv).
 fs::path table_case(const fs::path& directory, const std::string& table, bool rate_table = false) {
@@ -135,20 +142,11 @@ std::vector<Probe> probes() {
        },
        2, "[tank] cannot be meshed with grid.cell_size = 0.006 m"},
       {"initial rate out of range",
-       [](const fs::path& d) {
-         return std::vector<std::string>{
-             "run", emm_case(d, {{"mass = 6.84", "initial_rate = [1e155, 0.0, 0.0]\nmass = 6.84"}}),
-             "--quiet"};
-       },
-       2, "spacecraft.initial_rate = [1e+155, 0.0, 0.0] rad/s lets the spacecraft turn by up to"},
+       emm_run({{"mass = 6.84", "initial_rate = [1e155, 0.0, 0.0]\nmass = 6.84"}}), 2,
+       "spacecraft.initial_rate = [1e+155, 0.0, 0.0] rad/s lets the spacecraft turn by up to"},
       {"wheel torque out of range",
-       [](const fs::path& d) {
-         return std::vector<std::string>{
-             "run",
-             emm_case(d, {{"wheel_torque_limit = 0.006", "wheel_torque_limit = 1e308"},
-                          {"torque = 0.006", "torque = 1e308"}}),
-             "--quiet"};
-       },
+       emm_run({{"wheel_torque_limit = 0.006", "wheel_torque_limit = 1e308"},
+                {"torque = 0.006", "torque = 1e308"}}),
        2, "spacecraft.wheel_torque_limit = 1e+308 N m lets the spacecraft turn by up to"},
       {"non-finite state in the run",
        [](const fs::path& d) {
@@ -217,51 +215,28 @@ std::vector<Probe> probes() {
          return std::vector<std::string>{"check", d.string()};
        },
        2, " characters left out ...] "},
-      {"run of 2e7 s: 2e9 coupling steps",
-       [](const fs::path& d) {
-         return std::vector<std::string>{
-             "run", emm_case(d, {{"duration = 100.0", "duration = 100.0e7"}}), "--quiet"};
-       },
-       2,
+      {"run of 2e7 s: 2e9 coupling steps", emm_run({{"duration = 100.0", "duration = 100.0e7"}}), 2,
        "case.toml:62:10: run.duration = 2e+07 s / run.dt_max = 0.01 s = 2e+09 coupling steps, "
        "with a history of ~2e+09 rows x 41 columns and 4e+09 gyro and accelerometer samples, "
        "~864 GB held in memory; allowed: at most 1e9 steps and 2 GB of records",
        true},
-      {"coupling step of 1e-300 s",
-       [](const fs::path& d) {
-         return std::vector<std::string>{
-             "run", emm_case(d, {{"dt_max = 0.01 ", "dt_max = 1e-300 "}}), "--quiet"};
-       },
-       2, "case.toml:62:10: run.duration = 2.0 s / run.dt_max = 1e-300 s = 2e+300 coupling steps",
+      {"coupling step of 1e-300 s", emm_run({{"dt_max = 0.01 ", "dt_max = 1e-300 "}}), 2,
+       "case.toml:62:10: run.duration = 2.0 s / run.dt_max = 1e-300 s = 2e+300 coupling steps",
        true},
       {"gyro sampled at 1e15 Hz",
-       [](const fs::path& d) {
-         return std::vector<std::string>{
-             "run", emm_case(d, {{"[output]", "[sensors]\ngyro_rate = 1e15\n\n[output]"}}),
-             "--quiet"};
-       },
-       2,
+       emm_run({{"[output]", "[sensors]\ngyro_rate = 1e15\n\n[output]"}}), 2,
        "case.toml:66:13: sensors.gyro_rate = 1e+15 Hz over run.duration = 2.0 s is 2e+15 sample "
        "instants; allowed: at most 1e9",
        true},
-      {"history of 2e7 rows held in memory",
-       [](const fs::path& d) {
-         return std::vector<std::string>{
-             "run", emm_case(d, {{"duration = 100.0", "duration = 100.0e5"}}), "--quiet"};
-       },
+      {"history of 2e7 rows held in memory", emm_run({{"duration = 100.0", "duration = 100.0e5"}}),
        2,
        "case.toml:67:20: output.history_interval = 0.01 s with run.duration = 2e+05 s and "
        "run.dt_max = 0.01 s gives a history of ~2e+07 rows x 41 columns and 4e+07 gyro and "
        "accelerometer samples, ~8.64 GB held in memory until the run ends; allowed: at most 2 GB",
        true},
       {"I_sat less J_l0 not positive definite",
-       [](const fs::path& d) {
-         return std::vector<std::string>{
-             "run",
-             emm_case(d, {{"[[0.058, 0.0, 0.0], [0.0, 0.058, 0.0], [0.0, 0.0, 0.058]]",
-                           "[[0.01, 0.0, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]]"}}),
-             "--quiet"};
-       },
+       emm_run({{"[[0.058, 0.0, 0.0], [0.0, 0.058, 0.0], [0.0, 0.0, 0.058]]",
+                 "[[0.01, 0.0, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]]"}}),
        2,
        "case.toml:38:11: spacecraft.inertia (I_sat, with spacecraft.inertia_includes_liquid = "
        "true) minus the frozen liquid's inertia J_l0 about O (0.658 kg, diagonal [0.01545, "
