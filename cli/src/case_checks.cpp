@@ -94,9 +94,8 @@ int history_columns() {
   return 1 + static_cast<int>(std::count(text.begin(), text.end(), ','));
 }
 
-/// One kind of record a run keeps: how many, their bytes, and the key that sets how many.
+/// One kind of record a run keeps: their bytes, and the key that sets how many there are.
 struct RecordCount {
-  double count = 0.0;
   double bytes = 0.0;
   std::string key;
 };
@@ -120,16 +119,15 @@ void check_run_work(const RuleContext& r) {
   std::vector<RecordCount> records;
   const double rows = std::floor(steps / history_steps) + 1.0;
   records.push_back(
-      {rows, rows * (sizeof(coupling::HistoryRow) + sizeof(coupling::PadSample) + pad_values),
+      {rows * (sizeof(coupling::HistoryRow) + sizeof(coupling::PadSample) + pad_values),
        r.given("output.history_interval") ? "output.history_interval" : steps_key});
   const double gyro = samples(c.sensors.gyro_rate);
-  records.push_back({gyro, gyro * sizeof(coupling::SensorSample), "sensors.gyro_rate"});
+  records.push_back({gyro * sizeof(coupling::SensorSample), "sensors.gyro_rate"});
   const double accelerometer = samples(c.sensors.accelerometer_rate);
-  records.push_back({accelerometer, accelerometer * sizeof(coupling::SensorSample),
-                     "sensors.accelerometer_rate"});
+  records.push_back({accelerometer * sizeof(coupling::SensorSample), "sensors.accelerometer_rate"});
   if (pads) {
     const double pad = samples(c.sensors.pad_rate);
-    records.push_back({pad, pad * (sizeof(coupling::PadSample) + pad_values), "sensors.pad_rate"});
+    records.push_back({pad * (sizeof(coupling::PadSample) + pad_values), "sensors.pad_rate"});
   }
   double bytes = 0.0;
   const RecordCount* largest = &records.front();
@@ -165,11 +163,10 @@ void check_run_work(const RuleContext& r) {
     }
   }
   if (bytes > kMaxRecordBytes) {
-    r.fail(largest->key, r.value(largest->key) + " with " + r.value("run.duration") + " and " +
-                             r.value("run.dt_max") + " gives " + held +
-                             " until the run ends; "
-                             "allowed: at most " +
-                             kMaxRecordText +
+    const std::string run = r.value("run.duration") + " and " + r.value("run.dt_max");
+    const bool run_key = largest->key == "run.duration" || largest->key == "run.dt_max";
+    r.fail(largest->key, (run_key ? run : r.value(largest->key) + " with " + run) + " gives " +
+                             held + " until the run ends; allowed: at most " + kMaxRecordText +
                              " of records (a shorter run.duration, a longer "
                              "output.history_interval or lower sensor rates)");
   }

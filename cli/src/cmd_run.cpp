@@ -37,7 +37,6 @@
 
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <optional>
 #include <stdexcept>
