@@ -100,17 +100,25 @@ TEST(CliFaults, KilledRunRestartsToTheUninterruptedOutputs) {
     const fs::path killed =
         write_emm_case(scratch.path() / ("killed" + std::to_string(seed)), "100.0", run_keys);
     std::mt19937 random(seed);
-    const double third_ms = 0.2 * whole_ms;
-    const int delay_ms = static_cast<int>(
-        third_ms * (seed + std::uniform_real_distribution<double>(0.0, 1.0)(random)));
-    const pid_t pid = start_slosh({"run", killed.string(), "--quiet"}, scratch.path() / "log.txt");
-    ASSERT_TRUE(wait_for_file(killed / "out" / "checkpoint.txt"));
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    ::kill(pid, SIGKILL);
-    const int exit_code = wait_exit_code(pid);
-    std::printf("seed %u: SIGKILL %d ms after the first checkpoint (uninterrupted run %.0f ms): "
-                "exit %d\n",
-                seed, delay_ms, whole_ms, exit_code);
+    const double fifth_ms = 0.2 * whole_ms;
+    double delay_ms = fifth_ms * (seed + std::uniform_real_distribution<double>(0.0, 1.0)(random));
+    // The delay is a fraction of the uninterrupted run's wall time, which the machine's load can
+    // change between the two runs: a run that ends before the kill is started again with half the
+    // delay (at most four times), so the kill lands mid-run without depending on the load.
+    int exit_code = 0;
+    for (int attempt = 0; attempt < 4 && exit_code != -SIGKILL; ++attempt, delay_ms *= 0.5) {
+      fs::remove_all(killed / "out");
+      const pid_t pid =
+          start_slosh({"run", killed.string(), "--quiet"}, scratch.path() / "log.txt");
+      ASSERT_TRUE(wait_for_file(killed / "out" / "checkpoint.txt"));
+      std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(delay_ms)));
+      ::kill(pid, SIGKILL);
+      exit_code = wait_exit_code(pid);
+      std::printf(
+          "seed %u: SIGKILL %.0f ms after the first checkpoint (uninterrupted run %.0f ms): "
+          "exit %d\n",
+          seed, delay_ms, whole_ms, exit_code);
+    }
     ASSERT_EQ(exit_code, -SIGKILL)
         << "the run ended before the kill: " << read_file(scratch.path() / "log.txt");
     const CommandResult restarted = run_slosh({"run", killed.string(), "--restart", "--quiet"});
