@@ -7,17 +7,14 @@
 
 #include "sloshkit/vof_solver/contact_angle.hpp"
 
+#include "cut_cell_geometry.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace sloshkit::vof {
 namespace {
-
-bool open_cell(const mesher::CutCellGrid& grid, const Eigen::Vector3i& p) {
-  return (p.array() >= 0).all() && (p.array() < grid.cells.array()).all() &&
-         grid.open_volume_fraction[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
-}
 
 struct Wall {
   Eigen::Vector3d normal; ///< unit, out of the fluid
@@ -39,7 +36,7 @@ std::optional<Wall> cell_wall(const mesher::CutCellGrid& grid, int i, int j, int
       Eigen::Vector3i face(i, j, k);
       face[d] += side > 0 ? 1 : 0;
       const bool closed_face =
-          !open_cell(grid, p) ||
+          !detail::open_cell(grid, p) ||
           !(grid.open_area_fraction[static_cast<std::size_t>(d)]
                                    [grid.face_index(d, face.x(), face.y(), face.z())] > 0.0);
       if (closed_face) {

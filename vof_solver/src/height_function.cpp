@@ -41,6 +41,8 @@
 
 #include "sloshkit/vof_solver/height_function.hpp"
 
+#include "cut_cell_geometry.hpp"
+
 #include "sloshkit/vof_solver/contact_angle.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 
@@ -120,23 +122,6 @@ using Polygon = FixedList<Eigen::Vector3d, 8>;
 /// The boundary of the open part of a cut cube: at most its 6 clipped faces and the wall.
 using Faces = FixedList<Polygon, 7>;
 
-/// Sutherland-Hodgman: the part of `polygon` with m . x <= b (orientation kept).
-Polygon clipped(const Polygon& polygon, const Eigen::Vector3d& m, double b) {
-  Polygon out;
-  for (std::size_t v = 0; v < polygon.size(); ++v) {
-    const Eigen::Vector3d& p = polygon[v];
-    const Eigen::Vector3d& q = polygon[(v + 1) % polygon.size()];
-    const double dp = m.dot(p) - b, dq = m.dot(q) - b;
-    if (dp <= 0.0) {
-      out.push_back(p);
-    }
-    if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
-      out.push_back(p + (dp / (dp - dq)) * (q - p));
-    }
-  }
-  return out;
-}
-
 Eigen::Vector3d area_vector(const Polygon& polygon) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t v = 0; v < polygon.size(); ++v) {
@@ -163,7 +148,7 @@ Faces open_part_faces(const Eigen::Vector3d& wall_normal, double beta) {
       if (area_vector(face)[d] * (side == 1 ? 1.0 : -1.0) < 0.0) {
         std::reverse(face.begin(), face.end());
       }
-      face = clipped(face, wall_normal, beta);
+      face = detail::clipped_by_plane(face, wall_normal, beta);
       if (face.size() >= 3) {
         faces.push_back(face);
       }
@@ -194,7 +179,7 @@ VolumeBelow volume_below(const Faces& faces, const Eigen::Vector3d& n, double al
   double sum = 0.0;
   Eigen::Vector3d cap = Eigen::Vector3d::Zero();
   for (const Polygon& face : faces) {
-    const Polygon part = clipped(face, n, alpha);
+    const Polygon part = detail::clipped_by_plane(face, n, alpha);
     if (part.size() < 3) {
       continue;
     }
@@ -350,10 +335,7 @@ struct Field {
     return c[n];
   }
 
-  bool open(const Eigen::Vector3i& p) const {
-    return (p.array() >= 0).all() && (p.array() < grid.cells.array()).all() &&
-           grid.open_volume_fraction[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
-  }
+  bool open(const Eigen::Vector3i& p) const { return detail::open_cell(grid, p); }
   /// c at p; where p is closed or outside, the last open value walking from `from` to p (with a
   /// contact angle: the ghost value of the last open cell's contact plane, if it has one).
   double value(const Eigen::Vector3i& from, const Eigen::Vector3i& p) const {

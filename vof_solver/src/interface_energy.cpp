@@ -3,6 +3,8 @@
 
 #include "sloshkit/vof_solver/interface_energy.hpp"
 
+#include "cut_cell_geometry.hpp"
+
 #include "sloshkit/vof_solver/contact_angle.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 
@@ -20,31 +22,6 @@ double polygon_area(const std::vector<Eigen::Vector3d>& polygon) {
     area += 0.5 * (polygon[t] - polygon[0]).cross(polygon[t + 1] - polygon[0]).norm();
   }
   return area;
-}
-
-/// The part of a convex polygon with normal . x <= offset (Sutherland-Hodgman, one plane).
-std::vector<Eigen::Vector3d> clip_polygon(const std::vector<Eigen::Vector3d>& polygon,
-                                          const Eigen::Vector3d& normal, double offset) {
-  std::vector<Eigen::Vector3d> out;
-  const std::size_t count = polygon.size();
-  for (std::size_t v = 0; v < count; ++v) {
-    const Eigen::Vector3d& a = polygon[v];
-    const Eigen::Vector3d& b = polygon[(v + 1) % count];
-    const double fa = normal.dot(a) - offset;
-    const double fb = normal.dot(b) - offset;
-    if (fa <= 0.0) {
-      out.push_back(a);
-    }
-    if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) {
-      out.push_back(a + (fa / (fa - fb)) * (b - a));
-    }
-  }
-  return out;
-}
-
-bool open_cell(const mesher::CutCellGrid& grid, const Eigen::Vector3i& p) {
-  return (p.array() >= 0).all() && (p.array() < grid.cells.array()).all() &&
-         grid.open_volume_fraction[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
 }
 
 } // namespace
@@ -82,7 +59,7 @@ InterfaceEnergy interface_energy(const mesher::CutCellGrid& grid, const std::vec
         if (interfacial) {
           std::vector<Eigen::Vector3d> polygon = plane_polygon(plane);
           if (cut) {
-            polygon = clip_polygon(polygon, wall_normal, wall_offset);
+            polygon = detail::clipped_by_plane(polygon, wall_normal, wall_offset);
           }
           out.interface_area += polygon_area(polygon) * face_area;
         }
@@ -95,7 +72,8 @@ InterfaceEnergy interface_energy(const mesher::CutCellGrid& grid, const std::vec
             const double whole = polygon_area(patch);
             if (whole > 0.0) {
               const Eigen::Vector3d unit = plane.normal.normalized();
-              wet = polygon_area(clip_polygon(patch, unit, plane.alpha / plane.normal.norm())) /
+              wet = polygon_area(
+                        detail::clipped_by_plane(patch, unit, plane.alpha / plane.normal.norm())) /
                     whole;
             }
           }
@@ -107,7 +85,7 @@ InterfaceEnergy interface_energy(const mesher::CutCellGrid& grid, const std::vec
           for (const int side : {0, 1}) {
             Eigen::Vector3i neighbour(i, j, k);
             neighbour[d] += side == 0 ? -1 : 1;
-            if (open_cell(grid, neighbour)) {
+            if (detail::open_cell(grid, neighbour)) {
               continue;
             }
             Eigen::Vector3i face(i, j, k);
