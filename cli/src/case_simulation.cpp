@@ -76,7 +76,7 @@ vof::Fluids fluids_of_case(const FluidSpec& f) {
   fluids.liquid_viscosity = f.liquid_viscosity;
   fluids.gas_viscosity = f.gas_viscosity;
   fluids.surface_tension = f.surface_tension;
-  fluids.contact_angle = f.contact_angle_deg * 3.14159265358979323846 / 180.0;
+  fluids.contact_angle = f.contact_angle_radians();
   return fluids;
 }
 

@@ -112,8 +112,7 @@ InitialLiquid initial_liquid(const Case& the_case, const mesher::Tank& tank) {
   case InitialState::menisci:
     try {
       liquid.region =
-          mesher::menisci_liquid(tank, *initial.fill_ratio,
-                                 the_case.fluid.contact_angle_deg * 3.14159265358979323846 / 180.0);
+          mesher::menisci_liquid(tank, *initial.fill_ratio, the_case.fluid.contact_angle_radians());
     } catch (const std::invalid_argument& e) {
       throw InputError(the_case.file.string() + ": initial.state = \"menisci\": " + e.what());
     }

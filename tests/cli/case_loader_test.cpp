@@ -48,6 +48,8 @@ TEST(CliCaseLoader, MinimalCaseLoadsWithDefaults) {
   EXPECT_EQ(c.tank.knuckle_factor, 0.06);
   EXPECT_EQ(c.fluid.liquid_density, 998.0);
   EXPECT_EQ(c.fluid.contact_angle_deg, 40.0);
+  // 40 deg = 2 pi / 9 rad = 0.6981317007977318 (Python math.radians(40)), to 4 ulps of rounding.
+  EXPECT_DOUBLE_EQ(c.fluid.contact_angle_radians(), 0.6981317007977318);
   EXPECT_EQ(c.environment.gravity, Eigen::Vector3d::Zero());
   ASSERT_TRUE(c.initial.fill_ratio.has_value());
   EXPECT_EQ(*c.initial.fill_ratio, 0.7);

@@ -40,6 +40,11 @@ struct FluidSpec {
   double gas_viscosity = 0.0;     ///< dynamic viscosity, Pa s
   double surface_tension = 0.0;   ///< N/m
   double contact_angle_deg = 0.0; ///< static contact angle measured in the liquid, degrees
+
+  /// The static contact angle in radians, as the solver and the mesher take it.
+  double contact_angle_radians() const {
+    return contact_angle_deg * 3.14159265358979323846 / 180.0;
+  }
 };
 
 /// [environment]: the acceleration field the tank sits in.
