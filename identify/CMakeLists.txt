@@ -18,7 +18,6 @@ add_library(sloshkit_identify
   src/sindy.cpp
   src/sparse_regression.cpp
   src/spectrum.cpp
-  src/svg_plot.cpp
 )
 add_library(sloshkit::identify ALIAS sloshkit_identify)
 target_include_directories(sloshkit_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -15,6 +15,7 @@
 // A SINDy model whose simulation of a history diverges keeps its model file (the coefficients are
 // the fit's result); the report records the failure and the exit status is 3.
 #include "commands.hpp"
+#include "report/svg_plot.hpp"
 #include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/cli/output_files.hpp"
 #include "sloshkit/identify/dataset.hpp"
@@ -22,7 +23,6 @@
 #include "sloshkit/identify/emm_fit.hpp"
 #include "sloshkit/identify/scoring.hpp"
 #include "sloshkit/identify/sindy.hpp"
-#include "sloshkit/identify/svg_plot.hpp"
 #include "sloshkit/table/units.hpp"
 
 #include <algorithm>
@@ -265,16 +265,16 @@ void write_score_table(std::ostream& out, const std::vector<Scored>& scored) {
   }
 }
 
-std::vector<id::PlotPanel> plot_panels(const std::vector<Scored>& scored) {
-  std::vector<id::PlotPanel> panels;
+std::vector<report::LinePlot> plot_panels(const std::vector<Scored>& scored) {
+  std::vector<report::LinePlot> panels;
   for (const Scored& s : scored) {
-    id::PlotPanel panel;
-    panel.title = s.name + " (" + s.role + (s.regime.empty() ? "" : ", " + s.regime) + "): NRMSE " +
-                  fixed(s.score.nrmse, 3);
-    panel.x_label = "time [s]";
-    panel.y_label = s.signal + (s.unit.empty() ? "" : " [" + s.unit + "]");
-    panel.series.push_back({"measured", s.time, s.measured, "#1f77b4", false});
-    panel.series.push_back({"model", s.time, s.predicted, "#d62728", true});
+    report::LinePlot panel;
+    panel.options.title = s.name + " (" + s.role + (s.regime.empty() ? "" : ", " + s.regime) +
+                          "): NRMSE " + fixed(s.score.nrmse, 3);
+    panel.options.x_label = "time [s]";
+    panel.options.y_label = s.signal + (s.unit.empty() ? "" : " [" + s.unit + "]");
+    panel.series.push_back(report::series_of("measured", s.time, s.measured, "#1f77b4"));
+    panel.series.push_back(report::series_of("model", s.time, s.predicted, "#d62728", true));
     panels.push_back(panel);
   }
   return panels;
@@ -827,7 +827,8 @@ void run_identify(const IdentifyOptions& options) {
             "- max|measured|) / max|measured|; frequency = dominant periodogram peak.\n\n";
   write_score_table(report, scored);
   files.stage("report.md", [&](std::ostream& out) { out << report.str(); });
-  files.stage("plot.svg", [&](std::ostream& out) { id::write_svg_plot(out, plot_panels(scored)); });
+  files.stage("plot.svg",
+              [&](std::ostream& out) { out << report::svg_stacked_plots(plot_panels(scored)); });
   files.commit();
   std::cout << report.str();
   for (const auto& path : files.paths()) {

@@ -5,15 +5,16 @@
 // amplitude spectra are plotted on a logarithmic axis in an SVG (default HISTORY.spectrum.svg
 // beside the history). --json prints the numbers as JSON instead of the table.
 #include "commands.hpp"
+#include "report/svg_plot.hpp"
 #include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/cli/output_files.hpp"
 #include "sloshkit/identify/dataset.hpp"
 #include "sloshkit/identify/spectrum.hpp"
-#include "sloshkit/identify/svg_plot.hpp"
 #include "sloshkit/table/units.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -91,11 +92,11 @@ nlohmann::json finite_or_null(double value) {
 // display floor 1e-9 below each column's largest amplitude (a zero bin has no logarithm); the DC
 // bin (zero after the mean removal) is left out. Columns without fluctuation or with only round-off
 // are not drawn.
-std::vector<id::PlotPanel> spectrum_panels(const std::vector<ColumnSpectrum>& spectra,
+std::vector<report::LinePlot> spectrum_panels(const std::vector<ColumnSpectrum>& spectra,
                                            double cutoff_frequency) {
   static const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c",
                                         "#9467bd", "#ff7f0e", "#8c564b"};
-  std::vector<id::PlotPanel> panels;
+  std::vector<report::LinePlot> panels;
   std::vector<std::string> panel_units;
   for (const ColumnSpectrum& c : spectra) {
     const double largest = c.spectrum.amplitude.maxCoeff();
@@ -108,35 +109,30 @@ std::vector<id::PlotPanel> spectrum_panels(const std::vector<ColumnSpectrum>& sp
     }
     if (p == panel_units.size()) {
       panel_units.push_back(c.unit);
-      id::PlotPanel panel;
-      panel.title = "amplitude spectrum [" + c.unit + "], Hann window";
-      panel.x_label = "frequency [Hz]";
-      panel.y_label = "amplitude [" + c.unit + "]";
-      panel.log_y = true;
+      report::LinePlot panel;
+      panel.options.title = "amplitude spectrum [" + c.unit + "], Hann window";
+      panel.options.x_label = "frequency [Hz]";
+      panel.options.y_label = "amplitude [" + c.unit + "]";
+      panel.options.log_y = true;
       panels.push_back(panel);
     }
-    id::PlotSeries series;
-    series.label = c.name;
     const Eigen::Index bins = c.spectrum.frequency.size() - 1;
-    series.x = c.spectrum.frequency.tail(bins);
-    series.y = c.spectrum.amplitude.tail(bins).cwiseMax(1e-9 * largest);
-    series.colour = colours[panels[p].series.size() % 6];
-    panels[p].series.push_back(series);
+    panels[p].series.push_back(report::series_of(
+        c.name, c.spectrum.frequency.tail(bins),
+        c.spectrum.amplitude.tail(bins).cwiseMax(1e-9 * largest), colours[panels[p].series.size() % 6]));
   }
-  for (id::PlotPanel& panel : panels) {
+  for (report::LinePlot& panel : panels) {
     double low = std::numeric_limits<double>::infinity();
     double high = 0.0;
-    for (const id::PlotSeries& s : panel.series) {
-      low = std::min(low, s.y.minCoeff());
-      high = std::max(high, s.y.maxCoeff());
+    for (const report::Series& s : panel.series) {
+      low = std::min(low, *std::min_element(s.y.begin(), s.y.end()));
+      high = std::max(high, *std::max_element(s.y.begin(), s.y.end()));
     }
-    id::PlotSeries cutoff;
-    cutoff.label = "cut-off " + number(cutoff_frequency) + " Hz";
-    cutoff.x = Eigen::Vector2d(cutoff_frequency, cutoff_frequency);
-    cutoff.y = Eigen::Vector2d(low, high);
-    cutoff.colour = "#555555";
-    cutoff.dashed = true;
-    panel.series.push_back(cutoff);
+    panel.series.push_back({"cut-off " + number(cutoff_frequency) + " Hz",
+                            {cutoff_frequency, cutoff_frequency},
+                            {low, high},
+                            "#555555",
+                            true});
   }
   return panels;
 }
@@ -183,7 +179,7 @@ void run_spectrum(const SpectrumArguments& arguments) {
                            ? fs::path(arguments.history).replace_extension(".spectrum.svg")
                            : fs::path(arguments.output);
   write_file_atomically(svg, [&](std::ostream& out) {
-    id::write_svg_plot(out, spectrum_panels(spectra, arguments.spectrum.cutoff_frequency));
+    out << report::svg_stacked_plots(spectrum_panels(spectra, arguments.spectrum.cutoff_frequency));
   });
 
   const double resolution = spectra.front().spectrum.resolution;

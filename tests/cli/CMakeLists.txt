@@ -46,6 +46,9 @@ sloshkit_add_test(NAME cli_liquid_pictures_test SOURCES liquid_pictures_test.cpp
   LIBS sloshkit_cli_ops sloshkit::vof_solver sloshkit::case_file LABELS unit)
 target_compile_definitions(cli_liquid_pictures_test PRIVATE SLOSHKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The SVG line plotter of the reports, identify, spectrum and the campaign, in process.
+sloshkit_add_test(NAME cli_svg_plot_test SOURCES svg_plot_test.cpp LIBS sloshkit_cli_ops LABELS unit)
+
 # The report's pad map in process: pads on their part of the unrolled wall, colours by reading.
 sloshkit_add_test(NAME cli_pad_map_test SOURCES pad_map_test.cpp LIBS sloshkit_cli_ops LABELS unit)
 

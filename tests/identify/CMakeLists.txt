@@ -17,7 +17,8 @@ target_include_directories(identify_collocation_test PRIVATE ${PROJECT_SOURCE_DI
 # End to end through the command's own source (the `slosh` binary registers the same function).
 sloshkit_add_test(NAME identify_command_test
   SOURCES identify_command_test.cpp ${PROJECT_SOURCE_DIR}/cli/src/cmd_identify.cpp
-  LIBS sloshkit::identify sloshkit::case_file CLI11::CLI11 LABELS validation RUNS_SLOSH)
+  LIBS sloshkit::identify sloshkit::case_file sloshkit_cli_ops CLI11::CLI11 LABELS validation
+  RUNS_SLOSH)
 target_include_directories(identify_command_test PRIVATE ${PROJECT_SOURCE_DIR}/cli/src)
 # The SINDy and DMD settings of `slosh identify`, through the binary, against analytic answers.
 sloshkit_add_test(NAME identify_options_test SOURCES identify_options_test.cpp

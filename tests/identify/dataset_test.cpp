@@ -1,9 +1,8 @@
 // Unit tests: history datasets from CSV, resampling, windows, alignment;
-// derivatives (Savitzky-Golay exact on polynomials); scores; the SVG writer.
+// derivatives (Savitzky-Golay exact on polynomials); scores.
 #include "sloshkit/identify/dataset.hpp"
 #include "sloshkit/identify/differentiation.hpp"
 #include "sloshkit/identify/scoring.hpp"
-#include "sloshkit/identify/svg_plot.hpp"
 
 #include "support/thrown_message.hpp"
 
@@ -111,44 +110,6 @@ TEST(IdentifyScoring, DominantFrequencyAndNrmse) {
   EXPECT_NEAR(s.nrmse, 0.1, 1e-12);
   EXPECT_NEAR(s.peak_error, 0.1, 1e-12);
   EXPECT_NEAR(s.frequency_error, 0.0, 1e-9);
-}
-
-TEST(IdentifySvg, WritesAPolylinePerSeries) {
-  PlotPanel panel;
-  panel.title = "a <b>";
-  panel.series.push_back({"m", Eigen::VectorXd::LinSpaced(10, 0, 1),
-                          Eigen::VectorXd::LinSpaced(10, 0, 2), "#000000", false});
-  panel.series.push_back({"p", Eigen::VectorXd::LinSpaced(10, 0, 1),
-                          Eigen::VectorXd::LinSpaced(10, 2, 0), "#ff0000", true});
-  std::ostringstream out;
-  write_svg_plot(out, {panel});
-  const std::string svg = out.str();
-  EXPECT_EQ(svg.rfind("<svg", 0), 0U);
-  EXPECT_NE(svg.find("a &lt;b&gt;"), std::string::npos);
-  std::size_t count = 0;
-  for (std::size_t at = svg.find("<polyline"); at != std::string::npos;
-       at = svg.find("<polyline", at + 1)) {
-    ++count;
-  }
-  EXPECT_EQ(count, 2U);
-}
-
-TEST(IdentifySvg, LogarithmicAxisHasDecadeTicksAndRejectsNonPositiveValues) {
-  PlotPanel panel;
-  panel.log_y = true;
-  // 3e-5 .. 2e-2: the axis spans the whole decades 1e-5 .. 1e-1.
-  panel.series.push_back({"a", Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(3e-5, 2e-2)});
-  std::ostringstream out;
-  write_svg_plot(out, {panel});
-  for (const char* tick : {">1e-5<", ">1e-4<", ">0.001<", ">1e-1<"}) {
-    const bool expected = std::string(tick) != ">0.001<"; // decades are written 1e-N
-    EXPECT_EQ(out.str().find(tick) != std::string::npos, expected) << tick;
-  }
-  panel.series.front().y(0) = 0.0;
-  std::ostringstream rejected;
-  const std::string message = test_support::thrown_message<std::invalid_argument>(
-      [&] { write_svg_plot(rejected, {panel}); });
-  EXPECT_NE(message.find("value <= 0 on a logarithmic axis"), std::string::npos) << message;
 }
 
 } // namespace

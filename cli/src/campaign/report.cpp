@@ -2,8 +2,8 @@
 #include "campaign/report.hpp"
 
 #include "campaign/number_text.hpp"
+#include "report/svg_plot.hpp"
 #include "sloshkit/cli/output_files.hpp"
-#include "sloshkit/identify/svg_plot.hpp"
 
 #include <algorithm>
 #include <iomanip>
@@ -96,26 +96,27 @@ std::string report_markdown(const Plan& plan, const CampaignResults& results) {
   return md.str();
 }
 
-std::vector<identify::PlotPanel> held_out_panels(const Manoeuvre& manoeuvre,
-                                                 const std::vector<ModelResult>& models) {
-  std::map<std::string, identify::PlotPanel> panels; // by signal
+std::vector<report::LinePlot> held_out_panels(const Manoeuvre& manoeuvre,
+                                              const std::vector<ModelResult>& models) {
+  std::map<std::string, report::LinePlot> panels; // by signal
   for (std::size_t m = 0; m < models.size(); ++m) {
     for (const Prediction& p : models[m].held_out) {
       if (p.manoeuvre != manoeuvre.name) {
         continue;
       }
-      identify::PlotPanel& panel = panels[p.signal];
+      report::LinePlot& panel = panels[p.signal];
       if (panel.series.empty()) {
-        panel.title = manoeuvre.name + " (held out): " + p.signal;
-        panel.x_label = "time [s]";
-        panel.y_label = p.signal + " [" + p.unit + "]";
-        panel.series.push_back({"measured", p.time, p.measured, "#1f77b4", false});
+        panel.options.title = manoeuvre.name + " (held out): " + p.signal;
+        panel.options.x_label = "time [s]";
+        panel.options.y_label = p.signal + " [" + p.unit + "]";
+        panel.series.push_back(report::series_of("measured", p.time, p.measured, "#1f77b4"));
       }
-      panel.series.push_back({p.model + " (NRMSE " + number_text(p.score.nrmse, 3) + ")", p.time,
-                              p.predicted, model_colour(m), true});
+      panel.series.push_back(
+          report::series_of(p.model + " (NRMSE " + number_text(p.score.nrmse, 3) + ")", p.time,
+                            p.predicted, model_colour(m), true));
     }
   }
-  std::vector<identify::PlotPanel> list;
+  std::vector<report::LinePlot> list;
   for (auto& [signal, panel] : panels) {
     list.push_back(std::move(panel));
   }
@@ -159,7 +160,7 @@ std::vector<fs::path> write_report(const Plan& plan, const CampaignResults& resu
   for (const CaseRun& c : results.cases) {
     if (c.manoeuvre.role == Role::held_out) {
       files.stage("held_out-" + c.manoeuvre.name + ".svg", [&](std::ostream& out) {
-        identify::write_svg_plot(out, held_out_panels(c.manoeuvre, results.models));
+        out << report::svg_stacked_plots(held_out_panels(c.manoeuvre, results.models));
       });
     }
   }

@@ -1,5 +1,6 @@
 // SVG line plots and heat maps (see svg_plot.hpp). Everything is drawn in user units equal to
 // pixels; data are mapped by x_px = left + (x - x0) / (x1 - x0) * plot_width, y likewise, flipped.
+// A logarithmic y axis is drawn as a linear axis of log10(y), so thinning and legend are shared.
 #include "report/svg_plot.hpp"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace sloshkit::cli::report {
 namespace {
@@ -112,12 +114,58 @@ std::vector<double> nice_ticks(double low, double high, int target) {
   return ticks;
 }
 
-std::string svg_line_plot(const std::vector<Series>& series, const PlotOptions& options) {
+Series series_of(const std::string& label, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                 const std::string& color, bool dashed) {
+  return {label, std::vector<double>(x.data(), x.data() + x.size()),
+          std::vector<double>(y.data(), y.data() + y.size()), color, dashed};
+}
+
+namespace {
+
+/// The series of a logarithmic panel as log10(y).
+std::vector<Series> log10_of_y(const std::vector<Series>& series) {
+  std::vector<Series> logarithmic = series;
+  for (Series& s : logarithmic) {
+    for (double& y : s.y) {
+      if (std::isfinite(y) && !(y > 0.0)) {
+        throw std::invalid_argument("SVG plot: series '" + s.label +
+                                    "' has a value <= 0 on a logarithmic axis");
+      }
+      y = std::log10(y);
+    }
+  }
+  return logarithmic;
+}
+
+/// "1e-4" for the decade -4 (1 and 10 written out).
+std::string decade_label(double exponent) {
+  const long e = std::lround(exponent);
+  return e == 0 ? "1" : e == 1 ? "10" : "1e" + std::to_string(e);
+}
+
+/// The whole decades covering [low, high] (log10 values), every one or every few.
+std::vector<double> decade_ticks(double low, double high) {
+  low = std::floor(low);
+  high = std::max(std::ceil(high), low + 1.0);
+  const double step = std::max(1.0, std::round(nice_number((high - low) / 6.0, true)));
+  std::vector<double> ticks;
+  for (double tick = low; tick <= high + 0.5 * step; tick += step) {
+    ticks.push_back(tick);
+  }
+  return ticks;
+}
+
+/// The plot without its <svg> element, drawn from (0, 0).
+void draw_line_plot(std::ostringstream& svg, const std::vector<Series>& given,
+                    const PlotOptions& options) {
+  const std::vector<Series> series = options.log_y ? log10_of_y(given) : given;
   double x0 = std::numeric_limits<double>::infinity();
   double x1 = -x0;
   double y0 = x0;
   double y1 = -x0;
+  std::size_t longest_label = 0;
   for (const Series& s : series) {
+    longest_label = std::max(longest_label, s.label.size());
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
         x0 = std::min(x0, s.x[i]);
@@ -134,13 +182,14 @@ std::string svg_line_plot(const std::vector<Series>& series, const PlotOptions& 
     y1 = 1.0;
   }
   const std::vector<double> xticks = nice_ticks(x0, x1, 8);
-  const std::vector<double> yticks = nice_ticks(y0, y1, 6);
+  const std::vector<double> yticks = options.log_y ? decade_ticks(y0, y1) : nice_ticks(y0, y1, 6);
   x0 = xticks.front();
   x1 = xticks.back();
   y0 = yticks.front();
   y1 = yticks.back();
   const double left = 78.0;
-  const double right = 150.0;
+  // The legend right of the plot: its text starts 34 px in, about 6.5 px per character.
+  const double right = std::max(150.0, 40.0 + 6.5 * static_cast<double>(longest_label));
   const double top = 26.0;
   const double bottom = 42.0;
   const double pw = options.width - left - right;
@@ -148,11 +197,7 @@ std::string svg_line_plot(const std::vector<Series>& series, const PlotOptions& 
   const auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
   const auto py = [&](double y) { return top + (1.0 - (y - y0) / (y1 - y0)) * ph; };
 
-  std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << options.width << "\" height=\""
-      << options.height << "\" viewBox=\"0 0 " << options.width << " " << options.height
-      << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
-      << "<text x=\"" << left << "\" y=\"16\" font-size=\"13\" font-weight=\"bold\">"
+  svg << "<text x=\"" << left << "\" y=\"16\" font-size=\"13\" font-weight=\"bold\">"
       << html_escape(options.title) << "</text>\n";
   for (const double t : xticks) {
     svg << "<line x1=\"" << number(px(t)) << "\" x2=\"" << number(px(t)) << "\" y1=\"" << top
@@ -164,7 +209,7 @@ std::string svg_line_plot(const std::vector<Series>& series, const PlotOptions& 
     svg << "<line x1=\"" << left << "\" x2=\"" << left + pw << "\" y1=\"" << number(py(t))
         << "\" y2=\"" << number(py(t)) << "\" stroke=\"#e5e5e5\"/>"
         << "<text x=\"" << left - 4 << "\" y=\"" << number(py(t) + 4) << "\" text-anchor=\"end\">"
-        << number(t, "%.3g") << "</text>\n";
+        << (options.log_y ? decade_label(t) : number(t, "%.3g")) << "</text>\n";
   }
   svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
       << "\" fill=\"none\" stroke=\"#444\"/>\n"
@@ -188,6 +233,41 @@ std::string svg_line_plot(const std::vector<Series>& series, const PlotOptions& 
         << "\" y2=\"" << ly - 4 << "\" stroke=\"" << color << "\" stroke-width=\"2\""
         << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << "/><text x=\"" << left + pw + 34
         << "\" y=\"" << ly << "\">" << html_escape(s.label) << "</text>\n";
+  }
+}
+
+void open_svg(std::ostringstream& svg, int width, int height) {
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << " " << height
+      << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+}
+
+} // namespace
+
+std::string svg_line_plot(const std::vector<Series>& series, const PlotOptions& options) {
+  std::ostringstream svg;
+  open_svg(svg, options.width, options.height);
+  draw_line_plot(svg, series, options);
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+std::string svg_stacked_plots(const std::vector<LinePlot>& plots) {
+  int width = 0;
+  int height = 0;
+  for (const LinePlot& plot : plots) {
+    width = std::max(width, plot.options.width);
+    height += plot.options.height;
+  }
+  std::ostringstream svg;
+  open_svg(svg, width, height);
+  svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  int top = 0;
+  for (const LinePlot& plot : plots) {
+    svg << "<g transform=\"translate(0," << top << ")\">\n";
+    draw_line_plot(svg, plot.series, plot.options);
+    svg << "</g>\n";
+    top += plot.options.height;
   }
   svg << "</svg>\n";
   return svg.str();

@@ -1,6 +1,10 @@
 #pragma once
-// Inline SVG figures for the HTML reports: line plots of histories (with "nice" axis ticks,
-// Heckbert 1990, "Nice numbers for graph labels") and a heat map of pad pressure over time.
+// SVG figures without a plotting dependency: line plots of histories and spectra ("nice" axis
+// ticks, Heckbert 1990, "Nice numbers for graph labels"; whole decades on a logarithmic y axis),
+// stacked into one document for the files of `slosh identify`, `slosh spectrum` and the
+// campaign, or inline in the HTML reports; and a heat map of pad pressure over time.
+
+#include <Eigen/Core>
 
 #include <string>
 #include <vector>
@@ -15,17 +19,32 @@ struct Series {
   bool dashed = false;
 };
 
+/// A series of Eigen vectors (the identification histories and spectra).
+Series series_of(const std::string& label, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                 const std::string& color = "", bool dashed = false);
+
 struct PlotOptions {
   std::string title;
   std::string x_label;
   std::string y_label;
   int width = 720;
   int height = 260;
+  bool log_y = false; ///< logarithmic y axis; every finite y value must then be positive
+};
+
+/// One line plot: its options and its series.
+struct LinePlot {
+  PlotOptions options;
+  std::vector<Series> series;
 };
 
 /// Series are thinned to at most ~1500 points each, keeping every bucket's min and max so peaks
-/// survive.
+/// survive; non-finite points are left out. Throws std::invalid_argument for a value <= 0 on a
+/// logarithmic axis.
 std::string svg_line_plot(const std::vector<Series>& series, const PlotOptions& options);
+
+/// The plots stacked vertically in one standalone SVG document on a white background.
+std::string svg_stacked_plots(const std::vector<LinePlot>& plots);
 
 /// Rows = pads (labels), columns = time samples; colour = value on a diverging scale symmetric
 /// about 0. Time is binned to at most 160 columns (each bin shows its largest-magnitude value).
