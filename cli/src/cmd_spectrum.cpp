@@ -93,7 +93,7 @@ nlohmann::json finite_or_null(double value) {
 // bin (zero after the mean removal) is left out. Columns without fluctuation or with only round-off
 // are not drawn.
 std::vector<report::LinePlot> spectrum_panels(const std::vector<ColumnSpectrum>& spectra,
-                                           double cutoff_frequency) {
+                                              double cutoff_frequency) {
   static const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c",
                                         "#9467bd", "#ff7f0e", "#8c564b"};
   std::vector<report::LinePlot> panels;
@@ -117,9 +117,10 @@ std::vector<report::LinePlot> spectrum_panels(const std::vector<ColumnSpectrum>&
       panels.push_back(panel);
     }
     const Eigen::Index bins = c.spectrum.frequency.size() - 1;
-    panels[p].series.push_back(report::series_of(
-        c.name, c.spectrum.frequency.tail(bins),
-        c.spectrum.amplitude.tail(bins).cwiseMax(1e-9 * largest), colours[panels[p].series.size() % 6]));
+    panels[p].series.push_back(
+        report::series_of(c.name, c.spectrum.frequency.tail(bins),
+                          c.spectrum.amplitude.tail(bins).cwiseMax(1e-9 * largest),
+                          colours[panels[p].series.size() % 6]));
   }
   for (report::LinePlot& panel : panels) {
     double low = std::numeric_limits<double>::infinity();
