@@ -12,6 +12,7 @@
 // liquid half-plane, intersected with the disk (polygon-disk area in closed form).
 
 #include "sloshkit/mesher/fill.hpp"
+#include "sloshkit/mesher/polygon_clip.hpp"
 
 #include "cell_integrals.hpp"
 #include "first_exception.hpp"
@@ -479,7 +480,7 @@ struct LiquidIntegrator {
     const Eigen::Vector2d normal(u[1], u[2]);
     const auto area = [&](double s) {
       const std::vector<Eigen::Vector2d> clipped =
-          detail::clip_half_plane(rectangle, normal, region.level - u[0] * s);
+          clipped_by_plane(rectangle, normal, region.level - u[0] * s);
       return detail::polygon_disk_area(clipped, tank.profile_radius(s));
     };
     double volume = 0.0;

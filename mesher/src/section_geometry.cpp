@@ -251,24 +251,4 @@ double polygon_disk_area(const std::vector<Eigen::Vector2d>& polygon, double rho
   return total;
 }
 
-std::vector<Eigen::Vector2d> clip_half_plane(const std::vector<Eigen::Vector2d>& polygon,
-                                             const Eigen::Vector2d& normal, double offset) {
-  std::vector<Eigen::Vector2d> clipped;
-  clipped.reserve(polygon.size() + 1);
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
-    const double da = normal.dot(a) - offset;
-    const double db = normal.dot(b) - offset;
-    if (da <= 0.0) {
-      clipped.push_back(a);
-    }
-    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
-      const double t = da / (da - db);
-      clipped.push_back(a + t * (b - a));
-    }
-  }
-  return clipped;
-}
-
 } // namespace sloshkit::mesher::detail

@@ -46,8 +46,5 @@ double rectangle_max_distance(const Rectangle& rect);
 double polygon_disk_area(const std::vector<Eigen::Vector2d>& polygon, double rho);
 /// Area of a polygon (shoelace).
 double polygon_area(const std::vector<Eigen::Vector2d>& polygon);
-/// Clip a convex polygon to the half-plane normal . x <= offset (Sutherland-Hodgman).
-std::vector<Eigen::Vector2d> clip_half_plane(const std::vector<Eigen::Vector2d>& polygon,
-                                             const Eigen::Vector2d& normal, double offset);
 
 } // namespace sloshkit::mesher::detail

@@ -2,6 +2,8 @@
 // disk-rectangle areas and arcs on tilings of the plane, polygon-disk areas, Gauss-Kronrod with the
 // endpoint-smoothing substitution on square-root singularities.
 
+#include "sloshkit/mesher/polygon_clip.hpp"
+
 #include "quadrature.hpp"
 #include "section_geometry.hpp"
 
@@ -50,7 +52,26 @@ TEST(MesherSectionGeometry, RectangleDiskEqualsPolygonDisk) {
   }
   // Half-plane clipping of a unit square through its centre halves its area.
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  EXPECT_NEAR(polygon_area(clip_half_plane(square, Eigen::Vector2d(1.0, 1.0), 1.0)), 0.5, 1e-15);
+  EXPECT_NEAR(
+      polygon_area(sloshkit::mesher::clipped_by_plane(square, Eigen::Vector2d(1.0, 1.0), 1.0)), 0.5,
+      1e-15);
+}
+
+// The one-plane clip shared with the solver's cut cells, where the plane cuts edges: the unit
+// square keeps x <= 0.25 (area 0.25, exact in binary); in 3D the square in z = 0 keeps
+// x + y <= 0.5, the triangle (0, 0, 0), (0.5, 0, 0), (0, 0.5, 0) in the square's vertex order.
+TEST(MesherSectionGeometry, OnePlaneClipKeepsTheInnerSideIn2DAnd3D) {
+  const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_EQ(
+      polygon_area(sloshkit::mesher::clipped_by_plane(square, Eigen::Vector2d(1.0, 0.0), 0.25)),
+      0.25);
+  const std::vector<Eigen::Vector3d> face = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const std::vector<Eigen::Vector3d> corner =
+      sloshkit::mesher::clipped_by_plane(face, Eigen::Vector3d(1.0, 1.0, 0.0), 0.5);
+  ASSERT_EQ(corner.size(), 3U);
+  EXPECT_EQ(corner[0], Eigen::Vector3d(0.0, 0.0, 0.0));
+  EXPECT_EQ(corner[1], Eigen::Vector3d(0.5, 0.0, 0.0));
+  EXPECT_EQ(corner[2], Eigen::Vector3d(0.0, 0.5, 0.0));
 }
 
 TEST(MesherSectionGeometry, SmoothedKronrodHandlesSquareRootEndpoints) {
