@@ -15,8 +15,7 @@ sloshkit_add_test(NAME ns_time_step_test SOURCES ns_time_step_test.cpp LIBS slos
   LABELS unit)
 sloshkit_add_test(NAME mac_geometry_test SOURCES mac_geometry_test.cpp LIBS sloshkit::vof_solver
   LABELS unit)
-target_include_directories(mac_geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
-target_link_libraries(mac_geometry_test PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(mac_geometry_test PRIVATE sloshkit_vof_solver_internal OpenMP::OpenMP_CXX)
 sloshkit_add_test(NAME ns_slosh_test SOURCES ns_slosh_test.cpp LIBS sloshkit::vof_solver
   LABELS validation)
 sloshkit_add_test(NAME ns_conservation_test SOURCES ns_conservation_test.cpp
@@ -59,8 +58,7 @@ target_compile_definitions(st_static_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
 # Rotating frame and loads: the Coriolis step is tested on its own (internal header).
 sloshkit_add_test(NAME ns_inertial_oscillation_test SOURCES ns_inertial_oscillation_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
-target_include_directories(ns_inertial_oscillation_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
-target_link_libraries(ns_inertial_oscillation_test PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(ns_inertial_oscillation_test PRIVATE sloshkit_vof_solver_internal OpenMP::OpenMP_CXX)
 sloshkit_add_test(NAME ns_solid_body_rotation_test SOURCES ns_solid_body_rotation_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME ns_loads_balance_test SOURCES ns_loads_balance_test.cpp

@@ -1,7 +1,7 @@
 #pragma once
 // One time step of the two-phase incompressible Navier-Stokes equations in the body frame
 // (docs/equations.md "Frames and equations") on the MAC cut-cell grid; the algorithm is written out
-// in docs/vof_solver.md and at the top of src/flow_solver.cpp.
+// in docs/vof_solver.md and at the top of src/step/flow_solver.cpp.
 
 #include "sloshkit/mesher/cut_cell_grid.hpp"
 #include "sloshkit/vof_solver/fluid_mass.hpp"

@@ -6,7 +6,7 @@
 // second-order differences of the 3x3 heights; where they are missing, interface positions from
 // heights in all three directions are fitted by a paraboloid pinned to the cell's PLIC centroid;
 // then the mean of the neighbours' curvatures; then a paraboloid through the neighbouring PLIC
-// centroids (order and reasons in src/height_function.cpp).
+// centroids (order and reasons in src/capillary/height_function.cpp).
 
 #include "sloshkit/mesher/cut_cell_grid.hpp"
 
