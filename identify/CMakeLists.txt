@@ -3,7 +3,9 @@
 add_library(sloshkit_identify
   src/dataset.cpp
   src/differentiation.cpp
+  src/dmd_support.cpp
   src/dmd.cpp
+  src/hankel_dmdc.cpp
   src/emm_collocation.cpp
   src/emm_fit.cpp
   src/emm_model_file.cpp

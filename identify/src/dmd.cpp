@@ -2,13 +2,14 @@
 // embedding, and DMD with control. Equations and references in dmd.hpp.
 #include "sloshkit/identify/dmd.hpp"
 
+#include "dmd_support.hpp"
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -18,32 +19,6 @@ namespace sloshkit::identify {
 namespace {
 
 using Complex = std::complex<double>;
-
-Eigen::VectorXcd to_continuous(const Eigen::VectorXcd& discrete, double dt) {
-  Eigen::VectorXcd s(discrete.size());
-  for (Eigen::Index i = 0; i < discrete.size(); ++i) {
-    s(i) = std::log(discrete(i)) / dt;
-  }
-  return s;
-}
-
-Eigen::VectorXd frequencies(const Eigen::VectorXcd& discrete, double dt) {
-  const Eigen::VectorXcd s = to_continuous(discrete, dt);
-  Eigen::VectorXd f(s.size());
-  for (Eigen::Index i = 0; i < s.size(); ++i) {
-    f(i) = std::abs(s(i).imag()) / (2.0 * M_PI);
-  }
-  return f;
-}
-
-Eigen::VectorXd damping(const Eigen::VectorXcd& discrete, double dt) {
-  const Eigen::VectorXcd s = to_continuous(discrete, dt);
-  Eigen::VectorXd zeta(s.size());
-  for (Eigen::Index i = 0; i < s.size(); ++i) {
-    zeta(i) = std::abs(s(i)) > 0.0 ? -s(i).real() / std::abs(s(i)) : 0.0;
-  }
-  return zeta;
-}
 
 void require_data(const Eigen::MatrixXd& data, double dt, const char* what) {
   if (!(dt > 0.0)) {
@@ -97,13 +72,13 @@ int optimal_hard_threshold_rank(const Eigen::VectorXd& singular_values, Eigen::I
 }
 
 Eigen::VectorXcd DmdModel::continuous_eigenvalues() const {
-  return to_continuous(eigenvalues, dt);
+  return detail::continuous_eigenvalues(eigenvalues, dt);
 }
 Eigen::VectorXd DmdModel::frequencies_hz() const {
-  return frequencies(eigenvalues, dt);
+  return detail::frequencies_hz(eigenvalues, dt);
 }
 Eigen::VectorXd DmdModel::damping_ratios() const {
-  return damping(eigenvalues, dt);
+  return detail::damping_ratios(eigenvalues, dt);
 }
 
 Eigen::MatrixXd DmdModel::reconstruct(Eigen::Index samples) const {
@@ -186,18 +161,8 @@ DmdModel fit_dmd(const Eigen::MatrixXd& data, double dt, const DmdOptions& optio
   if (eigen.info() != Eigen::Success) {
     throw std::runtime_error("DMD: the eigenvalue problem of the reduced operator failed");
   }
-  // Sort by frequency, then by the sign of the imaginary part, for reproducible output.
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(rank));
-  std::iota(order.begin(), order.end(), 0);
   const Eigen::VectorXcd lambda = eigen.eigenvalues();
-  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-    const double fa = std::abs(std::arg(lambda(a)));
-    const double fb = std::abs(std::arg(lambda(b)));
-    if (std::abs(fa - fb) > 1e-12) {
-      return fa < fb;
-    }
-    return lambda(a).imag() < lambda(b).imag();
-  });
+  const std::vector<Eigen::Index> order = detail::frequency_order(lambda);
   model.eigenvalues.resize(rank);
   Eigen::MatrixXcd w(rank, rank);
   for (int i = 0; i < rank; ++i) {
@@ -224,13 +189,13 @@ DmdModel fit_dmd(const Eigen::MatrixXd& data, double dt, const DmdOptions& optio
 }
 
 Eigen::VectorXcd DmdcModel::continuous_eigenvalues() const {
-  return to_continuous(eigenvalues, dt);
+  return detail::continuous_eigenvalues(eigenvalues, dt);
 }
 Eigen::VectorXd DmdcModel::frequencies_hz() const {
-  return frequencies(eigenvalues, dt);
+  return detail::frequencies_hz(eigenvalues, dt);
 }
 Eigen::VectorXd DmdcModel::damping_ratios() const {
-  return damping(eigenvalues, dt);
+  return detail::damping_ratios(eigenvalues, dt);
 }
 
 Eigen::MatrixXd DmdcModel::simulate(const Eigen::VectorXd& initial_state,
@@ -267,21 +232,14 @@ DmdcModel fit_dmdc(const Eigen::MatrixXd& states, const Eigen::MatrixXd& inputs,
   omega << states.topRows(m).transpose(), inputs.topRows(m).transpose();
   const Eigen::MatrixXd y = states.bottomRows(m).transpose();
   Eigen::BDCSVD<Eigen::MatrixXd> svd(omega, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd s = svd.singularValues();
-  const double numerical = s(0) * static_cast<double>(std::max(omega.rows(), omega.cols())) *
-                           std::numeric_limits<double>::epsilon();
-  int p = 0;
-  for (Eigen::Index i = 0; i < s.size(); ++i) {
-    p += s(i) > numerical ? 1 : 0;
-  }
+  int p = detail::numerical_rank(svd.singularValues(), omega.rows(), omega.cols());
   if (rank > 0) {
     p = std::min(p, rank);
   }
   DmdcModel model;
   model.dt = dt;
   model.rank = p;
-  const Eigen::MatrixXd g = y * svd.matrixV().leftCols(p) * s.head(p).cwiseInverse().asDiagonal() *
-                            svd.matrixU().leftCols(p).transpose();
+  const Eigen::MatrixXd g = detail::truncated_least_squares(svd, y, p);
   model.state_matrix = g.leftCols(n);
   model.input_matrix = g.rightCols(q);
   model.eigenvalues = model.state_matrix.eigenvalues();

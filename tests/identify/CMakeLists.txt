@@ -28,3 +28,6 @@ sloshkit_add_test(NAME identify_narx_test SOURCES narx_test.cpp LIBS sloshkit::i
 # The three-axis nonlinear EMM against an independent RK4 integrator of its physics.
 sloshkit_add_test(NAME identify_nonlinear_emm_test SOURCES nonlinear_emm_test.cpp
   LIBS sloshkit::identify LABELS validation)
+# Hankel DMD with control against linear oscillators of an independent RK4 integrator.
+sloshkit_add_test(NAME identify_hankel_dmdc_test SOURCES hankel_dmdc_test.cpp
+  LIBS sloshkit::identify LABELS unit)
