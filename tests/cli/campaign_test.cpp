@@ -52,11 +52,18 @@ const double kNarxNrmseBound = std::sqrt(kK) * 0.01;
 // = 1.3e-3 at the mode (w = 1.885 rad/s, dt = 0.01 s), with a coefficient below one, and it is all
 // that separates the data from the model class: bound 1.3e-3.
 const double kSindyNrmseBound = std::pow(std::sqrt(kK) * 10 * 0.01, 4);
+// Hankel DMDc with two delays and the rate at three samples is the plant's own discretisation: for
+// a rate linear over each step (first-order hold) the sampled equation of the EMM,
+// Gamma_k+1 = a_1 Gamma_k + a_2 Gamma_k-1 + sum_i b_i Omega_k+1-i (Omega' being the step's slope
+// of Omega), is exact (identify/hankel_dmdc.hpp). It carries no collocation error, so it must do
+// at least as well as the four-coefficient fit: the same bound, 5e-5.
+constexpr double kDmdcNrmseBound = kHeldOutNrmseBound;
 
 void write_plan(const fs::path& file, const std::string& manoeuvres) {
-  write_file(file, "base = \"base\"\nstart = 1.0\nsettle = 20.0\n"
-                   "models = [\"four_coefficient\", \"spring_mass\", \"narx\", \"sindy\"]\n" +
-                       manoeuvres);
+  write_file(file,
+             "base = \"base\"\nstart = 1.0\nsettle = 20.0\n"
+             "models = [\"four_coefficient\", \"spring_mass\", \"narx\", \"sindy\", \"dmdc\"]\n" +
+                 manoeuvres);
 }
 
 const char* kManoeuvres = R"(
@@ -120,7 +127,9 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
       << log.str();
   const fs::path report = scratch.path() / "report";
   EXPECT_FALSE(fs::exists(report / "spring_mass_model.toml"));
-  EXPECT_NE(read_file(report / "report.md").find("**Recommended model:** `four_coefficient`"),
+  // Hankel DMDc, the plant's discretisation (kDmdcNrmseBound), predicts the held-out torque more
+  // closely than the four-coefficient fit, whose collocation differs from the plant's propagation.
+  EXPECT_NE(read_file(report / "report.md").find("**Recommended model:** `dmdc`"),
             std::string::npos);
   // Held-out score of the four-coefficient model, from scores.csv.
   std::istringstream csv(read_file(report / "scores.csv"));
@@ -130,6 +139,7 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   double held_out_peak_error = kNaN;
   double narx_nrmse = kNaN;
   double sindy_nrmse = kNaN;
+  double dmdc_nrmse = kNaN;
   while (std::getline(csv, line)) {
     const auto fields = split_csv_row(line);
     if (fields[0] == "four_coefficient" && fields[2] == "held_out") {
@@ -142,10 +152,17 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
     if (fields[0] == "sindy" && fields[2] == "held_out") {
       sindy_nrmse = std::stod(fields[4]);
     }
+    if (fields[0] == "dmdc" && fields[2] == "held_out") {
+      dmdc_nrmse = std::stod(fields[4]);
+    }
   }
   std::cout << "measured: SINDy held-out NRMSE " << sindy_nrmse << " (bound " << kSindyNrmseBound
             << ")\n";
   EXPECT_LT(sindy_nrmse, kSindyNrmseBound);
+  std::cout << "measured: Hankel DMDc held-out free-run NRMSE " << dmdc_nrmse << " (bound "
+            << kDmdcNrmseBound << ")\n";
+  EXPECT_LT(dmdc_nrmse, kDmdcNrmseBound);
+  EXPECT_TRUE(fs::exists(report / "dmdc_model.txt"));
   std::cout << "measured: NARX held-out free-run NRMSE " << narx_nrmse << " (bound "
             << kNarxNrmseBound << ")\n";
   EXPECT_LT(narx_nrmse, kNarxNrmseBound);

@@ -1,17 +1,19 @@
 // The campaign's fits and scores (model_scores.hpp): identify::fit_emm per axis over the training
-// histories of that axis and identify::simulate_emm on the held-out ones; the NARX, SINDy and
-// nonlinear EMM over all training histories at once.
+// histories of that axis and identify::simulate_emm on the held-out ones; the NARX, SINDy, Hankel
+// DMDc and nonlinear EMM over all training histories at once.
 #include "campaign/model_scores.hpp"
 
 #include "campaign/number_text.hpp"
 #include "sloshkit/identify/differentiation.hpp"
 #include "sloshkit/identify/emm_fit.hpp"
+#include "sloshkit/identify/hankel_dmdc.hpp"
 #include "sloshkit/identify/narx.hpp"
 #include "sloshkit/identify/nonlinear_emm.hpp"
 #include "sloshkit/identify/sindy.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -228,6 +230,105 @@ ModelResult fit_and_score_sindy(const std::vector<ManoeuvreHistory>& training,
 
 const std::vector<std::string> kSloshForce{"force_s_x", "force_s_y", "force_s_z"};
 
+// Hankel DMDc of the load channels, Gamma_s and F_s about x, y, z (Gamma_s first: the columns
+// score_free_runs reads), driven by Omega and Omega' about x, y, z. Two delays: the sampled
+// equation of one linear mode per channel seen through its load (hankel_dmdc.hpp), and with six
+// channels observing the same liquid, room for up to six oscillating modes.
+constexpr int kDmdcDelays = 2;
+// An eigenvalue below this decays by 1e-9 in one step, faster than any sampled dynamics: what the
+// fit leaves of a channel that never moved (its rows of A are zero).
+constexpr double kVanishingEigenvalue = 1e-9;
+
+const std::vector<std::string> kDmdcOutputs{"gamma_s_x", "gamma_s_y", "gamma_s_z",
+                                            "force_s_x", "force_s_y", "force_s_z"};
+
+id::HankelDmdcHistory dmdc_history(const ManoeuvreHistory& history) {
+  return {id::select_columns(history.data, kDmdcOutputs).values,
+          id::select_columns(history.data, kNarxInputs).values};
+}
+
+std::string complex_text(std::complex<double> z, int digits) {
+  return number_text(z.real(), digits) + (z.imag() < 0.0 ? " - " : " + ") +
+         number_text(std::abs(z.imag()), digits) + "i";
+}
+
+// Fitted over all training histories at once, every history simulated in free run from rest.
+ModelResult fit_and_score_dmdc(const std::vector<ManoeuvreHistory>& training,
+                               const std::vector<ManoeuvreHistory>& held_out) {
+  ModelResult result;
+  result.model = "dmdc";
+  std::vector<id::HankelDmdcHistory> histories;
+  for (const ManoeuvreHistory& h : training) {
+    histories.push_back(dmdc_history(h));
+  }
+  const double dt = id::median_step(training.front().data, "time");
+  id::HankelDmdcOptions options;
+  options.delays = kDmdcDelays;
+  const id::HankelDmdcModel dmdc = id::fit_hankel_dmdc(histories, dt, options);
+  const std::string failure = dmdc.failure();
+  if (!failure.empty()) {
+    result.failures.push_back("dmdc: " + failure);
+  }
+  score_free_runs(result, training, held_out, "free run", [&](const ManoeuvreHistory& h) {
+    return Eigen::MatrixXd(dmdc.simulate(dmdc_history(h).inputs));
+  });
+  std::ostringstream tables;
+  tables << "Hankel DMDc of Gamma_s and F_s (x, y, z), " << dmdc.delays
+         << " delays, inputs Omega and Omega' (x, y, z) at " << dmdc.delays + 1
+         << " samples, sample step " << number_text(dt, 6) << " s: rank " << dmdc.rank << " of "
+         << dmdc.singular_values.size() << " kept (energy " << number_text(options.energy, 14)
+         << "), fit error " << number_text(dmdc.fit_error, 3) << ", spectral radius of A "
+         << number_text(dmdc.spectral_radius(), 8)
+         << ". Continuous eigenvalue s = log(lambda) / dt, frequency = abs(Im s) / (2 pi), "
+            "damping ratio = -Re s / abs(s):\n\n"
+         << "| discrete eigenvalue | continuous eigenvalue [1/s] | frequency [Hz] | damping ratio "
+            "|\n|---|---|---|---|\n";
+  const Eigen::VectorXcd continuous = dmdc.continuous_eigenvalues();
+  const Eigen::VectorXd frequencies = dmdc.frequencies_hz();
+  const Eigen::VectorXd damping = dmdc.damping_ratios();
+  int vanishing = 0;
+  for (Eigen::Index i = 0; i < dmdc.eigenvalues.size(); ++i) {
+    if (std::abs(dmdc.eigenvalues(i)) < kVanishingEigenvalue) {
+      ++vanishing;
+      continue;
+    }
+    tables << "| " << complex_text(dmdc.eigenvalues(i), 8) << " | "
+           << complex_text(continuous(i), 6) << " | " << number_text(frequencies(i), 5) << " | "
+           << number_text(damping(i), 4) << " |\n";
+  }
+  tables << "\n";
+  if (vanishing > 0) {
+    tables << vanishing << " eigenvalue(s) below " << number_text(kVanishingEigenvalue, 1)
+           << " in magnitude (the delays of channels that never moved, or directions the kept "
+              "rank drops) are left out: they vanish within a step and have no continuous "
+              "counterpart.\n\n";
+  }
+  result.coefficients_markdown = tables.str();
+  if (result.failures.empty()) {
+    std::ostringstream file;
+    const auto names = [](const std::vector<std::string>& list) {
+      std::string text;
+      for (const std::string& name : list) {
+        text += (text.empty() ? "" : ",") + name;
+      }
+      return text;
+    };
+    const Eigen::IOFormat csv(Eigen::FullPrecision, Eigen::DontAlignCols, ",", "\n");
+    file << "# Hankel DMDc (hankel_dmdc.hpp): x[k+1] = A x[k] + B v[k], x[k] = [y[k]; ...; "
+            "y[k-q+1]], v[k] = [u[k+1]; ...; u[k-q+1]], y[-1] = ... = 0 (from rest)\n"
+         << "# sample step " << number_text(dt, 10) << " s, delays q = " << dmdc.delays << ", rank "
+         << dmdc.rank << "\n# outputs y: " << names(kDmdcOutputs)
+         << "\n# inputs u: " << names(kNarxInputs) << "\n# A: " << dmdc.state_matrix.rows() << " x "
+         << dmdc.state_matrix.cols() << "\n"
+         << dmdc.state_matrix.format(csv) << "\n# B: " << dmdc.input_matrix.rows() << " x "
+         << dmdc.input_matrix.cols() << "\n"
+         << dmdc.input_matrix.format(csv) << "\n";
+    result.model_file_name = model_file_name("dmdc");
+    result.model_file_text = file.str();
+  }
+  return result;
+}
+
 // Gamma_s is fitted on the axes the manoeuvre excites (those it is scored on), F_s on all three.
 id::NonlinearEmmHistory nonlinear_emm_history(const ManoeuvreHistory& history) {
   return {history.manoeuvre.name,
@@ -323,6 +424,7 @@ ModelResult fit_and_score_nonlinear_emm(const std::vector<ManoeuvreHistory>& tra
 std::string model_file_name(const std::string& model) {
   return model == "narx"    ? "narx_model.csv"
          : model == "sindy" ? "sindy_model.txt"
+         : model == "dmdc"  ? "dmdc_model.txt"
                             : model + "_model.toml";
 }
 
@@ -345,6 +447,9 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
   }
   if (model == "sindy") {
     return fit_and_score_sindy(training, held_out);
+  }
+  if (model == "dmdc") {
+    return fit_and_score_dmdc(training, held_out);
   }
   if (model != "four_coefficient" && model != "spring_mass" && model != "two_mode_spring_mass") {
     throw std::invalid_argument("campaign: unknown model '" + model + "'");

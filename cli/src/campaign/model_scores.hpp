@@ -13,6 +13,10 @@
 //                     histories at once and scored in free run; unstable or non-finite: a failure
 //   sindy             SINDy with control on (Gamma_s, Gamma_s') of x, y, z with inputs Omega,
 //                     Omega' of x, y, z, monomials to degree 2 (the rate products among them)
+//   dmdc              one Hankel DMD with control of Gamma_s and F_s about x, y, z (two delays)
+//                     driven by Omega and Omega' about x, y, z (identify/hankel_dmdc.hpp), fitted
+//                     over all training histories at once and scored in free run; a spectral
+//                     radius >= 1 or a free run that is not finite: a failure
 //   nonlinear_emm     one slosh mass on springs in the rotating body frame, driven by Omega and
 //                     Omega' of x, y, z (identify/nonlinear_emm.hpp), fitted to Gamma_s and F_s of
 //                     all axes over all training histories at once, scored in free run from rest
@@ -57,7 +61,7 @@ struct ModelResult {
 };
 
 /// The file a fitted model is written to: <model>_model.toml for the EMMs (the EMM plant's format),
-/// narx_model.csv for the NARX coefficients.
+/// narx_model.csv for the NARX coefficients, sindy_model.txt and dmdc_model.txt.
 std::string model_file_name(const std::string& model);
 
 /// The axes ("x", "y", "z") a manoeuvre excites.
