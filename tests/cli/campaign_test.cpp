@@ -56,7 +56,8 @@ const double kSindyNrmseBound = std::pow(std::sqrt(kK) * 10 * 0.01, 4);
 // a rate linear over each step (first-order hold) the sampled equation of the EMM,
 // Gamma_k+1 = a_1 Gamma_k + a_2 Gamma_k-1 + sum_i b_i Omega_k+1-i (Omega' being the step's slope
 // of Omega), is exact (identify/hankel_dmdc.hpp). It carries no collocation error, so it must do
-// at least as well as the four-coefficient fit: the same bound, 5e-5.
+// better than the four-coefficient fit, whose held-out error is that error: below its NRMSE, and
+// so within the same bound, 5e-5.
 constexpr double kDmdcNrmseBound = kHeldOutNrmseBound;
 
 void write_plan(const fs::path& file, const std::string& manoeuvres) {
@@ -162,6 +163,7 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   std::cout << "measured: Hankel DMDc held-out free-run NRMSE " << dmdc_nrmse << " (bound "
             << kDmdcNrmseBound << ")\n";
   EXPECT_LT(dmdc_nrmse, kDmdcNrmseBound);
+  EXPECT_LT(dmdc_nrmse, held_out_nrmse) << "the four-coefficient fit's collocation error";
   EXPECT_TRUE(fs::exists(report / "dmdc_model.txt"));
   std::cout << "measured: NARX held-out free-run NRMSE " << narx_nrmse << " (bound "
             << kNarxNrmseBound << ")\n";
