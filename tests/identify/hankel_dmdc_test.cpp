@@ -158,7 +158,7 @@ TEST(IdentifyHankelDmdc, EigenvaluesAndHeldOutFreeRunOfAnIndependentIntegrator) 
 // of 4e5 (its smallest singular value, 2.4e-6 of the largest, the fourth-difference direction), so
 // rounding leaves a coefficient error of eps cond = 1e-10, which the free run amplifies by the
 // static gain of the 0.3 Hz mode, 2.8e3: 3e-7; bound 1e-5. The default energy keeps that direction
-// (energy 3e-12 of the total); dropping it (rank 8) loses the model: NRMSE above 0.5 again.
+// (energy 4e-12 of the total); dropping it (rank 8) loses the model: NRMSE above 0.5 again.
 const std::vector<Mode> kTwoModes{{0.3, 0.05, 1.0}, {0.8, 0.03, 4.0}};
 
 TEST(IdentifyHankelDmdc, PartiallyObservedStateNeedsDelays) {

@@ -41,7 +41,7 @@ struct HankelDmdcOptions {
   // 1 - 1e-13 drops the directions below about 3e-7 of the data's norm: combinations of channels
   // that are dependent to rounding (e.g. an input that is the exact sampled derivative of another),
   // and keeps the high differences of the delays a slow mode needs: the fourth-difference
-  // direction of two modes (0.3 and 0.8 Hz) sampled at 0.01 s holds 3e-12 of the energy, and a
+  // direction of two modes (0.3 and 0.8 Hz) sampled at 0.01 s holds 4e-12 of the energy, and a
   // four-delay model without it misses the response (hankel_dmdc_test).
   double energy = 1.0 - 1e-13;
 };
