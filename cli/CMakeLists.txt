@@ -84,6 +84,7 @@ add_library(sloshkit_run STATIC
   src/case_controller.cpp
   src/model_file.cpp
   src/checkpoint_file.cpp
+  src/record_streams.cpp
   src/run_observers.cpp
 )
 target_link_libraries(sloshkit_run PUBLIC sloshkit_cli_ops sloshkit::coupling sloshkit::case_file

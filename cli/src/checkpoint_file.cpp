@@ -30,8 +30,9 @@ std::string checksum(const std::string& bytes) {
 }
 
 /// The restored time must be one of the run's step instants before its end, and the history
-/// must hold the rows recorded up to it.
-void check_restored_time(const fs::path& file, const coupling::CoupledSimulation& simulation) {
+/// (its streamed rows and those the simulation holds) must hold the rows recorded up to it.
+void check_restored_time(const fs::path& file, const coupling::CoupledSimulation& simulation,
+                         const std::vector<StreamMark>& marks) {
   const coupling::SimulationConfig& config = simulation.config();
   const double t = simulation.time();
   const long steps = simulation.summary().steps;
@@ -49,23 +50,50 @@ void check_restored_time(const fs::path& file, const coupling::CoupledSimulation
                   config.time_step, config.start_time);
     refuse(file, text);
   }
-  const std::vector<coupling::HistoryRow>& rows = simulation.history();
-  const long expected_rows = steps == 0 ? 0 : (steps - 1) / config.history_interval + 1;
-  bool ordered = true;
-  for (std::size_t n = 0; n < rows.size(); ++n) {
-    ordered = ordered && rows[n].time <= t && (n == 0 || rows[n].time > rows[n - 1].time);
+  long rows = static_cast<long>(simulation.history().size());
+  for (const StreamMark& mark : marks) {
+    rows += mark.name == kHistoryFile ? mark.rows : 0;
   }
-  if (static_cast<long>(rows.size()) != expected_rows || !ordered) {
-    refuse(file, "the checkpoint's history (" + std::to_string(rows.size()) +
+  const long expected_rows = steps == 0 ? 0 : (steps - 1) / config.history_interval + 1;
+  if (rows != expected_rows) {
+    refuse(file, "the checkpoint's history (" + std::to_string(rows) +
                      " rows) is not the one recorded up to step " + std::to_string(steps));
   }
+}
+
+/// The marks at the start of the checkpoint's body.
+std::vector<StreamMark> read_marks(const fs::path& file, std::istream& in) {
+  std::string word;
+  long count = -1;
+  in >> word >> count;
+  if (!in || word != "records" || count < 0 || count > 100) {
+    refuse(file, "no 'records <count>' line of the streamed files");
+  }
+  std::vector<StreamMark> marks(static_cast<std::size_t>(count));
+  for (StreamMark& mark : marks) {
+    std::string rows_word;
+    std::string bytes_word;
+    std::string sum_word;
+    if (!(in >> mark.name >> rows_word >> mark.rows >> bytes_word >> mark.bytes >> sum_word >>
+          mark.checksum) ||
+        rows_word != "rows" || bytes_word != "bytes" || sum_word != "fnv1a64" || mark.rows < 0) {
+      refuse(file, "a streamed file's mark is not '<name> rows <n> bytes <n> fnv1a64 <sum>'");
+    }
+  }
+  return marks;
 }
 
 } // namespace
 
 void write_checkpoint_file(const fs::path& file, const std::string& case_hash,
-                           const coupling::CoupledSimulation& simulation) {
+                           const coupling::CoupledSimulation& simulation,
+                           const std::vector<StreamMark>& marks) {
   std::ostringstream body;
+  body << "records " << marks.size() << '\n';
+  for (const StreamMark& mark : marks) {
+    body << mark.name << " rows " << mark.rows << " bytes " << mark.bytes << " fnv1a64 "
+         << mark.checksum << '\n';
+  }
   simulation.write_checkpoint(body);
   const std::string bytes = body.str();
   write_file_atomically(file, [&](std::ostream& out) {
@@ -75,8 +103,8 @@ void write_checkpoint_file(const fs::path& file, const std::string& case_hash,
   });
 }
 
-void read_checkpoint_file(const fs::path& file, const std::string& case_hash,
-                          coupling::CoupledSimulation& simulation) {
+std::vector<StreamMark> read_checkpoint_file(const fs::path& file, const std::string& case_hash,
+                                             coupling::CoupledSimulation& simulation) {
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     throw InputError("--restart: no checkpoint " + file.string() +
@@ -112,12 +140,14 @@ void read_checkpoint_file(const fs::path& file, const std::string& case_hash,
                      written_sum + " (edited or truncated); run without --restart to start over");
   }
   std::istringstream state(bytes);
+  const std::vector<StreamMark> marks = read_marks(file, state);
   try {
     simulation.read_checkpoint(state);
   } catch (const std::runtime_error& e) {
     refuse(file, std::string(e.what()) + " (a restart needs the case that wrote the checkpoint)");
   }
-  check_restored_time(file, simulation);
+  check_restored_time(file, simulation, marks);
+  return marks;
 }
 
 } // namespace sloshkit::cli

@@ -25,6 +25,7 @@
 #include "checkpoint_file.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
+#include "record_streams.hpp"
 #include "run_observers.hpp"
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/input_error.hpp"
@@ -62,17 +63,17 @@ constexpr double kPascalPerPsi = 6894.757293168;
 /// Runs `simulation` to its end time, calling `progress` after each step. Anything the modules
 /// throw while stepping is a failure of the computation (exit status 3), also a
 /// std::invalid_argument from a solver limit: it is rethrown as std::runtime_error with the time.
-/// SIGINT or SIGTERM: the state after the current step goes to `checkpoint_file`, and the run
-/// stops with exit status 130 and says where the checkpoint is.
+/// SIGINT or SIGTERM: `checkpoint` writes the state after the current step to `checkpoint_file`,
+/// and the run stops with exit status 130 and says where the checkpoint is.
 void run_to_end(coupling::CoupledSimulation& simulation, const fs::path& checkpoint_file,
-                const std::string& case_hash,
+                const std::function<void(const coupling::CoupledSimulation&)>& checkpoint,
                 const std::function<void(const coupling::CoupledSimulation&)>& progress) {
   const StopSignals stop_signals;
   try {
     simulation.run([&](const coupling::CoupledSimulation& sim) {
       progress(sim);
       if (StopSignals::requested() != 0 && !sim.finished()) {
-        write_checkpoint_file(checkpoint_file, case_hash, sim);
+        checkpoint(sim);
         char text[64];
         std::snprintf(text, sizeof text, " at t = %.6g s", sim.time());
         throw CLI::RuntimeError(std::string("\nslosh run: stopped by ") +
@@ -180,30 +181,13 @@ nlohmann::ordered_json summary_json(const Case& the_case, const ProgramInfo& pro
   return json;
 }
 
-/// Replaces `directory` with the run's outputs, keeping what this run and a batch wrote into it
-/// while it ran.
+/// Replaces `directory` with the run's outputs, the streamed record files among them, keeping
+/// what this run and a batch wrote into it while it ran.
 void write_outputs(const fs::path& directory, const Case& the_case, const ProgramInfo& program,
-                   const CaseSimulation& built, std::size_t vtk_outputs) {
-  const coupling::CoupledSimulation& simulation = *built.simulation;
+                   const CaseSimulation& built, RecordStreams& streams, std::size_t vtk_outputs) {
   OutputFiles files(directory, {"checkpoint.txt", "vtk", batch::kLogFile, batch::kStatusFile});
   stage_resolved_toml(files, the_case, program);
-  files.stage("history.csv",
-              [&](std::ostream& out) { coupling::write_history_csv(out, simulation.history()); });
-  files.stage("sensors/gyro.csv", [&](std::ostream& out) {
-    coupling::write_sensor_csv(out, simulation.gyros()[0].samples(), "omega", "rad/s");
-  });
-  files.stage("sensors/accelerometer.csv", [&](std::ostream& out) {
-    coupling::write_sensor_csv(out, simulation.accelerometers()[0].samples(), "specific_force",
-                               "m/s^2");
-  });
-  if (!built.pad_names.empty()) {
-    files.stage("pads.csv", [&](std::ostream& out) {
-      coupling::write_pad_csv(out, simulation.pad_history(), built.pad_names);
-    });
-    files.stage("sensors/pads.csv", [&](std::ostream& out) {
-      coupling::write_pad_csv(out, simulation.pad_sensors()[0].samples(), built.pad_names);
-    });
-  }
+  streams.stage(files);
   const nlohmann::ordered_json json = summary_json(the_case, program, built, vtk_outputs);
   files.stage("summary.json", [&](std::ostream& out) { out << json.dump(2) << "\n"; });
   files.commit();
@@ -246,12 +230,21 @@ void run_case(const RunOptions& options) {
   const OutputLock output_lock(directory);
   const fs::path checkpoint_file = directory / "checkpoint.txt";
   const std::string case_hash = resolved_case_hash(the_case);
+  RecordStreams streams(directory, built);
   if (options.restart) {
-    read_checkpoint_file(checkpoint_file, case_hash, simulation);
+    streams.resume(read_checkpoint_file(checkpoint_file, case_hash, simulation));
+  } else {
+    streams.start();
   }
+  // The records go to their files after every step, so the simulation holds at most one step's.
+  const auto stream_records = [&] { streams.append(simulation.take_records()); };
+  const auto write_checkpoint = [&](const coupling::CoupledSimulation& sim) {
+    stream_records();
+    write_checkpoint_file(checkpoint_file, case_hash, sim, streams.flush());
+  };
 
   const double dt = the_case.run.dt_max;
-  CheckpointObserver checkpoints(checkpoint_file, case_hash,
+  CheckpointObserver checkpoints(write_checkpoint,
                                  Cadence(the_case.run.checkpoint_interval, simulation.time(), dt));
   std::optional<VtkObserver> vtk;
   const auto* cfd = dynamic_cast<const coupling::CfdPlant*>(&simulation.plant());
@@ -260,20 +253,23 @@ void run_case(const RunOptions& options) {
                 Cadence(the_case.output.vtk_interval, simulation.time(), dt), simulation);
   }
   ProgressLine progress(simulation);
-  run_to_end(simulation, checkpoint_file, case_hash, [&](const coupling::CoupledSimulation& sim) {
-    checkpoints(sim);
-    if (vtk) {
-      (*vtk)(sim);
-    }
-    if (!options.quiet) {
-      progress(sim);
-    }
-  });
+  run_to_end(simulation, checkpoint_file, write_checkpoint,
+             [&](const coupling::CoupledSimulation& sim) {
+               stream_records();
+               checkpoints(sim);
+               if (vtk) {
+                 (*vtk)(sim);
+               }
+               if (!options.quiet) {
+                 progress(sim);
+               }
+             });
   if (!options.quiet) {
     progress.finish();
   }
+  stream_records(); // the final state's row, recorded after the last step
 
-  write_outputs(directory, the_case, program, built, vtk ? vtk->outputs() : 0);
+  write_outputs(directory, the_case, program, built, streams, vtk ? vtk->outputs() : 0);
   print_summary(the_case, built, directory);
 }
 

@@ -117,15 +117,33 @@ OutputFiles::~OutputFiles() {
   }
 }
 
-void OutputFiles::stage(const std::string& name, const std::function<void(std::ostream&)>& write) {
+fs::path OutputFiles::prepare(const std::string& name) {
   if (committed_) {
     throw std::logic_error("OutputFiles::stage after commit");
   }
-  if (whole_) {
-    stage_into_fresh_directory(name, write);
-    return;
-  }
   std::error_code error;
+  if (whole_) {
+    if (staging_.empty()) {
+      const fs::path parent = directory_.parent_path();
+      fs::create_directories(parent, error);
+      if (error) {
+        throw std::runtime_error("cannot create the output directory " + parent.string() + ": " +
+                                 error.message());
+      }
+      remove_stale_temporaries(parent);
+      staging_ = parent / ("." + directory_.filename().string() + ".new-" +
+                           std::to_string(static_cast<long>(::getpid())));
+      fs::remove_all(staging_, error);
+    }
+    const fs::path staged = staging_ / name;
+    fs::create_directories(staged.parent_path(), error);
+    if (error) {
+      throw std::runtime_error("cannot create the output directory " +
+                               staged.parent_path().string() + ": " + error.message());
+    }
+    staged_.emplace_back(staged, directory_ / name);
+    return staged;
+  }
   fs::create_directories(directory_, error);
   if (error) {
     throw std::runtime_error("cannot create the output directory " + directory_.string() + ": " +
@@ -134,10 +152,15 @@ void OutputFiles::stage(const std::string& name, const std::function<void(std::o
   if (staged_.empty()) {
     remove_stale_temporaries(directory_);
   }
-  const fs::path final_path = directory_ / name;
   const fs::path temporary =
       directory_ / ("." + name + ".tmp-" + std::to_string(static_cast<long>(::getpid())));
-  staged_.emplace_back(temporary, final_path);
+  staged_.emplace_back(temporary, directory_ / name);
+  return temporary;
+}
+
+void OutputFiles::stage(const std::string& name, const std::function<void(std::ostream&)>& write) {
+  const fs::path temporary = prepare(name);
+  const fs::path final_path = directory_ / name;
   std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
   if (!out) {
     throw std::runtime_error("cannot create " + temporary.string() + ": " + std::strerror(errno));
@@ -153,37 +176,13 @@ void OutputFiles::stage(const std::string& name, const std::function<void(std::o
   }
 }
 
-void OutputFiles::stage_into_fresh_directory(const std::string& name,
-                                             const std::function<void(std::ostream&)>& write) {
-  std::error_code error;
-  if (staging_.empty()) {
-    const fs::path parent = directory_.parent_path();
-    fs::create_directories(parent, error);
-    if (error) {
-      throw std::runtime_error("cannot create the output directory " + parent.string() + ": " +
-                               error.message());
-    }
-    remove_stale_temporaries(parent);
-    staging_ = parent / ("." + directory_.filename().string() + ".new-" +
-                         std::to_string(static_cast<long>(::getpid())));
-    fs::remove_all(staging_, error);
-  }
-  const fs::path staged = staging_ / name;
-  fs::create_directories(staged.parent_path(), error);
-  if (error) {
-    throw std::runtime_error("cannot create the output directory " + staged.parent_path().string() +
-                             ": " + error.message());
-  }
-  staged_.emplace_back(staged, directory_ / name);
-  std::ofstream out(staged, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    throw std::runtime_error("cannot create " + staged.string() + ": " + std::strerror(errno));
-  }
-  write(out);
-  out.close();
-  if (out.fail()) {
-    throw std::runtime_error("cannot write " + (directory_ / name).string() + ": " +
-                             std::strerror(errno));
+void OutputFiles::stage_file(const std::string& name, const fs::path& source) {
+  const fs::path temporary = prepare(name);
+  try {
+    link_tree(source, temporary);
+  } catch (const fs::filesystem_error& e) {
+    throw std::runtime_error("cannot write " + (directory_ / name).string() + " from " +
+                             source.string() + ": " + e.code().message());
   }
 }
 

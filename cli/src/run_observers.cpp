@@ -1,7 +1,6 @@
 // The observers of `slosh run` (run_observers.hpp).
 #include "run_observers.hpp"
 
-#include "checkpoint_file.hpp"
 #include "sloshkit/cli/output_files.hpp"
 #include "sloshkit/vof_solver/plic.hpp"
 
@@ -39,12 +38,13 @@ bool Cadence::due(double time) {
   return true;
 }
 
-CheckpointObserver::CheckpointObserver(fs::path file, std::string case_hash, Cadence cadence)
-    : file_(std::move(file)), case_hash_(std::move(case_hash)), cadence_(cadence) {}
+CheckpointObserver::CheckpointObserver(
+    std::function<void(const coupling::CoupledSimulation&)> write, Cadence cadence)
+    : write_(std::move(write)), cadence_(cadence) {}
 
 void CheckpointObserver::operator()(const coupling::CoupledSimulation& simulation) {
   if (!simulation.finished() && cadence_.due(simulation.time())) {
-    write_checkpoint_file(file_, case_hash_, simulation);
+    write_(simulation);
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,15 +35,16 @@ class Cadence {
   double next_ = 0.0;
 };
 
-/// Writes the sealed checkpoint (checkpoint_file.hpp) at the cadence, not after the last step.
+/// Calls `write` (the sealed checkpoint of checkpoint_file.hpp and the streamed files' marks) at
+/// the cadence, not after the last step.
 class CheckpointObserver {
  public:
-  CheckpointObserver(std::filesystem::path file, std::string case_hash, Cadence cadence);
+  CheckpointObserver(std::function<void(const coupling::CoupledSimulation&)> write,
+                     Cadence cadence);
   void operator()(const coupling::CoupledSimulation& simulation);
 
  private:
-  std::filesystem::path file_;
-  std::string case_hash_;
+  std::function<void(const coupling::CoupledSimulation&)> write_;
   Cadence cadence_;
 };
 

@@ -13,6 +13,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sloshkit::coupling {
 
@@ -176,9 +177,12 @@ bool CoupledSimulation::finished() const {
 }
 
 void CoupledSimulation::sample_sensors() {
-  for (Gyro& g : gyros_) {
-    if (g.due(time_)) {
-      g.sample(time_, state_.angular_velocity);
+  for (std::size_t i = 0; i < gyros_.size(); ++i) {
+    if (gyros_[i].due(time_)) {
+      const SensorSample& sample = gyros_[i].sample(time_, state_.angular_velocity);
+      if (static_cast<int>(i) == config_.control_gyro) {
+        measured_rate_ = sample.value;
+      }
     }
   }
   for (Accelerometer& a : accelerometers_) {
@@ -310,10 +314,7 @@ void CoupledSimulation::step() {
     ControllerInput input;
     input.time = time_;
     input.attitude = state_.attitude;
-    input.angular_velocity =
-        config_.control_gyro >= 0
-            ? gyros_[static_cast<std::size_t>(config_.control_gyro)].samples().back().value
-            : state_.angular_velocity;
+    input.angular_velocity = config_.control_gyro >= 0 ? measured_rate_ : state_.angular_velocity;
     command_ = controller_->command(input);
     if (controller_clock_) {
       controller_clock_->advance(time_);
@@ -367,6 +368,22 @@ void CoupledSimulation::step() {
   update_summary();
 }
 
+RunRecords CoupledSimulation::take_records() {
+  RunRecords records;
+  records.history = std::exchange(history_, {});
+  records.pad_history = std::exchange(pad_history_, {});
+  for (Gyro& g : gyros_) {
+    records.gyros.push_back(g.take_samples());
+  }
+  for (Accelerometer& a : accelerometers_) {
+    records.accelerometers.push_back(a.take_samples());
+  }
+  for (PadSensor& p : pad_sensors_) {
+    records.pad_sensors.push_back(p.take_samples());
+  }
+  return records;
+}
+
 void CoupledSimulation::run(const std::function<void(const CoupledSimulation&)>& progress) {
   // A restarted run adds to the wall time of the runs before it (kept in the checkpoint).
   const double wall_time_before = summary_.wall_time;
@@ -390,7 +407,7 @@ void CoupledSimulation::run(const std::function<void(const CoupledSimulation&)>&
 
 namespace {
 
-constexpr const char* kCheckpointHeader = "sloshkit-coupling-checkpoint-3";
+constexpr const char* kCheckpointHeader = "sloshkit-coupling-checkpoint-4";
 
 void put_loads(std::ostream& out, const SloshLoads& l) {
   checkpoint::put<3>(out, l.force);
@@ -454,6 +471,7 @@ void CoupledSimulation::write_checkpoint(std::ostream& out) const {
   put_loads(out, loads_);
   put_loads(out, previous_loads_);
   checkpoint::put<3>(out, command_);
+  checkpoint::put<3>(out, measured_rate_);
   checkpoint::put<3>(out, initial_momentum_);
   checkpoint::put(out, momentum_scale_);
   checkpoint::put(out, peak_momentum_drift_);
@@ -526,6 +544,7 @@ void CoupledSimulation::read_checkpoint(std::istream& in) {
   loads_ = get_loads(in);
   previous_loads_ = get_loads(in);
   command_ = checkpoint::get_vector<3>(in);
+  measured_rate_ = checkpoint::get_vector<3>(in);
   initial_momentum_ = checkpoint::get_vector<3>(in);
   momentum_scale_ = checkpoint::get_double(in);
   peak_momentum_drift_ = checkpoint::get_double(in);
@@ -603,7 +622,7 @@ void CoupledSimulation::read_checkpoint(std::istream& in) {
   checkpoint::expect(in, "end");
 }
 
-void write_history_csv(std::ostream& out, const std::vector<HistoryRow>& rows) {
+void write_history_csv_header(std::ostream& out) {
   const auto vec = [&](const char* name, const char* unit) {
     for (const char axis : {'x', 'y', 'z'}) {
       out << ',' << name << '_' << axis << " [" << unit << ']';
@@ -622,7 +641,11 @@ void write_history_csv(std::ostream& out, const std::vector<HistoryRow>& rows) {
   vec("liquid_com", "m");
   out << ",volume_error [-],kinetic_energy_rigid [J],kinetic_energy_slosh [J]";
   vec("angular_momentum", "N m s");
-  out << '\n' << std::setprecision(17);
+  out << '\n';
+}
+
+void write_history_csv_rows(std::ostream& out, const std::vector<HistoryRow>& rows) {
+  out << std::setprecision(17);
   const auto put = [&](const Eigen::Vector3d& v) {
     out << ',' << v.x() << ',' << v.y() << ',' << v.z();
   };
@@ -643,6 +666,11 @@ void write_history_csv(std::ostream& out, const std::vector<HistoryRow>& rows) {
     put(r.angular_momentum);
     out << '\n';
   }
+}
+
+void write_history_csv(std::ostream& out, const std::vector<HistoryRow>& rows) {
+  write_history_csv_header(out);
+  write_history_csv_rows(out, rows);
 }
 
 } // namespace sloshkit::coupling

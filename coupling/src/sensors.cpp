@@ -139,17 +139,21 @@ const PadSample& PadSensor::sample(double time, const std::vector<double>& tared
   return samples_.back();
 }
 
-void write_pad_csv(std::ostream& out, const std::vector<PadSample>& samples,
-                   const std::vector<std::string>& pad_names) {
+void write_pad_csv_header(std::ostream& out, const std::vector<std::string>& pad_names) {
   out << "time [s]";
   for (const std::string& name : pad_names) {
     out << ',' << name << " [Pa]";
   }
-  out << '\n' << std::setprecision(17);
+  out << '\n';
+}
+
+void write_pad_csv_rows(std::ostream& out, const std::vector<PadSample>& samples,
+                        std::size_t pads) {
+  out << std::setprecision(17);
   for (const PadSample& s : samples) {
-    if (s.values.size() != pad_names.size()) {
+    if (s.values.size() != pads) {
       throw std::invalid_argument("write_pad_csv: a sample has " + std::to_string(s.values.size()) +
-                                  " values for " + std::to_string(pad_names.size()) + " pads");
+                                  " values for " + std::to_string(pads) + " pads");
     }
     out << s.time;
     for (const double v : s.values) {
@@ -159,14 +163,29 @@ void write_pad_csv(std::ostream& out, const std::vector<PadSample>& samples,
   }
 }
 
-void write_sensor_csv(std::ostream& out, const std::vector<SensorSample>& samples,
-                      const std::string& quantity, const std::string& unit) {
+void write_pad_csv(std::ostream& out, const std::vector<PadSample>& samples,
+                   const std::vector<std::string>& pad_names) {
+  write_pad_csv_header(out, pad_names);
+  write_pad_csv_rows(out, samples, pad_names.size());
+}
+
+void write_sensor_csv_header(std::ostream& out, const std::string& quantity,
+                             const std::string& unit) {
   out << "time [s]," << quantity << "_x [" << unit << "]," << quantity << "_y [" << unit << "],"
       << quantity << "_z [" << unit << "]\n";
+}
+
+void write_sensor_csv_rows(std::ostream& out, const std::vector<SensorSample>& samples) {
   out << std::setprecision(17);
   for (const SensorSample& s : samples) {
     out << s.time << ',' << s.value.x() << ',' << s.value.y() << ',' << s.value.z() << '\n';
   }
+}
+
+void write_sensor_csv(std::ostream& out, const std::vector<SensorSample>& samples,
+                      const std::string& quantity, const std::string& unit) {
+  write_sensor_csv_header(out, quantity, unit);
+  write_sensor_csv_rows(out, samples);
 }
 
 void NormalSource::write_state(std::ostream& out) const {

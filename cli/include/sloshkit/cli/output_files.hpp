@@ -34,6 +34,10 @@ class OutputFiles {
   /// std::runtime_error when the file cannot be created or written.
   void stage(const std::string& name, const std::function<void(std::ostream&)>& write);
 
+  /// Stages the finished file `source` as `name`: a hard link to it (a copy where linking fails),
+  /// so that a file written piece by piece during a run is published with the others.
+  void stage_file(const std::string& name, const std::filesystem::path& source);
+
   /// Renames every staged file onto its final name.
   void commit();
 
@@ -42,8 +46,8 @@ class OutputFiles {
   std::vector<std::filesystem::path> paths() const;
 
  private:
-  void stage_into_fresh_directory(const std::string& name,
-                                  const std::function<void(std::ostream&)>& write);
+  /// Registers `name` and returns the temporary path its contents go to.
+  std::filesystem::path prepare(const std::string& name);
   void commit_whole_directory();
 
   std::filesystem::path directory_;

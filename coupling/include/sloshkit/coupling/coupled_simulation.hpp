@@ -95,6 +95,15 @@ struct SimulationSummary {
   double final_time = 0.0;
 };
 
+/// The records of a run taken out of the simulation (CoupledSimulation::take_records).
+struct RunRecords {
+  std::vector<HistoryRow> history;
+  std::vector<PadSample> pad_history;                    ///< same instants as `history`
+  std::vector<std::vector<SensorSample>> gyros;          ///< per gyro
+  std::vector<std::vector<SensorSample>> accelerometers; ///< per accelerometer
+  std::vector<std::vector<PadSample>> pad_sensors;       ///< per pad sensor
+};
+
 class CoupledSimulation {
  public:
   /// Throws std::invalid_argument for bad timing (dt <= 0, end before start), a missing
@@ -127,11 +136,16 @@ class CoupledSimulation {
   /// Tared pad pressures now, Pa.
   const std::vector<double>& pad_pressures() const { return pad_pressures_; }
   SimulationSummary summary() const { return summary_; }
+  /// The history rows, pad history and sensor samples recorded since the last call, moved out of
+  /// the simulation, which then holds none: a caller that writes them to files as the run goes
+  /// keeps the run's memory independent of its length. The summary's peaks and drift are kept up
+  /// to date step by step and do not need them.
+  RunRecords take_records();
 
   /// Checkpoint of the whole coupled state (rigid body, wheels, plant, controller, sensors,
-  /// history so far, summary). read_checkpoint restores it into a simulation constructed with the
-  /// same configuration, plant, controller and sensors; the continued run then reproduces the
-  /// uninterrupted one bit for bit. Throws std::runtime_error on a mismatched checkpoint.
+  /// records not yet taken, summary). read_checkpoint restores it into a simulation constructed
+  /// with the same configuration, plant, controller and sensors; the continued run then reproduces
+  /// the uninterrupted one bit for bit. Throws std::runtime_error on a mismatched checkpoint.
   void write_checkpoint(std::ostream& out) const;
   void read_checkpoint(std::istream& in);
 
@@ -162,6 +176,9 @@ class CoupledSimulation {
   SloshLoads loads_;
   SloshLoads previous_loads_; // the loads at t - dt (the linear predictor's second point)
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
+  /// The control gyro's latest sample, the rate the controller sees (kept here, not looked up
+  /// in the gyro's samples, which take_records empties).
+  Eigen::Vector3d measured_rate_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d initial_momentum_ = Eigen::Vector3d::Zero();
   double momentum_scale_ = 0.0;
   double peak_momentum_drift_ = 0.0;
@@ -177,7 +194,10 @@ class CoupledSimulation {
 /// History CSV (docs/coupling.md, "Outputs"): header of `name [unit]` columns, one row per sample,
 /// full double precision. Columns: time, q_w..q_z, omega_*, omega_dot_*, gamma_cmd_*, gamma_rw_*,
 /// h_w_*, force_*, moment_*, force_s_*, gamma_s_*, liquid_com_*, volume_error,
-/// kinetic_energy_rigid, kinetic_energy_slosh, angular_momentum_*.
+/// kinetic_energy_rigid, kinetic_energy_slosh, angular_momentum_*. The header line and the rows
+/// can also be written apart (a history streamed to its file as the run goes).
 void write_history_csv(std::ostream& out, const std::vector<HistoryRow>& rows);
+void write_history_csv_header(std::ostream& out);
+void write_history_csv_rows(std::ostream& out, const std::vector<HistoryRow>& rows);
 
 } // namespace sloshkit::coupling

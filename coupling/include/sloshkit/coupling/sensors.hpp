@@ -23,6 +23,7 @@
 #include <ostream>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sloshkit::coupling {
@@ -108,6 +109,9 @@ class Gyro {
   /// Takes a sample of the true rate w (B) at `time` and records it.
   const SensorSample& sample(double time, const Eigen::Vector3d& angular_velocity);
   const std::vector<SensorSample>& samples() const { return samples_; }
+  /// The samples taken since the last call, moved out: a run that streams them to a file as it
+  /// goes holds none (samples() is then empty after each call).
+  std::vector<SensorSample> take_samples() { return std::exchange(samples_, {}); }
   const GyroParams& params() const { return params_; }
   /// Checkpoint: noise generator, bias, schedule and the samples taken so far.
   void write_state(std::ostream& out) const;
@@ -127,6 +131,9 @@ class Accelerometer {
   bool due(double time) const { return clock_.due(time); }
   const SensorSample& sample(double time, const vof::FrameMotion& motion);
   const std::vector<SensorSample>& samples() const { return samples_; }
+  /// The samples taken since the last call, moved out: a run that streams them to a file as it
+  /// goes holds none (samples() is then empty after each call).
+  std::vector<SensorSample> take_samples() { return std::exchange(samples_, {}); }
   const AccelerometerParams& params() const { return params_; }
   /// Checkpoint: noise generator, bias, schedule and the samples taken so far.
   void write_state(std::ostream& out) const;
@@ -148,6 +155,9 @@ class PadSensor {
   /// Reads the tared pad pressures (Pa) at `time` and records the sample.
   const PadSample& sample(double time, const std::vector<double>& tared_pressure);
   const std::vector<PadSample>& samples() const { return samples_; }
+  /// The samples taken since the last call, moved out: a run that streams them to a file as it
+  /// goes holds none (samples() is then empty after each call).
+  std::vector<PadSample> take_samples() { return std::exchange(samples_, {}); }
   const PadSensorParams& params() const { return params_; }
   double lsb() const { return lsb_; } ///< Pa per code
   void write_state(std::ostream& out) const;
@@ -161,12 +171,20 @@ class PadSensor {
   std::vector<PadSample> samples_;
 };
 
-/// CSV with header `time [s],<name_0> [Pa],<name_1> [Pa],...`, one row per sample.
+/// CSV with header `time [s],<name_0> [Pa],<name_1> [Pa],...`, one row per sample: the header
+/// line and the rows, which a file streamed as a run goes appends in pieces.
 void write_pad_csv(std::ostream& out, const std::vector<PadSample>& samples,
                    const std::vector<std::string>& pad_names);
+void write_pad_csv_header(std::ostream& out, const std::vector<std::string>& pad_names);
+/// Throws std::invalid_argument when a sample does not hold one value per pad.
+void write_pad_csv_rows(std::ostream& out, const std::vector<PadSample>& samples, std::size_t pads);
 
-/// CSV with header `time [s],<quantity>_x [unit],<quantity>_y [unit],<quantity>_z [unit]`.
+/// CSV with header `time [s],<quantity>_x [unit],<quantity>_y [unit],<quantity>_z [unit]`; the
+/// header line and the rows also apart.
 void write_sensor_csv(std::ostream& out, const std::vector<SensorSample>& samples,
                       const std::string& quantity, const std::string& unit);
+void write_sensor_csv_header(std::ostream& out, const std::string& quantity,
+                             const std::string& unit);
+void write_sensor_csv_rows(std::ostream& out, const std::vector<SensorSample>& samples);
 
 } // namespace sloshkit::coupling
