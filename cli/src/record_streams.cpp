@@ -139,35 +139,38 @@ void RecordStreams::resume(const std::vector<StreamMark>& marks) {
                        "; run without --restart to start over");
     }
     std::error_code error;
+    // After a finished run the files are in the outputs: the restart continues a copy.
     const fs::path published = directory_ / stream->name;
-    if (!fs::exists(stream->path, error) && fs::exists(published, error)) {
-      // The run that wrote the checkpoint has finished and published its files.
-      fs::create_directories(stream->path.parent_path(), error);
-      fs::copy_file(published, stream->path, fs::copy_options::overwrite_existing, error);
-      if (error) {
-        throw std::runtime_error("cannot copy " + published.string() + " to " +
-                                 stream->path.string() + ": " + error.message());
-      }
+    const bool partial = fs::exists(stream->path, error);
+    const fs::path source = partial ? stream->path : published;
+    if (!fs::exists(source, error)) {
+      throw InputError("--restart: neither " + stream->path.string() + " nor " +
+                       published.string() +
+                       " exists (the records up to the checkpoint); run without --restart to "
+                       "start over");
     }
-    if (!fs::exists(stream->path, error)) {
-      throw InputError("--restart: " + stream->path.string() +
-                       " is missing (the records up to the checkpoint, written by the run that "
-                       "wrote it); run without --restart to start over");
-    }
-    const std::uintmax_t size = fs::file_size(stream->path, error);
+    const std::uintmax_t size = fs::file_size(source, error);
     Fnv1a64 hash;
-    if (error || !checksum_of_prefix(stream->path, mark->bytes, hash)) {
-      throw InputError("--restart: " + stream->path.string() + " holds " +
+    if (error || !checksum_of_prefix(source, mark->bytes, hash)) {
+      throw InputError("--restart: " + source.string() + " holds " +
                        std::to_string(error ? 0 : size) + " bytes, fewer than the " +
                        std::to_string(mark->bytes) +
                        " recorded up to the checkpoint (truncated); run without --restart to "
                        "start over");
     }
     if (hash.hex() != mark->checksum) {
-      throw InputError("--restart: " + stream->path.string() + ": its first " +
+      throw InputError("--restart: " + source.string() + ": its first " +
                        std::to_string(mark->bytes) + " bytes have checksum " + hash.hex() +
                        ", the checkpoint recorded " + mark->checksum +
                        " (edited); run without --restart to start over");
+    }
+    if (!partial) {
+      fs::create_directories(stream->path.parent_path(), error);
+      fs::copy_file(published, stream->path, error);
+      if (error) {
+        throw std::runtime_error("cannot copy " + published.string() + " to " +
+                                 stream->path.string() + ": " + error.message());
+      }
     }
     // The rows appended after the checkpoint (by a run killed later) are recorded again.
     fs::resize_file(stream->path, mark->bytes, error);

@@ -116,7 +116,7 @@ fs::path checkpointed_case(const fs::path& d, const Edits& state_edits, bool res
 }
 
 /// The checkpoint's time token: the first after the state's header.
-const std::string kTimeAt1_5 = "sloshkit-coupling-checkpoint-3 0x1.8p+0 ";
+const std::string kTimeAt1_5 = "sloshkit-coupling-checkpoint-4 0x1.8p+0 ";
 
 struct Probe {
   std::string kind;
@@ -346,7 +346,7 @@ std::vector<Probe> probes() {
       {"restart from an edited checkpoint",
        [](const fs::path& d) {
          return std::vector<std::string>{
-             "run", checkpointed_case(d, {{"\nrow 0x1p+0 ", "\nrow 0x1.1p+0 "}}, false),
+             "run", checkpointed_case(d, {{"history.csv rows ", "history.csv rows 1"}}, false),
              "--restart", "--quiet"};
        },
        2, "checkpoint.txt: damaged: "},
@@ -359,11 +359,34 @@ std::vector<Probe> probes() {
          return std::vector<std::string>{"run", d.string(), "--restart", "--quiet"};
        },
        2, "checkpoint.txt: damaged: "},
+      {"restart with the streamed history cut short",
+       [](const fs::path& d) {
+         checkpointed_case(d, {}, false);
+         const fs::path history = d / "out" / "history.csv";
+         write_file(history, read_file(history).substr(0, 1000));
+         return std::vector<std::string>{"run", d.string(), "--restart", "--quiet"};
+       },
+       2, "history.csv holds 1000 bytes, fewer than the "},
+      {"restart with an edited streamed gyro file",
+       [](const fs::path& d) {
+         checkpointed_case(d, {}, false);
+         const fs::path gyro = d / "out" / "sensors" / "gyro.csv";
+         write_file(gyro, edited_text(read_file(gyro), {{"\n0,", "\n0.0,"}}));
+         return std::vector<std::string>{"run", d.string(), "--restart", "--quiet"};
+       },
+       2, "gyro.csv: its first "},
+      {"restart without the streamed files",
+       [](const fs::path& d) {
+         checkpointed_case(d, {}, false);
+         fs::remove(d / "out" / "sensors" / "accelerometer.csv");
+         return std::vector<std::string>{"run", d.string(), "--restart", "--quiet"};
+       },
+       2, "accelerometer.csv exists (the records up to the checkpoint)"},
       {"restart from a checkpoint at 640 s",
        [](const fs::path& d) {
          return std::vector<std::string>{
              "run",
-             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-3 0x1.4p+9 "}}, true),
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-4 0x1.4p+9 "}}, true),
              "--restart", "--quiet"};
        },
        2, "the checkpoint's time 640 s lies outside the run [0, 2) s"},
@@ -371,7 +394,7 @@ std::vector<Probe> probes() {
        [](const fs::path& d) {
          return std::vector<std::string>{
              "run",
-             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-3 -0x1p+0 "}}, true),
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-4 -0x1p+0 "}}, true),
              "--restart", "--quiet"};
        },
        2, "the checkpoint's time -1 s lies outside the run [0, 2) s"},
@@ -379,7 +402,7 @@ std::vector<Probe> probes() {
        [](const fs::path& d) {
          return std::vector<std::string>{
              "run",
-             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-3 0x1.9p+0 "}}, true),
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-4 0x1.9p+0 "}}, true),
              "--restart", "--quiet"};
        },
        2, "the checkpoint's time 1.5625 s is not step 150 of 0.01 s"},
@@ -525,6 +548,28 @@ TEST(CliBadInputCatalogue, RestartMayExtendTheRun) {
   const CommandResult restarted = run_slosh({"run", extended.string(), "--restart", "--quiet"});
   ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
   EXPECT_EQ(read_file(extended / "out" / "history.csv"), read_file(whole / "out" / "history.csv"));
+}
+
+// A run killed after a checkpoint leaves in out/.partial/ the rows it streamed past the checkpoint,
+// the last maybe cut in half: --restart cuts each streamed file back to the checkpoint's mark
+// before it continues, so the outputs are the uninterrupted run's byte for byte.
+TEST(CliBadInputCatalogue, RestartCutsTheStreamedFilesBackToTheCheckpoint) {
+  const ScratchDirectory scratch;
+  const fs::path whole = emm_case(scratch.path() / "whole", {});
+  ASSERT_EQ(run_slosh({"run", whole.string(), "--quiet"}).exit_code, 0);
+  const fs::path cut = checkpointed_case(scratch.path() / "cut", {}, false); // checkpoint at 1.5 s
+  const std::vector<std::string> files = {"history.csv", "sensors/gyro.csv",
+                                          "sensors/accelerometer.csv"};
+  for (const std::string& file : files) {
+    // The rows up to 2 s (the checkpoint holds those up to 1.5 s) and half a row of a later step.
+    write_file(cut / "out" / ".partial" / file, read_file(cut / "out" / file) + "2.01,0.5");
+  }
+  const CommandResult restarted = run_slosh({"run", cut.string(), "--restart", "--quiet"});
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+  for (const std::string& file : files) {
+    EXPECT_TRUE(read_file(cut / "out" / file) == read_file(whole / "out" / file)) << file;
+  }
+  EXPECT_FALSE(fs::exists(cut / "out" / ".partial")) << "published with the outputs";
 }
 
 } // namespace
