@@ -147,6 +147,10 @@ void check_run_work(const RuleContext& r) {
                           "; allowed: at most " + kMaxStepsText + " steps and " + kMaxRecordText +
                           " of records (a shorter run.duration or a longer run.dt_max)");
   }
+  // After the bound on steps, which a tiny run.dt_max trips first.
+  if (const std::string problem = history_interval_problem(c); !problem.empty()) {
+    r.fail("output.history_interval", problem);
+  }
   const std::vector<std::pair<std::string, double>> rates = {
       {"sensors.gyro_rate", c.sensors.gyro_rate},
       {"sensors.accelerometer_rate", c.sensors.accelerometer_rate},

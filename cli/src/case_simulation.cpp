@@ -191,8 +191,7 @@ coupling::SimulationConfig config_of_case(const Case& the_case, double controlle
   config.gravity = the_case.environment.gravity;
   config.initial_state.attitude = coupling::from_rotation_vector(s.initial_attitude);
   config.initial_state.angular_velocity = s.initial_rate;
-  config.history_interval =
-      std::max(1, static_cast<int>(std::lround(the_case.output.history_interval / dt)));
+  config.history_interval = history_interval_steps(the_case);
   if (the_case.excitation.kind == ExcitationKind::closed_loop) {
     config.control_gyro = 0;
     config.controller_period = controller_period;

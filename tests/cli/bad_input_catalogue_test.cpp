@@ -234,6 +234,11 @@ std::vector<Probe> probes() {
        "run.dt_max = 0.01 s gives a history of ~2e+07 rows x 41 columns and 4e+07 gyro and "
        "accelerometer samples, ~8.64 GB held in memory until the run ends; allowed: at most 2 GB",
        true},
+      {"history interval of 1e300 s",
+       emm_run({{"history_interval = 0.01", "history_interval = 1e300"}}), 2,
+       "case.toml:67:20: output.history_interval = 1e+300 s is 1e+302 coupling steps of "
+       "run.dt_max = 0.01 s between history rows; allowed: at most 2147483647",
+       true},
       {"I_sat less J_l0 not positive definite",
        emm_run({{"[[0.058, 0.0, 0.0], [0.0, 0.058, 0.0], [0.0, 0.0, 0.058]]",
                  "[[0.01, 0.0, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]]"}}),

@@ -62,6 +62,30 @@ TEST(CliCaseLoader, MinimalCaseLoadsWithDefaults) {
   EXPECT_EQ(c.file, directory / "case.toml");
 }
 
+// The steps between history rows are counted in an int: output.history_interval / run.dt_max
+// = 2147483647 (INT_MAX) loads, one more is refused at the key (the quotient used to go through
+// lround unchecked, and 1e300 s came back as one row per step).
+TEST(CliCaseLoader, HistoryIntervalStepsMustFitAnInt) {
+  const ScratchDirectory scratch;
+  const auto with_interval = [](const std::string& seconds) {
+    return edited_case_toml("duration = 1.0\n", "duration = 1.0\ndt_max = 0.01\n\n[output]\n"
+                                                "history_interval = " +
+                                                    seconds + "\n");
+  };
+  const Case largest =
+      load_case(write_case(scratch.path(), "largest", with_interval("21474836.47")));
+  EXPECT_EQ(history_interval_steps(largest), 2147483647);
+  for (const std::string seconds : {"21474836.48", "1e300"}) {
+    const std::string message = error_of(scratch, "over" + seconds, with_interval(seconds));
+    EXPECT_NE(message.find("case.toml:16:20: output.history_interval = "), std::string::npos)
+        << message;
+    EXPECT_NE(message.find(" coupling steps of run.dt_max = 0.01 s between history rows; allowed: "
+                           "at most 2147483647"),
+              std::string::npos)
+        << message;
+  }
+}
+
 TEST(CliCaseLoader, IntegersAreAcceptedForReals) {
   const ScratchDirectory scratch;
   const auto directory =

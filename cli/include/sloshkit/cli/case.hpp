@@ -212,6 +212,14 @@ struct Case {
 /// default: the start of a message about that key.
 std::string key_location(const Case& the_case, const std::string& key);
 
+/// Coupling steps between history rows: output.history_interval / run.dt_max rounded, at least 1
+/// (history_interval 0: every step). Throws InputError at output.history_interval with
+/// history_interval_problem's message when there is one.
+int history_interval_steps(const Case& the_case);
+/// Why the quotient above is refused ("" when it is not): it must be a count an int holds (the
+/// simulation counts the steps between rows in an int).
+std::string history_interval_problem(const Case& the_case);
+
 /// 1 for each body axis in the set, 0 for the others: AxisSet::xz -> (1, 0, 1).
 Eigen::Vector3d axis_mask(AxisSet axes);
 
