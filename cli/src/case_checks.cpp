@@ -73,14 +73,13 @@ std::string number_short(double x) {
   return text;
 }
 
-// The bound on a run's work and memory. Steps: the EMM plant, the cheapest, takes about 7 us per
+// The bound on a run's work and outputs. Steps: the EMM plant, the cheapest, takes about 7 us per
 // coupling step (cases/spicesat-emm-x: 1e4 steps in 0.071 s), so 1e9 steps are two hours of the
 // cheapest plant and far more than any CFD run can take; the shipped cases take 1e4. Records:
-// the history and the sensor samples stay in memory until the run ends (and go into every
-// checkpoint); 2 GB of them is a history.csv of about 2 GB (434 bytes a row), and with the growth
-// of their arrays (a copy while one doubles) up to three times that in memory, within a 16 GB
-// workstation beside the flow solver's own. Measured: 2e5 more rows of the EMM case raised the
-// peak resident memory by 94 MB against the 82 MB estimated here.
+// the history and the sensor samples go to their files as the run goes (record_streams.hpp) and
+// hold no memory during the run, but `slosh identify`, `report` and `sizing` read those files
+// whole; 2 GB of records, counted at the sizes of their records in memory, is a history.csv of
+// about 2 GB (434 bytes a row), which those commands can still hold on a 16 GB workstation.
 constexpr double kMaxSteps = 1e9;
 constexpr double kMaxRecordBytes = 2e9;
 const std::string kMaxStepsText = "1e9";
@@ -140,7 +139,7 @@ void check_run_work(const RuleContext& r) {
   const std::string held =
       "a history of ~" + number_short(rows) + " rows x " + std::to_string(history_columns()) +
       " columns and " + number_short(gyro + accelerometer) + " gyro and accelerometer samples, ~" +
-      number_short(bytes / 1e9) + " GB held in memory";
+      number_short(bytes / 1e9) + " GB of records to write";
   if (steps > kMaxSteps) {
     r.fail(steps_key, r.value("run.duration") + " / " + r.value("run.dt_max") + " = " +
                           number_short(steps) + " coupling steps, with " + held +
@@ -170,7 +169,7 @@ void check_run_work(const RuleContext& r) {
     const std::string run = r.value("run.duration") + " and " + r.value("run.dt_max");
     const bool run_key = largest->key == "run.duration" || largest->key == "run.dt_max";
     r.fail(largest->key, (run_key ? run : r.value(largest->key) + " with " + run) + " gives " +
-                             held + " until the run ends; allowed: at most " + kMaxRecordText +
+                             held + "; allowed: at most " + kMaxRecordText +
                              " of records (a shorter run.duration, a longer "
                              "output.history_interval or lower sensor rates)");
   }
@@ -432,8 +431,9 @@ const std::vector<Rule>& rules() {
            " sample instants per sensor (`run.duration` x its rate: the sample clock steps "
            "through each), and at most " +
            kMaxRecordText +
-           " of records held in memory until the run ends (the history rows, one per "
-           "`output.history_interval`, and the sensor samples).",
+           " of records written (the history rows, one per `output.history_interval`, and the "
+           "sensor samples, counted at their sizes in memory: the commands that read the files "
+           "hold them whole).",
        [](const RuleContext& r) { check_run_work(r); }},
       {"`sensors.pad_threshold` must be below `sensors.pad_full_scale`.",
        [](const RuleContext& r) {

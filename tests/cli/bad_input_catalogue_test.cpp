@@ -218,7 +218,7 @@ std::vector<Probe> probes() {
       {"run of 2e7 s: 2e9 coupling steps", emm_run({{"duration = 100.0", "duration = 100.0e7"}}), 2,
        "case.toml:62:10: run.duration = 2e+07 s / run.dt_max = 0.01 s = 2e+09 coupling steps, "
        "with a history of ~2e+09 rows x 41 columns and 4e+09 gyro and accelerometer samples, "
-       "~864 GB held in memory; allowed: at most 1e9 steps and 2 GB of records",
+       "~864 GB of records to write; allowed: at most 1e9 steps and 2 GB of records",
        true},
       {"coupling step of 1e-300 s", emm_run({{"dt_max = 0.01 ", "dt_max = 1e-300 "}}), 2,
        "case.toml:62:10: run.duration = 2.0 s / run.dt_max = 1e-300 s = 2e+300 coupling steps",
@@ -228,11 +228,10 @@ std::vector<Probe> probes() {
        "case.toml:66:13: sensors.gyro_rate = 1e+15 Hz over run.duration = 2.0 s is 2e+15 sample "
        "instants; allowed: at most 1e9",
        true},
-      {"history of 2e7 rows held in memory", emm_run({{"duration = 100.0", "duration = 100.0e5"}}),
-       2,
+      {"history of 2e7 rows to write", emm_run({{"duration = 100.0", "duration = 100.0e5"}}), 2,
        "case.toml:67:20: output.history_interval = 0.01 s with run.duration = 2e+05 s and "
        "run.dt_max = 0.01 s gives a history of ~2e+07 rows x 41 columns and 4e+07 gyro and "
-       "accelerometer samples, ~8.64 GB held in memory until the run ends; allowed: at most 2 GB",
+       "accelerometer samples, ~8.64 GB of records to write; allowed: at most 2 GB",
        true},
       {"history interval of 1e300 s",
        emm_run({{"history_interval = 0.01", "history_interval = 1e300"}}), 2,
