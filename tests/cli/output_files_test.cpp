@@ -132,4 +132,27 @@ TEST(CliOutputFiles, WholeDirectoryIsReplacedKeepingOnlyTheKeptEntries) {
   EXPECT_EQ(entries(scratch.path()), 1u) << "the old directory was left behind";
 }
 
+// A file written piece by piece in the old directory (the streamed history in out/.partial/) is
+// published under its name with the staged ones; the partial directory, not kept, goes with the
+// old directory; a source that does not exist is a write failure naming the output.
+TEST(CliOutputFiles, AFinishedFileIsStagedUnderItsName) {
+  const ScratchDirectory scratch;
+  const fs::path out = scratch.path() / "out";
+  fs::create_directories(out / ".partial" / "sensors");
+  std::ofstream(out / ".partial" / "sensors" / "gyro.csv") << "streamed rows";
+  {
+    OutputFiles missing(out, {});
+    EXPECT_THROW(missing.stage_file("history.csv", out / ".partial" / "history.csv"),
+                 std::runtime_error);
+  }
+  OutputFiles files(out, {});
+  files.stage("summary.json", [](std::ostream& o) { o << "{}"; });
+  files.stage_file("sensors/gyro.csv", out / ".partial" / "sensors" / "gyro.csv");
+  files.commit();
+  EXPECT_EQ(read_file(out / "sensors" / "gyro.csv"), "streamed rows");
+  EXPECT_EQ(read_file(out / "summary.json"), "{}");
+  EXPECT_FALSE(fs::exists(out / ".partial"));
+  EXPECT_EQ(entries(scratch.path()), 1u) << "the old directory was left behind";
+}
+
 } // namespace
