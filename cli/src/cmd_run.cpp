@@ -11,15 +11,18 @@
 //                          CFD plant with output.vtk_interval > 0: the fluid fields and the PLIC
 //                          interface every vtk_interval of simulated time (written during the run,
 //                          each file atomically; the .pvd indexes are rewritten after each output)
-// All files appear only once the run has finished (OutputFiles); a progress line with the ETA goes
-// to stderr while it runs. With run.checkpoint_interval > 0 the coupled state is written to
+// All files appear only once the run has finished (OutputFiles); the history, sensor and pad files
+// are streamed into <output>/.partial/ while it runs (record_streams.hpp) and published with the
+// others, so the run's memory does not grow with its length. A progress line with the ETA goes to
+// stderr while it runs. With run.checkpoint_interval > 0 the coupled state is written to
 // <output>/checkpoint.txt (sealed with the case hash and a checksum, checkpoint_file.hpp) at that
 // interval of simulated time, and on SIGINT/SIGTERM; `--restart` continues from it, reproducing
 // the uninterrupted run exactly (same case required).
 //
 // run_case is the driver: build the case's simulation (case_simulation.hpp), restore the
-// checkpoint with --restart, step it to the end with the observers of run_observers.hpp, write the
-// outputs and print the summary.
+// checkpoint with --restart (and cut the streamed files back to it), step it to the end with the
+// observers of run_observers.hpp, streaming the records after each step, write the outputs and
+// print the summary.
 #include "batch/case_status.hpp"
 #include "case_simulation.hpp"
 #include "checkpoint_file.hpp"

@@ -37,6 +37,24 @@ bool checksum_of_prefix(const fs::path& path, std::uintmax_t bytes, Fnv1a64& has
   return bytes == 0;
 }
 
+/// Why the file `path` cannot continue from `mark` ("" when it can, `hash` then holding the
+/// FNV-1a of its first mark.bytes bytes): shorter, or changed.
+std::string prefix_problem(const fs::path& path, const StreamMark& mark, Fnv1a64& hash) {
+  std::error_code error;
+  hash = Fnv1a64{};
+  if (!checksum_of_prefix(path, mark.bytes, hash)) {
+    const std::uintmax_t size = fs::file_size(path, error);
+    return path.string() + " holds " + std::to_string(error ? 0 : size) +
+           " bytes, fewer than the " + std::to_string(mark.bytes) +
+           " recorded up to the checkpoint (truncated)";
+  }
+  if (hash.hex() != mark.checksum) {
+    return path.string() + ": its first " + std::to_string(mark.bytes) + " bytes have checksum " +
+           hash.hex() + ", the checkpoint recorded " + mark.checksum + " (edited)";
+  }
+  return "";
+}
+
 } // namespace
 
 RecordStreams::RecordStreams(fs::path directory, const CaseSimulation& built)
@@ -138,35 +156,34 @@ void RecordStreams::resume(const std::vector<StreamMark>& marks) {
       throw InputError("--restart: the checkpoint has no mark for " + stream->name +
                        "; run without --restart to start over");
     }
-    std::error_code error;
-    // After a finished run the files are in the outputs: the restart continues a copy.
+    // The partial file, else (after a finished run, or when a later run cut the partial file
+    // short) the published one, copied back: the first whose first bytes match the mark.
     const fs::path published = directory_ / stream->name;
-    const bool partial = fs::exists(stream->path, error);
-    const fs::path source = partial ? stream->path : published;
-    if (!fs::exists(source, error)) {
-      throw InputError("--restart: neither " + stream->path.string() + " nor " +
-                       published.string() +
-                       " exists (the records up to the checkpoint); run without --restart to "
-                       "start over");
-    }
-    const std::uintmax_t size = fs::file_size(source, error);
+    // Of the existing candidates that do not match, the first one's problem is reported.
+    std::string problem = "neither " + stream->path.string() + " nor " + published.string() +
+                          " exists (the records up to the checkpoint)";
+    bool existing = false;
     Fnv1a64 hash;
-    if (error || !checksum_of_prefix(source, mark->bytes, hash)) {
-      throw InputError("--restart: " + source.string() + " holds " +
-                       std::to_string(error ? 0 : size) + " bytes, fewer than the " +
-                       std::to_string(mark->bytes) +
-                       " recorded up to the checkpoint (truncated); run without --restart to "
-                       "start over");
+    fs::path source;
+    std::error_code error;
+    for (const fs::path& candidate : {stream->path, published}) {
+      if (!fs::exists(candidate, error)) {
+        continue;
+      }
+      const std::string why = prefix_problem(candidate, *mark, hash);
+      if (why.empty()) {
+        source = candidate;
+        break;
+      }
+      problem = existing ? problem : why;
+      existing = true;
     }
-    if (hash.hex() != mark->checksum) {
-      throw InputError("--restart: " + source.string() + ": its first " +
-                       std::to_string(mark->bytes) + " bytes have checksum " + hash.hex() +
-                       ", the checkpoint recorded " + mark->checksum +
-                       " (edited); run without --restart to start over");
+    if (source.empty()) {
+      throw InputError("--restart: " + problem + "; run without --restart to start over");
     }
-    if (!partial) {
+    if (source != stream->path) {
       fs::create_directories(stream->path.parent_path(), error);
-      fs::copy_file(published, stream->path, error);
+      fs::copy_file(published, stream->path, fs::copy_options::overwrite_existing, error);
       if (error) {
         throw std::runtime_error("cannot copy " + published.string() + " to " +
                                  stream->path.string() + ": " + error.message());

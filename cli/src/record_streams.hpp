@@ -8,11 +8,12 @@
 // flushes the files and records each one's mark: rows, bytes and the FNV-1a checksum of those
 // bytes. `--restart` cuts each file back to its mark (the rows appended after the checkpoint by a
 // run killed later go) and refuses one that is shorter than its mark or whose bytes do not match
-// its checksum; after a finished run the published file is copied back into .partial/ first, so a
-// checkpoint of it can still be continued (a longer run.duration). At the end the files are staged
-// into the output directory with the other outputs (OutputFiles::stage_file) and published with
-// them. Without a checkpoint that refers to them, the partial files of a run that fails are
-// removed; those of a run killed or stopped after a checkpoint stay for its restart.
+// its checksum; when .partial/ holds no matching file (after a finished run, or a later run of the
+// case killed early) the published file is copied back into .partial/ if it matches, so a
+// checkpoint of a finished run can still be continued (a longer run.duration). At the end the files
+// are staged into the output directory with the other outputs (OutputFiles::stage_file) and
+// published with them. Without a checkpoint that refers to them, the partial files of a run that
+// fails are removed; those of a run killed or stopped after a checkpoint stay for its restart.
 
 #include "case_simulation.hpp"
 #include "fnv1a.hpp"

@@ -556,7 +556,8 @@ TEST(CliBadInputCatalogue, RestartMayExtendTheRun) {
 
 // A run killed after a checkpoint leaves in out/.partial/ the rows it streamed past the checkpoint,
 // the last maybe cut in half: --restart cuts each streamed file back to the checkpoint's mark
-// before it continues, so the outputs are the uninterrupted run's byte for byte.
+// before it continues, so the outputs are the uninterrupted run's byte for byte. A partial file
+// shorter than the mark (a later run of the case killed early) gives way to the published one.
 TEST(CliBadInputCatalogue, RestartCutsTheStreamedFilesBackToTheCheckpoint) {
   const ScratchDirectory scratch;
   const fs::path whole = emm_case(scratch.path() / "whole", {});
@@ -564,10 +565,11 @@ TEST(CliBadInputCatalogue, RestartCutsTheStreamedFilesBackToTheCheckpoint) {
   const fs::path cut = checkpointed_case(scratch.path() / "cut", {}, false); // checkpoint at 1.5 s
   const std::vector<std::string> files = {"history.csv", "sensors/gyro.csv",
                                           "sensors/accelerometer.csv"};
-  for (const std::string& file : files) {
+  for (const std::string& file : {files[0], files[1]}) {
     // The rows up to 2 s (the checkpoint holds those up to 1.5 s) and half a row of a later step.
     write_file(cut / "out" / ".partial" / file, read_file(cut / "out" / file) + "2.01,0.5");
   }
+  write_file(cut / "out" / ".partial" / files[2], read_file(cut / "out" / files[2]).substr(0, 100));
   const CommandResult restarted = run_slosh({"run", cut.string(), "--restart", "--quiet"});
   ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
   for (const std::string& file : files) {
