@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 namespace sloshkit::cli {
 
