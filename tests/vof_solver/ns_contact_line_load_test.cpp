@@ -51,7 +51,8 @@ TEST(NsContactLineLoad, WallLoadsOfAZeroGMeniscusAtRestCloseWithTheContactLine) 
   const FrameMotion zero_g;
   WallLoads mean;
   Eigen::Vector3d balance_mean = Eigen::Vector3d::Zero();
-  double largest_difference = 0.0; // max over steps of |wall loads - momentum balance|, N
+  double largest_difference = 0.0; // max over steps of |wall + cut-face excess - balance|, N
+  double largest_excess = 0.0;     // max over steps of |cut-face pressure excess|, N
   while (state.time < end_time * (1.0 - 1e-12)) {
     const StepReport report = solver.step(state, zero_g, end_time - state.time);
     const double weight = report.dt / end_time;
@@ -59,14 +60,19 @@ TEST(NsContactLineLoad, WallLoadsOfAZeroGMeniscusAtRestCloseWithTheContactLine) 
     mean.contact_line_force += weight * report.wall_loads.contact_line_force;
     mean.force += weight * report.wall_loads.force;
     balance_mean += weight * report.momentum_balance_force;
-    largest_difference = std::max(largest_difference,
-                                  (report.wall_loads.force - report.momentum_balance_force).norm());
+    largest_difference =
+        std::max(largest_difference, (report.wall_loads.force + report.cut_face_pressure_excess -
+                                      report.momentum_balance_force)
+                                         .norm());
+    largest_excess = std::max(largest_excess, report.cut_face_pressure_excess.norm());
   }
   const double closed_form = 2.0 * pi * radius * sigma * std::cos(theta);
   std::printf("2 pi R sigma cos(theta) %.6e N; means: pressure %.6e, contact line %.6e, net %.3e "
-              "(%.2f %%), momentum balance %.3e N; max |wall - balance| %.3e N\n",
+              "(%.2f %%), momentum balance %.3e N; max |wall + cut-face excess - balance| %.3e N "
+              "(the excess itself up to %.3e N)\n",
               closed_form, mean.pressure_force.z(), mean.contact_line_force.z(), mean.force.z(),
-              100.0 * mean.force.z() / closed_form, balance_mean.z(), largest_difference);
+              100.0 * mean.force.z() / closed_form, balance_mean.z(), largest_difference,
+              largest_excess);
 
   // Pressure on the walls and the contact-line pull, each against the closed form: 5 % covers the
   // height-function curvature of the cap at R/h = 12 (its contact cells are a few per cent off,
@@ -78,9 +84,12 @@ TEST(NsContactLineLoad, WallLoadsOfAZeroGMeniscusAtRestCloseWithTheContactLine) 
   // (100 % without the contact line), across the axis too.
   EXPECT_LT(std::abs(mean.force.z()), 0.01 * closed_form);
   EXPECT_LT(mean.force.head<2>().norm(), 0.01 * closed_form);
-  // Step by step the wall loads equal the momentum balance: on this grid (no rotation, no wall
-  // layer exchange at rest) the two sum the same face forces in different orders, so they agree to
-  // round-off of the 15.8 mN terms, 1e-9 of it.
+  // Step by step the wall loads plus the cut-face pressure excess equal the momentum balance: in
+  // zero g without rotation no half cell carries a body force, so the two sum the same face forces
+  // in different orders (the excess is the pressure the projection puts on cut faces beyond their
+  // area, docs/vof_solver.md) and agree to round-off of the 15.8 mN terms, 1e-9 of it. Without the
+  // excess the difference reaches 1.3e-10 N (8e-9) once the interface crosses cut faces (with the
+  // step held at 4 ms).
   EXPECT_LT(largest_difference, 1e-9 * closed_form);
 }
 

@@ -58,6 +58,40 @@ WallCells find_wall_cells(const mesher::CutCellGrid& grid) {
   return walls;
 }
 
+CutFaces find_cut_faces(const mesher::CutCellGrid& grid, const MacGeometry& mac) {
+  CutFaces faces;
+  for (int e = 0; e < 3; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    for_each_open_face(
+        grid, mac, e,
+        [&](const OpenFace& face) {
+          if (grid.open_area_fraction[ue][face.index] < 1.0 ||
+              grid.open_volume_fraction[face.left] < 1.0 ||
+              grid.open_volume_fraction[face.right] < 1.0) {
+            faces[ue].push_back(face);
+          }
+        },
+        false);
+  }
+  return faces;
+}
+
+Eigen::Vector3d cut_face_pressure_excess(const mesher::CutCellGrid& grid, const CutFaces& faces,
+                                         const FaceArray& face_mass, const FaceArray& beta,
+                                         const std::vector<double>& pressure) {
+  const double h = grid.spacing;
+  Eigen::Vector3d excess = Eigen::Vector3d::Zero();
+  for (int e = 0; e < 3; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    for (const OpenFace& face : faces[ue]) {
+      const double weight = face_mass[ue][face.index] * beta[ue][face.index] / h -
+                            grid.open_area_fraction[ue][face.index] * h * h;
+      excess[e] += weight * (pressure[face.right] - pressure[face.left]);
+    }
+  }
+  return excess;
+}
+
 WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                              const WallCells& walls, const std::vector<double>& pressure,
                              const std::vector<double>& cell_mass, const FrameMotion& frame,

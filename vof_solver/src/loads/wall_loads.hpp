@@ -28,6 +28,9 @@
 #include "sloshkit/vof_solver/flow_solver.hpp"
 #include "sloshkit/vof_solver/frame_motion.hpp"
 
+#include <array>
+#include <vector>
+
 namespace sloshkit::vof::detail {
 
 /// An open cell with a wall part: its A_c and W_c (above), m^2 and m^3, and its centre, m.
@@ -66,6 +69,23 @@ WallLoads compute_wall_loads(const mesher::CutCellGrid& grid, const MacGeometry&
                              const std::vector<double>& cell_mass, const FrameMotion& frame,
                              const FaceArray& viscous_force, const WallExchange& wall_exchange,
                              double dt);
+
+/// The open faces on which the projection's pressure weight M_f beta_f / h can differ from the
+/// face area a_f h^2 of the wall integral: faces of cut cells (open fraction below 1) and partly
+/// open faces; per direction, in index order. Geometry only, found once per grid.
+using CutFaces = std::array<std::vector<OpenFace>, 3>;
+
+CutFaces find_cut_faces(const mesher::CutCellGrid& grid, const MacGeometry& mac);
+
+/// sum over the cut faces of (M_f beta_f / h - a_f h^2)(p_R - p_L) e_f, N: the part of the
+/// pressure force on the fluid's momentum unknowns that the wall integral does not carry. On a
+/// full face the projection's weight is exactly h^3 (M_f the mean of the two cell masses, 1/beta_f
+/// the mean of their densities); on a cut face it is not, and the fluid then loses to the walls
+/// what their pressure integral does not show (docs/vof_solver.md, "Wall loads"). Summed in face
+/// order: the same bits with any thread count.
+Eigen::Vector3d cut_face_pressure_excess(const mesher::CutCellGrid& grid, const CutFaces& faces,
+                                         const FaceArray& face_mass, const FaceArray& beta,
+                                         const std::vector<double>& pressure);
 
 /// Adds the contact-line pull to `loads` (force, moment and their totals), given the resultant of
 /// the capillary force on the fluid (step_diagnostics.hpp, face_resultant).

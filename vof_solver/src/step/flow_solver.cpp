@@ -92,6 +92,7 @@ struct FlowSolver::Impl {
   SolverOptions options;
   detail::MacGeometry mac;
   detail::WallCells walls;
+  detail::CutFaces cut_faces;
   SweepMerging merging;
   PressurePoissonSolver poisson;
 
@@ -116,7 +117,7 @@ struct FlowSolver::Impl {
 
   Impl(mesher::CutCellGrid g, Fluids f, SolverOptions o)
       : grid(std::move(g)), fluids(f), options(o), mac(detail::make_mac_geometry(grid)),
-        walls(detail::find_wall_cells(grid)),
+        walls(detail::find_wall_cells(grid)), cut_faces(detail::find_cut_faces(grid, mac)),
         merging(make_sweep_merging(grid, o.small_cell_merge_fraction)), poisson(grid, o.poisson) {}
 
   void check_state(const FluidState& state) const {
@@ -272,6 +273,8 @@ struct FlowSolver::Impl {
       detail::add_contact_line_load(detail::face_resultant(grid, mac, face_mass_np1, capillary),
                                     report.wall_loads);
     }
+    report.cut_face_pressure_excess =
+        detail::cut_face_pressure_excess(grid, cut_faces, face_mass_np1, beta, pressure);
   }
 
   // 13.

@@ -75,6 +75,10 @@ struct StepReport {
   double viscous_work = 0.0;
   WallLoads wall_loads; ///< from wall pressure and stresses (step end)
   Eigen::Vector3d momentum_balance_force = Eigen::Vector3d::Zero(); ///< -(dP/dt - F_body), N
+  /// Pressure force on the fluid's momentum unknowns that the wall integral does not carry: the
+  /// sum over faces of cut cells of (M_f beta_f / h - a_f h^2)(p_R - p_L) e_f, N (0 on box grids;
+  /// docs/vof_solver.md, "Wall loads").
+  Eigen::Vector3d cut_face_pressure_excess = Eigen::Vector3d::Zero();
   Eigen::Vector3d body_force = Eigen::Vector3d::Zero(); ///< total body force on the fluid, N
   Eigen::Vector3d fluid_momentum =
       Eigen::Vector3d::Zero(); ///< P after the step, kg m/s (relative to B)
