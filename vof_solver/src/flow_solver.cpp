@@ -96,11 +96,12 @@ struct FlowSolver::Impl {
   PressurePoissonSolver poisson;
 
   // Work arrays, kept across steps to avoid reallocation.
-  std::vector<double> mass_n;   ///< cell masses of c^n
-  std::vector<double> mass_np1; ///< cell masses of c^{n+1}
-  FaceArray face_mass_n;        ///< M^n
-  FaceArray face_mass_np1;      ///< M^{n+1}
-  std::vector<double> c;        ///< c^{n+1}
+  std::vector<double> mass_n;    ///< cell masses of c^n
+  std::vector<double> mass_np1;  ///< cell masses of c^{n+1}
+  FaceArray face_mass_n;         ///< M^n
+  FaceArray face_mass_np1;       ///< M^{n+1}
+  FaceArray inverse_root_mass_n; ///< 1 / sqrt(M^n), for the viscous limit
+  std::vector<double> c;         ///< c^{n+1}
   std::vector<double> indicator;
   std::vector<double> viscosity;
   std::vector<double> fluidity;
@@ -150,12 +151,13 @@ struct FlowSolver::Impl {
             vof::liquid_volume(grid, state.volume_fraction)};
   }
 
-  // 2. Explicit viscous force of u^n; returns the operator's largest diagonal rate for the
-  // viscous limit of the time step.
+  // 2. Explicit viscous force of u^n; returns the bound on the operator's spectral radius (for
+  // M^n) for the viscous limit of the time step.
   double explicit_viscous_force(const FluidState& state, double& seconds) {
     const detail::ScopedTimer timer(seconds);
+    detail::compute_inverse_root_masses(face_mass_n, inverse_root_mass_n);
     return detail::compute_viscous_force(grid, mac, viscosity, edge_viscosity, options.wall,
-                                         state.face_velocity, face_mass_n, viscous_force);
+                                         state.face_velocity, inverse_root_mass_n, viscous_force);
   }
 
   // 3.

@@ -1,8 +1,8 @@
 // The time-step limits of the flow step:
 //   advective  dt <= cfl V / max(Q_in, Q_out) per cell and sweep, V the open volume of the cell or
 //              of its merged group (vof_advection.hpp; the split sweeps stay bounded up to 0.5),
-//   viscous    dt <= safety / (2 max_f D_f), D_f the diagonal of the explicit viscous operator
-//              (viscous_stress.hpp),
+//   viscous    dt <= safety 2 / max_f R_f, R_f the row sums of the explicit viscous operator
+//              scaled by the face masses, a bound on its spectral radius (viscous_stress.hpp),
 //   body force dt <= safety sqrt(h / max |a|) (grid-scale gravity-wave stability),
 //   capillary  dt <= sqrt((rho_l + rho_g) h^3 / (2 pi sigma)) (Brackbill, Kothe & Zemach 1992,
 //              JCP 100:335).
@@ -35,7 +35,7 @@ void choose_time_step(const mesher::CutCellGrid& grid, const SweepMerging& mergi
   }
   if (viscous_rate > 0.0) {
     limit[static_cast<std::size_t>(TimeStepLimit::viscous)] =
-        options.viscous_safety / (2.0 * viscous_rate);
+        options.viscous_safety * 2.0 / viscous_rate;
   }
   const double body = max_position_acceleration(grid, frame);
   if (body > 0.0) {

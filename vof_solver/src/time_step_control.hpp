@@ -11,8 +11,8 @@
 namespace sloshkit::vof::detail {
 
 /// Fills report.limit_dt, report.active_limit, report.dt and report.cfl for the step-start state:
-/// face velocity `velocity` and `viscous_rate`, the largest diagonal of the explicit viscous
-/// operator for c^n and M^n (compute_viscous_force; 0 without viscosity).
+/// face velocity `velocity` and `viscous_rate`, the bound on the spectral radius of the explicit
+/// viscous operator for c^n and M^n (compute_viscous_force; 0 without viscosity).
 void choose_time_step(const mesher::CutCellGrid& grid, const SweepMerging& merging,
                       const Fluids& fluids, const SolverOptions& options, const FaceArray& velocity,
                       double viscous_rate, const FrameMotion& frame, double dt_max,

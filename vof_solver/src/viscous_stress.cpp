@@ -172,10 +172,24 @@ std::array<std::size_t, 3> strides_of(const Eigen::Vector3i& extent) {
 
 } // namespace
 
+void compute_inverse_root_masses(const FaceArray& face_mass, FaceArray& inverse_root_mass) {
+  for (std::size_t d = 0; d < 3; ++d) {
+    const std::vector<double>& mass = face_mass[d];
+    std::vector<double>& out = inverse_root_mass[d];
+    out.resize(mass.size());
+    const auto count = static_cast<std::ptrdiff_t>(mass.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t m = 0; m < count; ++m) {
+      const auto f = static_cast<std::size_t>(m);
+      out[f] = mass[f] > 0.0 ? 1.0 / std::sqrt(mass[f]) : 0.0;
+    }
+  }
+}
+
 double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                              const std::vector<double>& cell_viscosity,
                              const FaceArray& edge_viscosity, WallCondition wall,
-                             const FaceArray& velocity, const FaceArray& face_mass,
+                             const FaceArray& velocity, const FaceArray& inverse_root_mass,
                              FaceArray& force) {
   // The stresses of viscous_stress.hpp with linear strides (this is a hot loop of the step). An
   // open e face has both cells inside the grid; whether its tangential neighbours along d are
@@ -194,14 +208,17 @@ double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry&
   auto cell_mu = [&](std::size_t n) -> double {
     return open_volume[n] > 0.0 ? cell_viscosity[n] : 0.0;
   };
-  // The operator's diagonal D_f = (2 mu_L + 2 mu_R + the four edge viscosities, each 2x at a
-  // no-slip wall and 0 at a free-slip wall) h / M_f, from the same operands as the force.
+  // The row sum R_f of |M^-1/2 C M^-1/2| (viscous_stress.hpp) from the same operands as the
+  // force: C_ff = -(2 mu_L + 2 mu_R + the four edge viscosities, each 2x at a no-slip wall and 0 at
+  // a free-slip wall) h, and mu h for every open face velocity the stresses of f read (2 mu_c h
+  // for the normal neighbours). s = 1 / sqrt(M) is 0 on wall faces, so their (zero) velocities
+  // drop out without a test.
   const double wall_factor = no_slip ? 2.0 : 0.0;
   double largest_rate = 0.0;
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
     std::vector<double>& out = force[ue];
-    const std::vector<double>& mass = face_mass[ue];
+    const std::vector<double>& root = inverse_root_mass[ue];
     out.resize(grid.face_count(e));
     const Eigen::Vector3i n = grid.face_extent(e);
     const std::vector<double>& u = velocity[ue];
@@ -234,6 +251,8 @@ double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry&
           double total = 2.0 * cell_mu(right) * (u[f + se[ue]] - uf) / h -
                          2.0 * cell_mu(left) * (uf - u[f - se[ue]]) / h;
           double diagonal = 2.0 * cell_mu(right) + 2.0 * cell_mu(left);
+          double neighbours_scaled =
+              2.0 * cell_mu(right) * root[f + se[ue]] + 2.0 * cell_mu(left) * root[f - se[ue]];
           for (int t = 0; t < 2; ++t) {
             const int d = tangent[t];
             const auto ud = static_cast<std::size_t>(d);
@@ -250,11 +269,24 @@ double compute_viscous_force(const mesher::CutCellGrid& grid, const MacGeometry&
             const double lower =
                 shear[t](f - se[ud], below_open, f, true, d_face, d_face - sd[ue], edge);
             total += upper - lower;
-            diagonal += shear[t].edge[edge] * (below_open ? 1.0 : wall_factor);
-            diagonal += shear[t].edge[edge + sa[ud]] * (above_open ? 1.0 : wall_factor);
+            const double mu_lower = shear[t].edge[edge];
+            const double mu_upper = shear[t].edge[edge + sa[ud]];
+            diagonal += mu_lower * (below_open ? 1.0 : wall_factor);
+            diagonal += mu_upper * (above_open ? 1.0 : wall_factor);
+            const std::vector<double>& root_d = inverse_root_mass[ud];
+            if (below_open || no_slip) {
+              neighbours_scaled += mu_lower * ((below_open ? root[f - se[ud]] : 0.0) +
+                                               root_d[d_face] + root_d[d_face - sd[ue]]);
+            }
+            if (above_open || no_slip) {
+              neighbours_scaled +=
+                  mu_upper * ((above_open ? root[f + se[ud]] : 0.0) + root_d[d_face + sd[ud]] +
+                              root_d[d_face + sd[ud] - sd[ue]]);
+            }
           }
           out[f] = total * area;
-          largest_rate = std::max(largest_rate, diagonal * h / mass[f]);
+          largest_rate =
+              std::max(largest_rate, root[f] * h * (diagonal * root[f] + neighbours_scaled));
         }
       }
     }

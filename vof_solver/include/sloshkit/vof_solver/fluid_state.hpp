@@ -42,8 +42,8 @@ struct SolverOptions {
   WallCondition wall = WallCondition::no_slip;
   double advective_cfl =
       0.3; ///< dt <= cfl h / max|u_face|; <= 0.5 keeps the split VOF sweeps bounded
-  /// dt <= safety / (2 max_f D_f), D_f the diagonal of the explicit viscous operator per face
-  /// mass: 8 mu / (rho h^2) inside one fluid, so dt <= safety rho h^2 / (16 mu) there.
+  /// dt <= safety 2 / max_f R_f, R_f >= the spectral radius of the explicit viscous operator
+  /// per face mass: 24 mu / (rho h^2) inside one fluid, so dt <= safety rho h^2 / (12 mu) there.
   double viscous_safety = 0.8;
   double body_force_safety =
       0.5; ///< dt <= safety sqrt(h / max|a|) (grid-scale gravity-wave stability)
