@@ -17,6 +17,10 @@ sloshkit_add_test(NAME mac_geometry_test SOURCES mac_geometry_test.cpp LIBS slos
   LABELS unit)
 target_include_directories(mac_geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
 target_link_libraries(mac_geometry_test PRIVATE OpenMP::OpenMP_CXX)
+sloshkit_add_test(NAME ns_viscous_stability_test SOURCES ns_viscous_stability_test.cpp
+  LIBS sloshkit::vof_solver LABELS unit)
+target_include_directories(ns_viscous_stability_test PRIVATE ${PROJECT_SOURCE_DIR}/vof_solver/src)
+target_link_libraries(ns_viscous_stability_test PRIVATE OpenMP::OpenMP_CXX)
 sloshkit_add_test(NAME ns_slosh_test SOURCES ns_slosh_test.cpp LIBS sloshkit::vof_solver
   LABELS validation)
 sloshkit_add_test(NAME ns_conservation_test SOURCES ns_conservation_test.cpp
