@@ -16,6 +16,10 @@ sloshkit_add_test(NAME ns_time_step_test SOURCES ns_time_step_test.cpp LIBS slos
 sloshkit_add_test(NAME mac_geometry_test SOURCES mac_geometry_test.cpp LIBS sloshkit::vof_solver
   LABELS unit)
 target_link_libraries(mac_geometry_test PRIVATE sloshkit_vof_solver_internal OpenMP::OpenMP_CXX)
+sloshkit_add_test(NAME ns_viscous_stability_test SOURCES ns_viscous_stability_test.cpp
+  LIBS sloshkit::vof_solver LABELS unit)
+target_link_libraries(ns_viscous_stability_test PRIVATE sloshkit_vof_solver_internal
+  OpenMP::OpenMP_CXX)
 sloshkit_add_test(NAME ns_slosh_test SOURCES ns_slosh_test.cpp LIBS sloshkit::vof_solver
   LABELS validation)
 sloshkit_add_test(NAME ns_conservation_test SOURCES ns_conservation_test.cpp
