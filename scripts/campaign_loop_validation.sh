@@ -12,7 +12,7 @@
 #   cases/<m>-pid-cfd                 the closed-loop CFD reference (one CFD run per manoeuvre)
 #   cases/<m>-{open,pid}-{emm,nonlinear_emm}   the models as plants, open and closed loop
 # runs them as one resumable batch (a rebuilt slosh reruns them, the CFD references too), and
-# writes <campaign>/report/loop-validation.md: per case the largest attitude difference (angle
+# writes <campaign>/report/models-in-the-loop.md: per case the largest attitude difference (angle
 # of q_model^-1 q_cfd), rate difference |w_model - w_cfd| and wheel-torque difference
 # |Gamma_rw,model - Gamma_rw,cfd| over the run, and the peak |Gamma_s| of both.
 set -euo pipefail
@@ -92,7 +92,7 @@ compare() {
     "$1" "$2"
 }
 
-out=$report/loop-validation.md.tmp
+out=$report/models-in-the-loop.md.tmp
 {
   echo "# In-the-loop validation: the fitted models as plants against the CFD"
   echo
@@ -115,5 +115,5 @@ out=$report/loop-validation.md.tmp
     done
   done
 } >"$out"
-mv "$out" "$report/loop-validation.md"
-echo "wrote $report/loop-validation.md"
+mv "$out" "$report/models-in-the-loop.md"
+echo "wrote $report/models-in-the-loop.md"
