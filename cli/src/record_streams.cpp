@@ -77,6 +77,19 @@ RecordStreams::RecordStreams(fs::path directory, const CaseSimulation& built)
         coupling::write_history_csv_rows(out, r.history);
       },
       [](const coupling::RunRecords& r) { return static_cast<long>(r.history.size()); });
+  if (built.simulation->plant().independent_loads()) {
+    add(
+        kIndependentLoadsFile,
+        [](std::ostream& out) { coupling::write_independent_loads_csv_header(out); },
+        [](std::ostream& out, const coupling::RunRecords& r) {
+          coupling::write_independent_loads_csv_rows(out, r.history);
+        },
+        [](const coupling::RunRecords& r) {
+          return static_cast<long>(std::count_if(
+              r.history.begin(), r.history.end(),
+              [](const coupling::HistoryRow& row) { return row.independent_loads.has_value(); }));
+        });
+  }
   // The first gyro and accelerometer are the case's (case_simulation.cpp builds one of each).
   add(
       "sensors/gyro.csv",

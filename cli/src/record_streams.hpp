@@ -1,7 +1,7 @@
 #pragma once
-// The per-instant outputs of `slosh run` (history.csv, the sensor files, pads.csv), written to
-// their files as the run goes instead of held in memory until it ends, so that a run's memory does
-// not grow with its length.
+// The per-instant outputs of `slosh run` (history.csv, wall_loads.csv, the sensor files, pads.csv),
+// written to their files as the run goes instead of held in memory until it ends, so that a run's
+// memory does not grow with its length.
 //
 // Each file is built in <output>/.partial/<name>: the header when the run starts, then after every
 // step the records the simulation took (CoupledSimulation::take_records) appended. A checkpoint
@@ -41,6 +41,9 @@ struct StreamMark {
 
 /// The name of the history among the marks (checkpoint_file.cpp checks its row count).
 inline constexpr const char* kHistoryFile = "history.csv";
+/// The CFD plant's wall-integral loads beside the history's momentum balance
+/// (coupling::write_independent_loads_csv_rows).
+inline constexpr const char* kIndependentLoadsFile = "wall_loads.csv";
 
 class RecordStreams {
  public:

@@ -155,6 +155,8 @@ SloshLoads CfdPlant::start(const vof::FrameMotion& motion) {
   previous_ = loads_from_total(frozen_, motion, report.wall_loads.force,
                                report.wall_loads.moment_about_origin);
   previous_lead_ = 0.0;
+  previous_wall_ = previous_;
+  accepted_wall_end_ = previous_;
   return previous_;
 }
 
@@ -249,11 +251,13 @@ SloshLoads CfdPlant::trial_step(const vof::FrameMotion& start, const vof::FrameM
   // the frozen-liquid part with the motion at t + dt itself, remove the half-step lag that
   // otherwise shows as a momentum drift of the coupled loop growing with t and proportional to dt.
   const double reach = 0.5 * dt / (0.5 * dt + previous_lead_);
-  const Eigen::Vector3d force = trial_mean_.force + reach * (trial_mean_.force - previous_.force);
-  const Eigen::Vector3d moment =
-      trial_mean_.moment_about_origin +
-      reach * (trial_mean_.moment_about_origin - previous_.moment_about_origin);
-  return loads_from_total(frozen_, end, force, moment);
+  const auto at_end = [&](const SloshLoads& mean, const SloshLoads& previous) {
+    return loads_from_total(frozen_, end, mean.force + reach * (mean.force - previous.force),
+                            mean.moment_about_origin +
+                                reach * (mean.moment_about_origin - previous.moment_about_origin));
+  };
+  trial_wall_end_ = at_end(last_wall_loads_, previous_wall_);
+  return at_end(trial_mean_, previous_);
 }
 
 void CfdPlant::accept() {
@@ -264,8 +268,17 @@ void CfdPlant::accept() {
   statistics_.add_accepted(trial_statistics_);
   previous_ = trial_mean_;
   previous_lead_ = 0.5 * trial_dt_;
+  previous_wall_ = last_wall_loads_;
+  accepted_wall_end_ = trial_wall_end_;
   update_accepted_diagnostics(trial_end_fluid_);
   trial_end_fluid_.reset();
+}
+
+std::optional<SloshLoads> CfdPlant::independent_loads() const {
+  if (estimate_ != CfdLoadEstimate::momentum_balance) {
+    return std::nullopt;
+  }
+  return accepted_wall_end_;
 }
 
 std::vector<double> CfdPlant::pad_pressures() const {
@@ -282,6 +295,10 @@ void CfdPlant::write_state(std::ostream& out) const {
   checkpoint::put<3>(out, previous_.force);
   checkpoint::put<3>(out, previous_.moment_about_origin);
   checkpoint::put(out, previous_lead_);
+  checkpoint::put<3>(out, previous_wall_.force);
+  checkpoint::put<3>(out, previous_wall_.moment_about_origin);
+  checkpoint::put<3>(out, accepted_wall_end_.force);
+  checkpoint::put<3>(out, accepted_wall_end_.moment_about_origin);
   checkpoint::put(out, statistics_.steps);
   checkpoint::put(out, statistics_.computed_steps);
   checkpoint::put(out, statistics_.time);
@@ -300,6 +317,10 @@ void CfdPlant::read_state(std::istream& in) {
   previous_.force = checkpoint::get_vector<3>(in);
   previous_.moment_about_origin = checkpoint::get_vector<3>(in);
   previous_lead_ = checkpoint::get_double(in);
+  previous_wall_.force = checkpoint::get_vector<3>(in);
+  previous_wall_.moment_about_origin = checkpoint::get_vector<3>(in);
+  const Eigen::Vector3d wall_end_force = checkpoint::get_vector<3>(in);
+  const Eigen::Vector3d wall_end_moment = checkpoint::get_vector<3>(in);
   statistics_.steps = checkpoint::get_long(in);
   statistics_.computed_steps = checkpoint::get_long(in);
   statistics_.time = checkpoint::get_double(in);
@@ -321,6 +342,8 @@ void CfdPlant::read_state(std::istream& in) {
   trial_motion_ = motion_;
   trial_end_fluid_.reset();
   update_accepted_diagnostics(std::nullopt);
+  // The slosh part as trial_step completed it, with the accepted step's end motion.
+  accepted_wall_end_ = loads_from_total(frozen_, motion_, wall_end_force, wall_end_moment);
 }
 
 } // namespace sloshkit::coupling

@@ -64,6 +64,15 @@ void require_finite_state(const CoupledSimulation& sim) {
   require_finite(loads.moment_about_origin, (plant + " plant's moment about O").c_str(), "N m", t);
   require_finite(loads.slosh_force, (plant + " plant's slosh force").c_str(), "N", t);
   require_finite(loads.slosh_torque, (plant + " plant's slosh torque").c_str(), "N m", t);
+  if (const std::optional<SloshLoads> second = sim.plant().independent_loads()) {
+    require_finite(second->force, (plant + " plant's independent force").c_str(), "N", t);
+    require_finite(second->moment_about_origin,
+                   (plant + " plant's independent moment about O").c_str(), "N m", t);
+    require_finite(second->slosh_force, (plant + " plant's independent slosh force").c_str(), "N",
+                   t);
+    require_finite(second->slosh_torque, (plant + " plant's independent slosh torque").c_str(),
+                   "N m", t);
+  }
   const LiquidDiagnostics liquid = sim.plant().diagnostics();
   require_finite(liquid.centre_of_mass, (plant + " plant's liquid centre of mass").c_str(), "m", t);
   require_finite(Eigen::Vector2d(liquid.volume_error, liquid.kinetic_energy),
@@ -237,6 +246,7 @@ void CoupledSimulation::record(const Eigen::Vector3d& wheel_torque) {
       0.5 * state_.angular_velocity.dot(body_.mass_properties().inertia * state_.angular_velocity);
   row.kinetic_energy_slosh = liquid.kinetic_energy;
   row.angular_momentum = total_angular_momentum();
+  row.independent_loads = plant_->independent_loads();
   history_.push_back(row);
   pad_history_.push_back({time_, pad_pressures_});
 }
@@ -407,7 +417,7 @@ void CoupledSimulation::run(const std::function<void(const CoupledSimulation&)>&
 
 namespace {
 
-constexpr const char* kCheckpointHeader = "sloshkit-coupling-checkpoint-4";
+constexpr const char* kCheckpointHeader = "sloshkit-coupling-checkpoint-5";
 
 void put_loads(std::ostream& out, const SloshLoads& l) {
   checkpoint::put<3>(out, l.force);
@@ -527,6 +537,10 @@ void CoupledSimulation::write_checkpoint(std::ostream& out) const {
     checkpoint::put(out, r.kinetic_energy_rigid);
     checkpoint::put(out, r.kinetic_energy_slosh);
     checkpoint::put<3>(out, r.angular_momentum);
+    checkpoint::put(out, static_cast<long>(r.independent_loads.has_value()));
+    if (r.independent_loads) {
+      put_loads(out, *r.independent_loads);
+    }
   }
   for (const PadSample& p : pad_history_) {
     put_values(out, p.values);
@@ -613,6 +627,9 @@ void CoupledSimulation::read_checkpoint(std::istream& in) {
     r.kinetic_energy_rigid = checkpoint::get_double(in);
     r.kinetic_energy_slosh = checkpoint::get_double(in);
     r.angular_momentum = checkpoint::get_vector<3>(in);
+    if (checkpoint::get_long(in) != 0) {
+      r.independent_loads = get_loads(in);
+    }
   }
   pad_history_.assign(history_.size(), PadSample{});
   for (std::size_t n = 0; n < history_.size(); ++n) {
@@ -664,6 +681,33 @@ void write_history_csv_rows(std::ostream& out, const std::vector<HistoryRow>& ro
     put(r.liquid_centre_of_mass);
     out << ',' << r.volume_error << ',' << r.kinetic_energy_rigid << ',' << r.kinetic_energy_slosh;
     put(r.angular_momentum);
+    out << '\n';
+  }
+}
+
+void write_independent_loads_csv_header(std::ostream& out) {
+  out << "time [s]";
+  for (const auto& [name, unit] : {std::pair{"force", "N"}, std::pair{"moment", "N m"},
+                                   std::pair{"force_s", "N"}, std::pair{"gamma_s", "N m"}}) {
+    for (const char axis : {'x', 'y', 'z'}) {
+      out << ',' << name << '_' << axis << " [" << unit << ']';
+    }
+  }
+  out << '\n';
+}
+
+void write_independent_loads_csv_rows(std::ostream& out, const std::vector<HistoryRow>& rows) {
+  out << std::setprecision(17);
+  for (const HistoryRow& r : rows) {
+    if (!r.independent_loads) {
+      continue;
+    }
+    out << r.time;
+    for (const Eigen::Vector3d& v :
+         {r.independent_loads->force, r.independent_loads->moment_about_origin,
+          r.independent_loads->slosh_force, r.independent_loads->slosh_torque}) {
+      out << ',' << v.x() << ',' << v.y() << ',' << v.z();
+    }
     out << '\n';
   }
 }

@@ -217,6 +217,62 @@ TEST(CfdPlant, DiagnosticsFollowTheAcceptedStateAndMotion) {
   }
 }
 
+TEST(CfdPlant, IndependentLoadsAreTheWallIntegralEstimate) {
+  // Two plants on the same fluid and the same imposed motion, one returning the momentum balance,
+  // one the wall integral: the fluid evolves identically (the estimate only chooses what is
+  // returned), so the first one's independent loads must be, bit for bit, what the second one
+  // returns, extrapolated to each step's end the same way, also after a checkpoint round trip.
+  // A plant returning the wall integral has no second estimate.
+  mesher::CutCellGrid grid =
+      mesher::make_box_grid(Eigen::Vector3i(6, 6, 6), 0.01, Eigen::Vector3d(0.02, 0.05, -0.03));
+  const std::vector<double> c = lower_half_full(grid);
+  CfdPlant balance(vof::FlowSolver(grid, water_air()), c, CfdLoadEstimate::momentum_balance);
+  CfdPlant wall(vof::FlowSolver(grid, water_air()), c, CfdLoadEstimate::wall_integral);
+  EXPECT_FALSE(wall.independent_loads().has_value());
+  std::vector<vof::FrameMotion> motion(5);
+  for (std::size_t n = 0; n < motion.size(); ++n) {
+    const double t = static_cast<double>(n);
+    motion[n].gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+    motion[n].origin_acceleration = Eigen::Vector3d(2.0 * std::cos(t), 0.5 * t, 0.0);
+    motion[n].angular_velocity = Eigen::Vector3d(0.1 + 0.05 * t, -0.2, 0.3 - 0.02 * t * t);
+    motion[n].angular_acceleration = Eigen::Vector3d(2.5, 0.0, -2.0 * t);
+  }
+  const auto expect_same = [](const SloshLoads& a, const SloshLoads& b, const char* when) {
+    SCOPED_TRACE(when);
+    EXPECT_EQ(a.force, b.force);
+    EXPECT_EQ(a.moment_about_origin, b.moment_about_origin);
+    EXPECT_EQ(a.slosh_force, b.slosh_force);
+    EXPECT_EQ(a.slosh_torque, b.slosh_torque);
+  };
+  const SloshLoads start = wall.start(motion[0]);
+  balance.start(motion[0]);
+  ASSERT_TRUE(balance.independent_loads().has_value());
+  expect_same(*balance.independent_loads(), start, "start");
+  std::stringstream checkpoint;
+  std::vector<SloshLoads> returned(motion.size());
+  returned[0] = start;
+  for (std::size_t n = 1; n < motion.size(); ++n) {
+    returned[n] = wall.trial_step(motion[n - 1], motion[n], 0.01);
+    balance.trial_step(motion[n - 1], motion[n], 0.01);
+    wall.accept();
+    balance.accept();
+    expect_same(*balance.independent_loads(), returned[n], "accepted step");
+    if (n == 2) {
+      balance.write_state(checkpoint);
+    }
+  }
+  // Restored after step 2, the plant continues with the same extrapolation.
+  CfdPlant restored(vof::FlowSolver(grid, water_air()), c, CfdLoadEstimate::momentum_balance);
+  restored.read_state(checkpoint);
+  expect_same(*restored.independent_loads(), returned[2], "restored");
+  for (std::size_t n = 3; n < motion.size(); ++n) {
+    restored.trial_step(motion[n - 1], motion[n], 0.01);
+    restored.accept();
+    expect_same(*restored.independent_loads(), returned[n], "step after the restart");
+  }
+  EXPECT_GT(balance.independent_loads()->slosh_force.norm(), 0.0) << "the test needs loads";
+}
+
 // A 7 kg spacecraft whose centre of mass, with the fluid's, is at O; it spins with the wheels spun
 // up and no torque, so the liquid is set in motion by the rotation alone.
 SimulationConfig free_floating_config(const FrozenLiquid& frozen, double dt, int sub_iterations,

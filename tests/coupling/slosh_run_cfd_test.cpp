@@ -97,6 +97,55 @@ TEST(SloshRunCfd, SpicesatCoarseCaseEndToEnd) {
   EXPECT_LT(worst_volume, 1e-12);
   EXPECT_GT(peak_slosh, 0.0);
 
+  // The wall-integral loads beside the history's momentum balance: the history's load columns at
+  // the history's instants, finite. Their values are CfdPlant.IndependentLoadsAreTheWallIntegral
+  // Estimate's; how far the two estimates differ is measured, not bounded, here (docs/coupling.md,
+  // "The two load estimates in a run").
+  std::ifstream wall(out / "wall_loads.csv");
+  ASSERT_TRUE(wall) << "no wall_loads.csv";
+  std::getline(wall, line);
+  const std::vector<std::string> wall_header = split_csv_row(line);
+  const std::vector<std::string> expected_header = {
+      "time [s]",        "force_x [N]",     "force_y [N]",    "force_z [N]",   "moment_x [N m]",
+      "moment_y [N m]",  "moment_z [N m]",  "force_s_x [N]",  "force_s_y [N]", "force_s_z [N]",
+      "gamma_s_x [N m]", "gamma_s_y [N m]", "gamma_s_z [N m]"};
+  EXPECT_EQ(wall_header, expected_header);
+  std::size_t force = header.size();
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == "force_x [N]") {
+      force = i;
+    }
+  }
+  ASSERT_LT(force, header.size()) << "no force_x column";
+  std::ifstream history_again(out / "history.csv");
+  std::getline(history_again, line);
+  int wall_rows = 0;
+  int wall_non_finite = 0;
+  double force_difference = 0.0; // sums of squares over the rows
+  double force_squared = 0.0;
+  while (std::getline(wall, line)) {
+    const std::vector<std::string> w = split_csv_row(line);
+    ASSERT_EQ(w.size(), wall_header.size()) << line;
+    ASSERT_TRUE(std::getline(history_again, line));
+    const std::vector<std::string> h = split_csv_row(line);
+    EXPECT_EQ(w[0], h[0]) << "the same instants";
+    for (const std::string& value : w) {
+      wall_non_finite += std::isfinite(std::stod(value)) ? 0 : 1;
+    }
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double balance = std::stod(h[force + a]);
+      force_difference += std::pow(std::stod(w[1 + a]) - balance, 2);
+      force_squared += balance * balance;
+    }
+    ++wall_rows;
+  }
+  const double force_closure = std::sqrt(force_difference / force_squared);
+  std::printf("wall_loads.csv: %d rows, %d non-finite values; measured RMS |F_wall - F_balance| / "
+              "RMS |F_balance| %.3e\n",
+              wall_rows, wall_non_finite, force_closure);
+  EXPECT_EQ(wall_rows, 301);
+  EXPECT_EQ(wall_non_finite, 0);
+
   // Pads: out/pads.csv has time + 128 pad columns per history row; its largest |value| is the
   // summary's peak; the 12-bit sensor readings are whole codes, 0 below the activation threshold.
   std::ifstream pads(out / "pads.csv");

@@ -85,6 +85,10 @@ class CfdPlant final : public SloshPlant {
   /// Pressure pads read from the accepted state by pad_pressures() (none by default).
   void set_pads(vof::PadSampler pads) { pads_ = std::move(pads); }
   std::vector<double> pad_pressures() const override;
+  /// With the momentum balance returned: the wall-integrated loads at the end of the accepted
+  /// step, extrapolated from the step means as the returned loads are (cfd_plant.cpp), so the two
+  /// compare sample by sample. None when the wall integral is the estimate returned.
+  std::optional<SloshLoads> independent_loads() const override;
 
   const vof::FluidState& state() const { return accepted_; }
   const vof::FlowSolver& solver() const { return solver_; }
@@ -132,6 +136,11 @@ class CfdPlant final : public SloshPlant {
   double trial_dt_ = 0.0;      // its length, s
   SloshLoads previous_{};      // mean of the last accepted step (or the start loads)
   double previous_lead_ = 0.0; // time from that sample to the accepted state, s
+  // The wall integral beside a momentum balance: its mean over the last accepted step (or the
+  // start loads) and its extrapolations to the end of the trial and of the accepted step.
+  SloshLoads previous_wall_{};
+  SloshLoads trial_wall_end_{};
+  SloshLoads accepted_wall_end_{};
   long last_advance_substeps_ = 0;
   FlowStepStatistics statistics_{}; // accepted steps, and every computed one
   FlowStepStatistics trial_statistics_{};

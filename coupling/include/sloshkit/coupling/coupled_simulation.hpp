@@ -78,6 +78,8 @@ struct HistoryRow {
   double kinetic_energy_rigid = 0.0; ///< (1/2) w^T I_sat w, J
   double kinetic_energy_slosh = 0.0; ///< liquid motion relative to B (plant), J
   Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero(); ///< total, inertial, N m s
+  /// The plant's independent estimate of `loads` (SloshPlant::independent_loads), if it has one.
+  std::optional<SloshLoads> independent_loads;
 };
 
 struct SimulationSummary {
@@ -199,5 +201,12 @@ class CoupledSimulation {
 void write_history_csv(std::ostream& out, const std::vector<HistoryRow>& rows);
 void write_history_csv_header(std::ostream& out);
 void write_history_csv_rows(std::ostream& out, const std::vector<HistoryRow>& rows);
+
+/// The independent loads of the history's rows (HistoryRow::independent_loads; the CFD plant's
+/// wall integral): time, force_*, moment_*, force_s_*, gamma_s_*, named as in the history so that
+/// the tools that read one read the other. Rows without them are skipped (a history has them in
+/// every row or in none: they come from the plant).
+void write_independent_loads_csv_header(std::ostream& out);
+void write_independent_loads_csv_rows(std::ostream& out, const std::vector<HistoryRow>& rows);
 
 } // namespace sloshkit::coupling

@@ -29,6 +29,7 @@
 #include <Eigen/Core>
 
 #include <istream>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -85,6 +86,11 @@ class SloshPlant {
   /// pressure gauge; the loop subtracts the tare); empty for a plant that resolves no wall
   /// pressure (EMM, spring-mass).
   virtual std::vector<double> pad_pressures() const { return {}; }
+  /// A second estimate of the loads at the end of the last accepted step (at the start state
+  /// before the first), by a path independent of the returned loads, so that a user can check
+  /// them: the CFD plant's wall integral of pressure, viscous stress and contact-line force beside
+  /// its momentum balance. None for a plant with one estimate (the models).
+  virtual std::optional<SloshLoads> independent_loads() const { return std::nullopt; }
   /// Checkpoint of the accepted state (checkpoint_io.hpp tokens); read_state restores it into a
   /// plant built with the same parameters.
   virtual void write_state(std::ostream& out) const = 0;
