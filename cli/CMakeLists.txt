@@ -83,12 +83,13 @@ add_library(sloshkit_run STATIC
   src/case_simulation.cpp
   src/case_controller.cpp
   src/model_file.cpp
+  src/narx_plant.cpp
   src/checkpoint_file.cpp
   src/record_streams.cpp
   src/run_observers.cpp
 )
 target_link_libraries(sloshkit_run PUBLIC sloshkit_cli_ops sloshkit::coupling sloshkit::case_file
-  PRIVATE tomlplusplus::tomlplusplus sloshkit_warnings)
+  sloshkit::identify PRIVATE tomlplusplus::tomlplusplus sloshkit_warnings)
 target_link_libraries(slosh PRIVATE sloshkit_run)
 
 # The identification campaign: plan, cases, batch, fits and report (a library for the tests).

@@ -13,6 +13,11 @@ add_library(sloshkit_identify
   src/feature_library.cpp
   src/low_pass.cpp
   src/narx.cpp
+  src/narx_model_file.cpp
+  src/narx_regressors.cpp
+  src/neural_narx.cpp
+  src/neural_narx_model_file.cpp
+  src/lbfgs.cpp
   src/nonlinear_emm.cpp
   src/nonlinear_emm_fit.cpp
   src/nonlinear_emm_model_file.cpp

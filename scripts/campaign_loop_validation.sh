@@ -7,10 +7,14 @@
 #   bash scripts/campaign_loop_validation.sh [campaign directory] [manoeuvre...]
 #   (defaults: cases/spicesat-campaign, held-x held-z)
 #
-# Needs a finished campaign (its cases/<manoeuvre>/out and report/ with
-# four_coefficient_model.toml and nonlinear_emm_model.toml). Generates, under <campaign>/loop/:
+# Needs a finished campaign (its cases/<manoeuvre>/out and report/ with report.md and the model
+# files). The plants are the four-coefficient EMM (four_coefficient_model.toml, also the PID's
+# slosh compensation) and the model report.md recommends: narx (narx_model.csv), nonlinear_emm
+# (nonlinear_emm_model.toml) or spring_mass (spring_mass_model.toml, the pendulum plant); a model
+# whose file is missing, or that no plant implements, is skipped with a note. Generates, under
+# <campaign>/loop/:
 #   cases/<m>-pid-cfd                 the closed-loop CFD reference (one CFD run per manoeuvre)
-#   cases/<m>-{open,pid}-{emm,nonlinear_emm}   the models as plants, open and closed loop
+#   cases/<m>-{open,pid}-<plant>      the models as plants, open and closed loop
 # runs them as one resumable batch (a rebuilt slosh reruns them, the CFD references too), and
 # writes <campaign>/report/models-in-the-loop.md: per case the largest attitude difference (angle
 # of q_model^-1 q_cfd), rate difference |w_model - w_cfd| and wheel-torque difference
@@ -25,6 +29,38 @@ manoeuvres=("$@")
 loop=$campaign/loop
 report=$campaign/report
 mkdir -p "$loop/sweeps"
+
+# The plant of a campaign model and its model file: "<plant.kind> <file>", empty if none.
+plant_of_model() {
+  case "$1" in
+  four_coefficient) echo "emm four_coefficient_model.toml" ;;
+  narx) echo "narx narx_model.csv" ;;
+  nonlinear_emm) echo "nonlinear_emm nonlinear_emm_model.toml" ;;
+  spring_mass) echo "pendulum spring_mass_model.toml" ;;
+  esac
+}
+recommended=$(sed -n 's/^\*\*Recommended model:\*\* `\([a-z_]*\)`.*/\1/p' "$report/report.md" 2>/dev/null || true)
+[ -n "$recommended" ] || echo "campaign_loop_validation: note: $report/report.md names no recommended model" >&2
+[ -f "$report/four_coefficient_model.toml" ] || {
+  echo "campaign_loop_validation: $report/four_coefficient_model.toml is missing (the PID's slosh compensation needs it)" >&2
+  exit 2
+}
+plants=()
+declare -A model_file
+for model in four_coefficient $recommended; do
+  read -r kind file <<<"$(plant_of_model "$model")" || true
+  if [ -z "${kind:-}" ]; then
+    echo "campaign_loop_validation: note: no plant implements the model '$model'; skipped" >&2
+  elif [ -n "${model_file[$kind]:-}" ]; then
+    continue # the recommended model is the four-coefficient EMM
+  elif [ ! -f "$report/$file" ]; then
+    echo "campaign_loop_validation: note: $report/$file is missing; the $model plant is skipped" >&2
+  else
+    plants+=("$kind")
+    model_file[$kind]=$file
+  fi
+done
+echo "campaign_loop_validation: plants ${plants[*]} (recommended model: ${recommended:-none})"
 
 # The PID slew: 0.5 rad about the manoeuvre's first axis (x, y or z; xyz: all three), pole pair at
 # 0.4 rad/s (k_p x 0.5 rad = 4.6e-3 N m for I = 0.058 kg m^2, below the wheels' 6e-3 N m).
@@ -44,7 +80,7 @@ for m in "${manoeuvres[@]}"; do
     exit 2
   }
   for controller in open pid; do
-    for plant in cfd emm nonlinear_emm; do
+    for plant in cfd "${plants[@]}"; do
       [ "$controller/$plant" != open/cfd ] || continue # the campaign's own run
       name=$m-$controller-$plant
       sweep=$loop/sweeps/$name.toml
@@ -54,10 +90,8 @@ for m in "${manoeuvres[@]}"; do
         echo "name = \"$name\""
         echo "[parameters]"
         if [ "$plant" != cfd ]; then
-          model=four_coefficient
-          [ "$plant" = emm ] || model=nonlinear_emm
           echo "\"plant.kind\" = [\"$plant\"]"
-          echo "\"plant.model_file\" = [\"../../../report/${model}_model.toml\"]"
+          echo "\"plant.model_file\" = [\"../../../report/${model_file[$plant]}\"]"
           echo "\"run.coupling_iterations\" = [1]"
         fi
         if [ "$controller" = pid ]; then
@@ -74,7 +108,8 @@ for m in "${manoeuvres[@]}"; do
     done
   done
 done
-(cd "$loop" && "$slosh" batch "${cases[@]}" -j 1 --threads 1)
+# A case that fails (a model that diverges in the loop) leaves no history; the table says so.
+(cd "$loop" && "$slosh" batch "${cases[@]}" -j 1 --threads 1) || echo "campaign_loop_validation: note: some runs failed (batch-summary.md in $loop/cases)" >&2
 
 # Largest differences between two histories on the same clock (columns: docs/coupling.md).
 compare() {
@@ -109,8 +144,15 @@ out=$report/models-in-the-loop.md.tmp
     for controller in open pid; do
       reference=$campaign/cases/$m/out/history.csv
       [ "$controller" = open ] || reference=$loop/cases/$m-pid-cfd/out/history.csv
-      for plant in emm nonlinear_emm; do
-        echo "| $m | $controller | $plant $(compare "$reference" "$loop/cases/$m-$controller-$plant/out/history.csv")"
+      for plant in "${plants[@]}"; do
+        run=$loop/cases/$m-$controller-$plant/out/history.csv
+        if [ ! -f "$reference" ]; then
+          echo "| $m | $controller | $plant | CFD reference failed: see its status in loop/cases | | | | |"
+        elif [ ! -f "$run" ]; then
+          echo "| $m | $controller | $plant | run failed: $(tr '\r' '\n' <"$loop/cases/$m-$controller-$plant/out/batch.log" 2>/dev/null | sed -n 's/^.*slosh: failed: //p' | tail -n 1 | tr '|' '/') | | | | |"
+        else
+          echo "| $m | $controller | $plant $(compare "$reference" "$run")"
+        fi
       done
     done
   done

@@ -346,7 +346,8 @@ const std::vector<Rule>& rules() {
                                          "); allowed: the path of an existing EMM model file");
          }
        }},
-      {"`plant.kind = \"emm\"` or `\"pendulum\"` requires `plant.model_file`.",
+      {"`plant.kind = \"emm\"`, `\"pendulum\"`, `\"nonlinear_emm\"` or `\"narx\"` requires "
+       "`plant.model_file`.",
        [](const RuleContext& r) {
          if (r.c().plant.kind != PlantKind::cfd && r.c().plant.model_file.empty()) {
            r.fail("plant.kind", "missing key 'plant.model_file' (required for " +

@@ -497,15 +497,17 @@ std::vector<Parameter> declare_case_schema() {
       {{"cfd", PlantKind::cfd},
        {"emm", PlantKind::emm},
        {"pendulum", PlantKind::pendulum},
-       {"nonlinear_emm", PlantKind::nonlinear_emm}},
+       {"nonlinear_emm", PlantKind::nonlinear_emm},
+       {"narx", PlantKind::narx}},
       defaults("cfd"),
       "what produces the slosh loads: the VOF solver, an identified EMM, a pendulum model, or the "
-      "three-axis nonlinear EMM `slosh campaign` fits"));
+      "three-axis nonlinear EMM or the polynomial NARX model `slosh campaign` fits"));
   s.push_back(path(
       "plant.model_file", ParameterType::file, [](auto& c) -> auto& { return c.plant.model_file; },
-      when("required when plant.kind = \"emm\", \"pendulum\" or \"nonlinear_emm\""),
-      "model file (TOML) of the EMM, pendulum or nonlinear EMM plant, relative to the case "
-      "directory"));
+      when("required when plant.kind = \"emm\", \"pendulum\", \"nonlinear_emm\" or \"narx\""),
+      "model file of the EMM, pendulum or nonlinear EMM plant (TOML) or of the NARX plant "
+      "(`narx_model.csv` of `slosh campaign`; its sample step must equal run.dt_max), relative "
+      "to the case directory"));
 
   // [sensors]
   s.push_back(real(

@@ -3,12 +3,14 @@
 
 #include "case_pads.hpp"
 #include "model_file.hpp"
+#include "narx_plant.hpp"
 #include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/cli/mesher_inputs.hpp"
 #include "sloshkit/coupling/cfd_plant.hpp"
 #include "sloshkit/coupling/emm_plant.hpp"
 #include "sloshkit/coupling/nonlinear_emm_plant.hpp"
 #include "sloshkit/coupling/spring_mass_plant.hpp"
+#include "sloshkit/identify/narx_model_file.hpp"
 #include "sloshkit/vof_solver/fluid_mass.hpp"
 #include "sloshkit/vof_solver/pad_pressures.hpp"
 
@@ -17,6 +19,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -132,6 +136,37 @@ FrozenLiquid frozen_part_of_case(const Case& the_case, const mesher::CutCellGrid
   return frozen_liquid_of_case(the_case, grid, fraction);
 }
 
+/// The NARX plant of the campaign's model file, its sample step that of the case's coupling step
+/// (the plant takes one model sample per step; a run's last step is shortened to the end time, so
+/// the duration must be a whole number of steps).
+std::unique_ptr<coupling::SloshPlant> narx_plant_of_case(const Case& the_case,
+                                                         const FrozenLiquid& liquid) {
+  const std::filesystem::path& file = the_case.plant.model_file;
+  std::ifstream in(file);
+  if (!in) {
+    throw InputError(file.string() + ": cannot be read");
+  }
+  try {
+    identify::NarxModelFile model = identify::read_narx_model_file(in);
+    const double dt = the_case.run.dt_max;
+    if (!(std::abs(dt - model.sample_step) <= 1e-9 * model.sample_step)) {
+      throw InputError(file.string() + ": the model's sample step is " +
+                       std::to_string(model.sample_step) + " s but run.dt_max is " +
+                       std::to_string(dt) + " s; the NARX plant needs them equal");
+    }
+    const double steps = the_case.run.duration / dt;
+    if (!(std::abs(steps - std::round(steps)) <= 1e-6)) {
+      throw InputError(the_case.file.string() + ": run.duration " +
+                       std::to_string(the_case.run.duration) +
+                       " s is not a whole number of steps of the NARX model's sample step " +
+                       std::to_string(model.sample_step) + " s");
+    }
+    return std::make_unique<NarxPlant>(std::move(model.model), model.sample_step, liquid);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
+}
+
 PlantOfCase plant_of_case(const Case& the_case, const mesher::Tank& tank, mesher::CutCellGrid grid,
                           std::vector<double> fraction) {
   PlantOfCase p;
@@ -145,6 +180,11 @@ PlantOfCase plant_of_case(const Case& the_case, const mesher::Tank& tank, mesher
   if (the_case.plant.kind == PlantKind::emm) {
     p.plant =
         std::make_unique<coupling::EmmPlant>(read_emm_model(the_case.plant.model_file), p.liquid);
+    p.loop_dry_body = p.dry;
+    return p;
+  }
+  if (the_case.plant.kind == PlantKind::narx) {
+    p.plant = narx_plant_of_case(the_case, p.liquid);
     p.loop_dry_body = p.dry;
     return p;
   }

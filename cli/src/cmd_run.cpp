@@ -1,5 +1,6 @@
 // `slosh run <case> [--output DIR] [--quiet] [--restart]`: runs the coupled spacecraft / slosh
-// simulation of a case (plant.kind = "cfd", "emm", "pendulum" or "nonlinear_emm") and writes
+// simulation of a case (plant.kind = "cfd", "emm", "pendulum", "nonlinear_emm" or "narx") and
+// writes
 //   resolved.toml          the case with defaults, program version and thread count
 //   history.csv            one row per output.history_interval (columns: docs/coupling.md)
 //   sensors/gyro.csv, sensors/accelerometer.csv   timestamped sensor samples

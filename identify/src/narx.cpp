@@ -1,6 +1,7 @@
 // Polynomial NARX by sparse regression (narx.hpp).
 #include "sloshkit/identify/narx.hpp"
 
+#include "narx_regressors.hpp"
 #include "sloshkit/identify/sindy.hpp"
 #include "sparse_regression.hpp"
 
@@ -16,24 +17,6 @@ FeatureLibrary input_library(int degree) {
   library.polynomial_degree = degree;
   library.include_constant = false;
   return library;
-}
-
-// Regressor row k: the lagged outputs (lag 1 slowest, output fastest), then the input features at
-// lags 0 .. n_u - 1 (lag slowest, feature fastest).
-void fill_row(const Eigen::MatrixXd& outputs, const Eigen::MatrixXd& features, Eigen::Index k,
-              int output_lags, int input_lags,
-              Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) {
-  Eigen::Index column = 0;
-  for (int i = 1; i <= output_lags; ++i) {
-    for (Eigen::Index c = 0; c < outputs.cols(); ++c) {
-      row(column++) = k - i >= 0 ? outputs(k - i, c) : 0.0;
-    }
-  }
-  for (int i = 0; i < input_lags; ++i) {
-    for (Eigen::Index j = 0; j < features.cols(); ++j) {
-      row(column++) = k - i >= 0 ? features(k - i, j) : 0.0;
-    }
-  }
 }
 
 double rms(const Eigen::VectorXd& v) {
@@ -52,10 +35,59 @@ Eigen::MatrixXd NarxModel::simulate(const Eigen::MatrixXd& inputs) const {
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(inputs.rows(), outputs);
   Eigen::RowVectorXd row(coefficients.rows());
   for (Eigen::Index k = 0; k < inputs.rows(); ++k) {
-    fill_row(y, features, k, output_lags, input_lags, row);
+    detail::fill_narx_row(y, features, k, output_lags, input_lags, row);
     y.row(k) = row * coefficients;
   }
   return y;
+}
+
+Eigen::RowVectorXd NarxModel::predict(const Eigen::MatrixXd& past_outputs,
+                                      const Eigen::MatrixXd& recent_inputs) const {
+  const auto outputs = static_cast<Eigen::Index>(output_names.size());
+  const auto inputs = static_cast<Eigen::Index>(input_names.size());
+  if (past_outputs.rows() != output_lags || past_outputs.cols() != outputs ||
+      recent_inputs.rows() != input_lags || recent_inputs.cols() != inputs) {
+    throw std::invalid_argument(
+        "NARX prediction: past outputs " + std::to_string(past_outputs.rows()) + " x " +
+        std::to_string(past_outputs.cols()) + " and recent inputs " +
+        std::to_string(recent_inputs.rows()) + " x " + std::to_string(recent_inputs.cols()) +
+        "; expected " + std::to_string(output_lags) + " x " + std::to_string(outputs) + " and " +
+        std::to_string(input_lags) + " x " + std::to_string(inputs));
+  }
+  const Eigen::MatrixXd features = evaluate_features(input_library(input_degree), recent_inputs);
+  Eigen::RowVectorXd row(coefficients.rows());
+  detail::fill_narx_window_row(past_outputs, features, output_lags, input_lags, row);
+  return row * coefficients;
+}
+
+std::vector<std::string> narx_regressor_names(const std::vector<std::string>& output_names,
+                                              const std::vector<std::string>& input_names,
+                                              int output_lags, int input_lags, int input_degree) {
+  std::vector<std::string> names;
+  for (int i = 1; i <= output_lags; ++i) {
+    for (const std::string& name : output_names) {
+      names.push_back(name + "[k-" + std::to_string(i) + "]");
+    }
+  }
+  const std::vector<std::string> features = feature_names(input_library(input_degree), input_names);
+  for (int i = 0; i < input_lags; ++i) {
+    for (const std::string& name : features) {
+      names.push_back(name + (i == 0 ? "[k]" : "[k-" + std::to_string(i) + "]"));
+    }
+  }
+  return names;
+}
+
+double narx_spectral_radius(const Eigen::MatrixXd& coefficients, int output_lags) {
+  // Companion matrix: first block row [A_1 ... A_ny], identity below.
+  const Eigen::Index n_out = coefficients.cols();
+  const Eigen::Index n_state = output_lags * n_out;
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n_state, n_state);
+  companion.topRows(n_out) = coefficients.topRows(n_state).transpose();
+  if (n_state > n_out) {
+    companion.bottomLeftCorner(n_state - n_out, n_state - n_out).setIdentity();
+  }
+  return companion.eigenvalues().cwiseAbs().maxCoeff();
 }
 
 NarxModel fit_narx(const std::vector<NarxHistory>& histories, const NarxOptions& options) {
@@ -78,16 +110,9 @@ NarxModel fit_narx(const std::vector<NarxHistory>& histories, const NarxOptions&
   model.output_lags = options.output_lags;
   model.input_lags = options.input_lags;
   model.input_degree = options.input_degree;
-  for (int i = 1; i <= options.output_lags; ++i) {
-    for (const std::string& name : options.output_names) {
-      model.regressor_names.push_back(name + "[k-" + std::to_string(i) + "]");
-    }
-  }
-  for (int i = 0; i < options.input_lags; ++i) {
-    for (const std::string& name : features) {
-      model.regressor_names.push_back(name + (i == 0 ? "[k]" : "[k-" + std::to_string(i) + "]"));
-    }
-  }
+  model.regressor_names =
+      narx_regressor_names(options.output_names, options.input_names, options.output_lags,
+                           options.input_lags, options.input_degree);
 
   // The regression over every sample of every history; a history starts at rest, so the lags
   // before its first sample are zero.
@@ -117,7 +142,8 @@ NarxModel fit_narx(const std::vector<NarxHistory>& histories, const NarxOptions&
   for (const NarxHistory& h : histories) {
     const Eigen::MatrixXd f = evaluate_features(library, h.inputs);
     for (Eigen::Index k = 0; k < h.outputs.rows(); ++k, ++row) {
-      fill_row(h.outputs, f, k, options.output_lags, options.input_lags, theta.row(row));
+      detail::fill_narx_row(h.outputs, f, k, options.output_lags, options.input_lags,
+                            theta.row(row));
       target.row(row) = h.outputs.row(k);
     }
   }
@@ -150,14 +176,7 @@ NarxModel fit_narx(const std::vector<NarxHistory>& histories, const NarxOptions&
     }
   }
 
-  // Companion matrix of y_k = sum_i A_i y_k-i: first block row [A_1 ... A_ny], identity below.
-  const Eigen::Index n_state = options.output_lags * n_out;
-  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n_state, n_state);
-  companion.topRows(n_out) = model.coefficients.topRows(n_state).transpose();
-  if (n_state > n_out) {
-    companion.bottomLeftCorner(n_state - n_out, n_state - n_out).setIdentity();
-  }
-  model.spectral_radius = companion.eigenvalues().cwiseAbs().maxCoeff();
+  model.spectral_radius = narx_spectral_radius(model.coefficients, options.output_lags);
   return model;
 }
 

@@ -19,31 +19,6 @@ std::string trim(const std::string& text) {
   return text.substr(first, last - first + 1);
 }
 
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::istringstream stream(line);
-  std::string field;
-  while (std::getline(stream, field, ',')) {
-    fields.push_back(trim(field));
-  }
-  if (!line.empty() && trim(line).back() == ',') {
-    fields.emplace_back();
-  }
-  return fields;
-}
-
-/// The whole field as a number (strtod: decimal or hexadecimal, also "nan" and "inf").
-bool parse_number(const std::string& field, double& value) {
-  if (field.empty()) {
-    return false;
-  }
-  const char* begin = field.c_str();
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtod(begin, &end);
-  return end == begin + field.size();
-}
-
 bool is_content(const std::string& line) {
   const std::string text = trim(line);
   return !text.empty() && text.front() != '#';
@@ -54,11 +29,11 @@ std::string at_line(const std::string& source, std::size_t line) {
 }
 
 void read_header(const std::string& line, std::size_t line_number, NumericTable& table) {
-  const std::vector<std::string> fields = split_fields(line);
+  const std::vector<std::string> fields = split_csv_fields(line);
   bool all_numbers = true;
   for (const std::string& field : fields) {
     double value = 0.0;
-    all_numbers = all_numbers && parse_number(field, value);
+    all_numbers = all_numbers && parse_csv_number(field, value);
   }
   if (all_numbers) {
     throw std::invalid_argument(
@@ -98,14 +73,14 @@ void read_header(const std::string& line, std::size_t line_number, NumericTable&
 }
 
 void read_row(const std::string& line, std::size_t line_number, NumericTable& table) {
-  const std::vector<std::string> fields = split_fields(line);
+  const std::vector<std::string> fields = split_csv_fields(line);
   if (fields.size() != table.names.size()) {
     throw std::invalid_argument(at_line(table.source, line_number) + std::to_string(fields.size()) +
                                 " fields, the header has " + std::to_string(table.names.size()));
   }
   for (std::size_t c = 0; c < fields.size(); ++c) {
     double value = 0.0;
-    if (!parse_number(fields[c], value)) {
+    if (!parse_csv_number(fields[c], value)) {
       throw std::invalid_argument(at_line(table.source, line_number) + "column '" + table.names[c] +
                                   "' is '" + fields[c] + "', not a number");
     }
@@ -128,6 +103,30 @@ std::string column_list(const NumericTable& table) {
 }
 
 } // namespace
+
+std::vector<std::string> split_csv_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) {
+    fields.push_back(trim(field));
+  }
+  if (!line.empty() && trim(line).back() == ',') {
+    fields.emplace_back();
+  }
+  return fields;
+}
+
+bool parse_csv_number(const std::string& field, double& value) {
+  if (field.empty()) {
+    return false;
+  }
+  const char* begin = field.c_str();
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(begin, &end);
+  return end == begin + field.size();
+}
 
 int NumericTable::find(const std::string& name) const {
   for (std::size_t c = 0; c < names.size(); ++c) {

@@ -61,7 +61,9 @@ sloshkit_add_test(NAME cli_report_browser_test SOURCES report_browser_test.cpp
 
 # Faults through the slosh binary: kill -9 of a run and of a batch then resumed (outputs byte for
 # byte against uninterrupted ones), a full tmpfs (skipped where mounting is not permitted).
-sloshkit_add_test(NAME cli_fault_test SOURCES fault_test.cpp LABELS unit TIMEOUT 120 RUNS_SLOSH)
+# TIMEOUT: a hung run fails on the limit; the kill-and-restart test runs the 100 s EMM case up to
+# 16 times, 3 s in Release and 103 s alone in the ASan/UBSan Debug build (more beside another test).
+sloshkit_add_test(NAME cli_fault_test SOURCES fault_test.cpp LABELS unit TIMEOUT 600 RUNS_SLOSH)
 
 # A short seeded mutation run over the case loader and the CSV readers (docs/robustness.md gives
 # the long one); fails on an undocumented exception or an input slower than 1 s.
@@ -80,4 +82,8 @@ target_compile_definitions(cli_case_simulation_test PRIVATE SLOSHKIT_SOURCE_DIR=
 
 # `slosh run` with the nonlinear EMM file `slosh campaign` writes.
 sloshkit_add_test(NAME cli_nonlinear_emm_model_file_test SOURCES nonlinear_emm_model_file_test.cpp
+  LIBS sloshkit::identify LABELS validation RUNS_SLOSH TIMEOUT 120)
+
+# The NARX plant reading the model file of `slosh campaign` (written by identify's writer).
+sloshkit_add_test(NAME cli_narx_plant_test SOURCES narx_plant_test.cpp
   LIBS sloshkit::identify LABELS validation RUNS_SLOSH TIMEOUT 120)

@@ -116,7 +116,7 @@ fs::path checkpointed_case(const fs::path& d, const Edits& state_edits, bool res
 }
 
 /// The checkpoint's time token: the first after the state's header.
-const std::string kTimeAt1_5 = "sloshkit-coupling-checkpoint-4 0x1.8p+0 ";
+const std::string kTimeAt1_5 = "sloshkit-coupling-checkpoint-5 0x1.8p+0 ";
 
 struct Probe {
   std::string kind;
@@ -218,7 +218,7 @@ std::vector<Probe> probes() {
       {"run of 2e7 s: 2e9 coupling steps", emm_run({{"duration = 100.0", "duration = 100.0e7"}}), 2,
        "case.toml:62:10: run.duration = 2e+07 s / run.dt_max = 0.01 s = 2e+09 coupling steps, "
        "with a history of ~2e+09 rows x 41 columns and 4e+09 gyro and accelerometer samples, "
-       "~864 GB of records to write; allowed: at most 1e9 steps and 2 GB of records",
+       "~1.09e+03 GB of records to write; allowed: at most 1e9 steps and 2 GB of records",
        true},
       {"coupling step of 1e-300 s", emm_run({{"dt_max = 0.01 ", "dt_max = 1e-300 "}}), 2,
        "case.toml:62:10: run.duration = 2.0 s / run.dt_max = 1e-300 s = 2e+300 coupling steps",
@@ -231,7 +231,7 @@ std::vector<Probe> probes() {
       {"history of 2e7 rows to write", emm_run({{"duration = 100.0", "duration = 100.0e5"}}), 2,
        "case.toml:67:20: output.history_interval = 0.01 s with run.duration = 2e+05 s and "
        "run.dt_max = 0.01 s gives a history of ~2e+07 rows x 41 columns and 4e+07 gyro and "
-       "accelerometer samples, ~8.64 GB of records to write; allowed: at most 2 GB",
+       "accelerometer samples, ~10.9 GB of records to write; allowed: at most 2 GB",
        true},
       {"history interval of 1e300 s",
        emm_run({{"history_interval = 0.01", "history_interval = 1e300"}}), 2,
@@ -390,7 +390,7 @@ std::vector<Probe> probes() {
        [](const fs::path& d) {
          return std::vector<std::string>{
              "run",
-             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-4 0x1.4p+9 "}}, true),
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-5 0x1.4p+9 "}}, true),
              "--restart", "--quiet"};
        },
        2, "the checkpoint's time 640 s lies outside the run [0, 2) s"},
@@ -398,7 +398,7 @@ std::vector<Probe> probes() {
        [](const fs::path& d) {
          return std::vector<std::string>{
              "run",
-             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-4 -0x1p+0 "}}, true),
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-5 -0x1p+0 "}}, true),
              "--restart", "--quiet"};
        },
        2, "the checkpoint's time -1 s lies outside the run [0, 2) s"},
@@ -406,7 +406,7 @@ std::vector<Probe> probes() {
        [](const fs::path& d) {
          return std::vector<std::string>{
              "run",
-             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-4 0x1.9p+0 "}}, true),
+             checkpointed_case(d, {{kTimeAt1_5, "sloshkit-coupling-checkpoint-5 0x1.9p+0 "}}, true),
              "--restart", "--quiet"};
        },
        2, "the checkpoint's time 1.5625 s is not step 150 of 0.01 s"},

@@ -47,6 +47,10 @@ constexpr double kCoefficientTolerance = 2e-4;
 // w dt / 2 at the mode w = sqrt(K_s), which leaves an NRMSE of about that (0.0094); its bound is
 // w dt, as in identify's narx_test.
 const double kNarxNrmseBound = std::sqrt(kK) * 0.01;
+// The neural NARX of the same lags holds that linear recursion (its linear skip term, with W2 = 0)
+// and starts from it; its hidden units have no nonlinearity of the plant to fit, so the same
+// half-step phase error bounds it: w dt.
+const double kNeuralNarxNrmseBound = kNarxNrmseBound;
 // SINDy on (Gamma_s, Gamma_s') takes Gamma_s' and the state derivatives from Savitzky-Golay cubics
 // over M = 10 samples either side; their truncation error is of relative order (w M dt)^4
 // = 1.3e-3 at the mode (w = 1.885 rad/s, dt = 0.01 s), with a coefficient below one, and it is all
@@ -61,10 +65,12 @@ const double kSindyNrmseBound = std::pow(std::sqrt(kK) * 10 * 0.01, 4);
 constexpr double kDmdcNrmseBound = kHeldOutNrmseBound;
 
 void write_plan(const fs::path& file, const std::string& manoeuvres) {
-  write_file(file,
-             "base = \"base\"\nstart = 1.0\nsettle = 20.0\n"
-             "models = [\"four_coefficient\", \"spring_mass\", \"narx\", \"sindy\", \"dmdc\"]\n" +
-                 manoeuvres);
+  write_file(
+      file,
+      "base = \"base\"\nstart = 1.0\nsettle = 20.0\n"
+      "models = [\"four_coefficient\", \"spring_mass\", \"narx\", \"neural_narx\", \"sindy\", "
+      "\"dmdc\"]\n" +
+          manoeuvres);
 }
 
 const char* kManoeuvres = R"(
@@ -139,6 +145,7 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   double held_out_nrmse = kNaN;
   double held_out_peak_error = kNaN;
   double narx_nrmse = kNaN;
+  double neural_narx_nrmse = kNaN;
   double sindy_nrmse = kNaN;
   double dmdc_nrmse = kNaN;
   while (std::getline(csv, line)) {
@@ -149,6 +156,9 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
     }
     if (fields[0] == "narx" && fields[2] == "held_out") {
       narx_nrmse = std::stod(fields[4]);
+    }
+    if (fields[0] == "neural_narx" && fields[2] == "held_out") {
+      neural_narx_nrmse = std::stod(fields[4]);
     }
     if (fields[0] == "sindy" && fields[2] == "held_out") {
       sindy_nrmse = std::stod(fields[4]);
@@ -168,6 +178,10 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   std::cout << "measured: NARX held-out free-run NRMSE " << narx_nrmse << " (bound "
             << kNarxNrmseBound << ")\n";
   EXPECT_LT(narx_nrmse, kNarxNrmseBound);
+  std::cout << "measured: neural NARX held-out free-run NRMSE " << neural_narx_nrmse << " (bound "
+            << kNeuralNarxNrmseBound << ")\n";
+  EXPECT_LT(neural_narx_nrmse, kNeuralNarxNrmseBound);
+  EXPECT_TRUE(fs::exists(report / "neural_narx_model.txt"));
   std::cout << "measured: four-coefficient held-out NRMSE " << held_out_nrmse << ", peak error "
             << held_out_peak_error << " (bound " << kHeldOutNrmseBound << ")\n";
   EXPECT_LT(held_out_nrmse, kHeldOutNrmseBound);

@@ -32,3 +32,9 @@ sloshkit_add_test(NAME identify_nonlinear_emm_test SOURCES nonlinear_emm_test.cp
 # Hankel DMD with control against linear oscillators of an independent RK4 integrator.
 sloshkit_add_test(NAME identify_hankel_dmdc_test SOURCES hankel_dmdc_test.cpp
   LIBS sloshkit::identify LABELS unit)
+# Neural NARX in free run against an independent RK4 integrator of a Duffing oscillator; its
+# gradient against central differences; bit-identical fits with one and two OpenMP threads.
+sloshkit_add_test(NAME identify_neural_narx_test SOURCES neural_narx_test.cpp
+  LIBS sloshkit::identify OpenMP::OpenMP_CXX LABELS validation)
+# White-box too: the private L-BFGS on the Rosenbrock function.
+target_include_directories(identify_neural_narx_test PRIVATE ${PROJECT_SOURCE_DIR}/identify/src)

@@ -1,6 +1,6 @@
 // The campaign's fits and scores (model_scores.hpp): identify::fit_emm per axis over the training
-// histories of that axis and identify::simulate_emm on the held-out ones; the NARX, SINDy, Hankel
-// DMDc and nonlinear EMM over all training histories at once.
+// histories of that axis and identify::simulate_emm on the held-out ones; the NARX, neural NARX,
+// SINDy, Hankel DMDc and nonlinear EMM over all training histories at once.
 #include "campaign/model_scores.hpp"
 
 #include "campaign/number_text.hpp"
@@ -8,6 +8,8 @@
 #include "sloshkit/identify/emm_fit.hpp"
 #include "sloshkit/identify/hankel_dmdc.hpp"
 #include "sloshkit/identify/narx.hpp"
+#include "sloshkit/identify/narx_model_file.hpp"
+#include "sloshkit/identify/neural_narx.hpp"
 #include "sloshkit/identify/nonlinear_emm.hpp"
 #include "sloshkit/identify/sindy.hpp"
 
@@ -104,20 +106,30 @@ id::NarxHistory narx_history(const ManoeuvreHistory& history) {
           id::select_columns(history.data, kNarxInputs).values};
 }
 
+std::vector<id::NarxHistory> narx_histories(const std::vector<ManoeuvreHistory>& training) {
+  std::vector<id::NarxHistory> histories;
+  for (const ManoeuvreHistory& h : training) {
+    histories.push_back(narx_history(h));
+  }
+  return histories;
+}
+
+// The options of either NARX for the torques and rates, the rest at their defaults.
+template <class Options> Options narx_options() {
+  Options options;
+  options.output_names = kNarxOutputs;
+  options.input_names = kNarxInputs;
+  return options;
+}
+
 // One model of the three torques driven by the three rates and their derivatives, fitted over all
 // training histories at once, each held-out manoeuvre simulated in free run from rest.
 ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
                                const std::vector<ManoeuvreHistory>& held_out) {
   ModelResult result;
   result.model = "narx";
-  std::vector<id::NarxHistory> histories;
-  for (const ManoeuvreHistory& h : training) {
-    histories.push_back(narx_history(h));
-  }
-  id::NarxOptions options;
-  options.output_names = kNarxOutputs;
-  options.input_names = kNarxInputs;
-  const id::NarxModel narx = id::fit_narx(histories, options);
+  const id::NarxModel narx =
+      id::fit_narx(narx_histories(training), narx_options<id::NarxOptions>());
   score_free_runs(result, training, held_out, "free run", [&](const ManoeuvreHistory& h) {
     return Eigen::MatrixXd(narx.simulate(narx_history(h).inputs));
   });
@@ -131,24 +143,12 @@ ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
          << narx.terms() << " of " << narx.coefficients.size()
          << " coefficients kept by STLSQ; spectral radius of the output recursion "
          << number_text(narx.spectral_radius, 8) << ".\n\n| regressor |";
-  std::ostringstream file;
-  file << "# polynomial NARX: y[k] = sum of coefficient x regressor (narx.hpp); output lags "
-       << narx.output_lags << ", input lags " << narx.input_lags << ", input degree "
-       << narx.input_degree << ", sample step "
-       << number_text(id::median_step(training.front().data, "time"), 10) << " s\nregressor";
   for (const std::string& output : kNarxOutputs) {
     tables << " " << output << " |";
-    file << "," << output;
   }
   tables << "\n|---|---|---|---|\n";
-  file << "\n" << std::setprecision(17);
   for (Eigen::Index j = 0; j < narx.coefficients.rows(); ++j) {
     const std::string& name = narx.regressor_names[static_cast<std::size_t>(j)];
-    file << name;
-    for (Eigen::Index c = 0; c < narx.coefficients.cols(); ++c) {
-      file << "," << narx.coefficients(j, c);
-    }
-    file << "\n";
     if (!narx.coefficients.row(j).isZero(0.0)) {
       tables << "| " << name << " |";
       for (Eigen::Index c = 0; c < narx.coefficients.cols(); ++c) {
@@ -160,7 +160,53 @@ ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
   tables << "\n";
   result.coefficients_markdown = tables.str();
   if (result.failures.empty()) {
+    std::ostringstream file;
+    id::write_narx_model_file(file, {narx, id::median_step(training.front().data, "time")});
     result.model_file_name = model_file_name("narx");
+    result.model_file_text = file.str();
+  }
+  return result;
+}
+
+// The neural NARX of the same torques, rates and lags as the NARX (identify/neural_narx.hpp),
+// fitted over all training histories at once, every history simulated in free run from rest; a
+// free run that diverges, or one of a training history, refuses the model.
+ModelResult fit_and_score_neural_narx(const std::vector<ManoeuvreHistory>& training,
+                                      const std::vector<ManoeuvreHistory>& held_out) {
+  ModelResult result;
+  result.model = "neural_narx";
+  const id::NeuralNarxFit fit =
+      id::fit_neural_narx(narx_histories(training), narx_options<id::NeuralNarxOptions>());
+  const id::NeuralNarxModel& model = fit.model;
+  if (!fit.failure.empty()) {
+    result.failures.push_back("neural_narx: " + fit.failure);
+  }
+  score_free_runs(result, training, held_out, "free run", [&](const ManoeuvreHistory& h) {
+    Eigen::MatrixXd run = model.simulate(narx_history(h).inputs);
+    const std::string failure = model.free_run_failure(run);
+    if (run.allFinite() && !failure.empty()) { // score_free_runs reports a run not finite
+      result.failures.push_back("neural_narx: " + failure + " ('" + h.manoeuvre.name + "')");
+    }
+    return run;
+  });
+  const double dt = id::median_step(training.front().data, "time");
+  std::ostringstream tables;
+  tables << "Neural NARX, " << model.output_lags << " output lags, " << model.input_lags
+         << " input lag(s), " << model.hidden_weights.rows() << " tanh units"
+         << (model.linear_skip ? " and a linear skip term" : "") << ", "
+         << model.parameters().size() << " parameters, sample step " << number_text(dt, 6)
+         << " s: L-BFGS " << fit.iterations << " iterations (stop: " << fit.stop
+         << "), parameters of iteration " << fit.best_iteration
+         << " kept (early stopping); RMS standardised free-run error on the validation tails "
+         << number_text(fit.linear_validation, 4) << " for the linear start, "
+         << number_text(fit.validation, 4) << " kept; one-step loss "
+         << number_text(fit.training_loss, 4) << ". The weights are in `"
+         << model_file_name("neural_narx") << "`.\n\n";
+  result.coefficients_markdown = tables.str();
+  if (result.failures.empty()) {
+    std::ostringstream file;
+    id::write_neural_narx_model_file(file, model, dt);
+    result.model_file_name = model_file_name("neural_narx");
     result.model_file_text = file.str();
   }
   return result;
@@ -422,10 +468,11 @@ ModelResult fit_and_score_nonlinear_emm(const std::vector<ManoeuvreHistory>& tra
 } // namespace
 
 std::string model_file_name(const std::string& model) {
-  return model == "narx"    ? "narx_model.csv"
-         : model == "sindy" ? "sindy_model.txt"
-         : model == "dmdc"  ? "dmdc_model.txt"
-                            : model + "_model.toml";
+  return model == "narx"          ? "narx_model.csv"
+         : model == "neural_narx" ? "neural_narx_model.txt"
+         : model == "sindy"       ? "sindy_model.txt"
+         : model == "dmdc"        ? "dmdc_model.txt"
+                                  : model + "_model.toml";
 }
 
 std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre) {
@@ -444,6 +491,9 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
   }
   if (model == "narx") {
     return fit_and_score_narx(training, held_out);
+  }
+  if (model == "neural_narx") {
+    return fit_and_score_neural_narx(training, held_out);
   }
   if (model == "sindy") {
     return fit_and_score_sindy(training, held_out);

@@ -11,6 +11,10 @@
 //   narx              one polynomial NARX of Gamma_s about x, y, z driven by Omega and Omega' about
 //                     x, y, z and their products (identify/narx.hpp), fitted over all training
 //                     histories at once and scored in free run; unstable or non-finite: a failure
+//   neural_narx       one neural NARX (a tanh layer and a linear skip term) on the NARX's lagged
+//                     torques and rates (identify/neural_narx.hpp), fitted by L-BFGS over all
+//                     training histories at once, scored in free run; a free run that is not
+//                     finite or diverges: a failure
 //   sindy             SINDy with control on (Gamma_s, Gamma_s') of x, y, z with inputs Omega,
 //                     Omega' of x, y, z, monomials to degree 2 (the rate products among them)
 //   dmdc              one Hankel DMD with control of Gamma_s and F_s about x, y, z (two delays)
@@ -61,7 +65,8 @@ struct ModelResult {
 };
 
 /// The file a fitted model is written to: <model>_model.toml for the EMMs (the EMM plant's format),
-/// narx_model.csv for the NARX coefficients, sindy_model.txt and dmdc_model.txt.
+/// narx_model.csv for the NARX coefficients, neural_narx_model.txt for the neural NARX weights,
+/// sindy_model.txt and dmdc_model.txt.
 std::string model_file_name(const std::string& model);
 
 /// The axes ("x", "y", "z") a manoeuvre excites.

@@ -128,7 +128,7 @@ Manoeuvre read_manoeuvre(const fs::path& file, const toml::table& table, std::si
 const std::vector<std::string>& known_models() {
   static const std::vector<std::string> models{
       "four_coefficient", "spring_mass",          "narx", "sindy",
-      "nonlinear_emm",    "two_mode_spring_mass", "dmdc"};
+      "nonlinear_emm",    "two_mode_spring_mass", "dmdc", "neural_narx"};
   return models;
 }
 

@@ -7,7 +7,7 @@
 //   cell_size = 0.006               # optional: grid.cell_size of every case, m
 //   start = 1.0                     # optional: excitation.start of every case, s
 //   settle = 30.0                   # optional: run.duration = start + 2 t_dur + t_dwell + settle
-//   models = ["four_coefficient", "spring_mass", "narx", "sindy", "nonlinear_emm", "dmdc"]
+//   models = ["four_coefficient", "spring_mass", "narx", "neural_narx", "sindy", "dmdc"]
 //   [[manoeuvre]]                   # one bang-stop-bang slew per entry
 //   name = "x-train-1"              # optional: default <role>-<axis>-<torque>-<t_dur>-<t_dwell>
 //   axis = "x"                      # x, y, z or xyz (the bang torque on each of those axes)

@@ -124,7 +124,7 @@ struct ControllerSpec {
   double governor_max_pad_pressure = 0.0; ///< Pa
 };
 
-enum class PlantKind { cfd, emm, pendulum, nonlinear_emm };
+enum class PlantKind { cfd, emm, pendulum, nonlinear_emm, narx };
 
 /// [plant]: what produces the slosh loads.
 struct PlantSpec {

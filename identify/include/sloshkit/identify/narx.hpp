@@ -60,7 +60,22 @@ struct NarxModel {
   Eigen::Index terms() const;
   // Free run from rest (the outputs before the first sample are zero): samples x outputs.
   Eigen::MatrixXd simulate(const Eigen::MatrixXd& inputs) const;
+  // One step of the recursion, for a caller that receives the inputs one sample at a time: y_k
+  // from the past outputs (output_lags x outputs, row i - 1 holding y_k-i) and the recent inputs
+  // (input_lags x inputs, row i holding u_k-i), rows before the start zero. Throws
+  // std::invalid_argument for other sizes.
+  Eigen::RowVectorXd predict(const Eigen::MatrixXd& past_outputs,
+                             const Eigen::MatrixXd& recent_inputs) const;
 };
+
+// The regressor names of a model (their order is that of NarxModel::coefficients' rows).
+std::vector<std::string> narx_regressor_names(const std::vector<std::string>& output_names,
+                                              const std::vector<std::string>& input_names,
+                                              int output_lags, int input_lags, int input_degree);
+
+// Spectral radius of the companion matrix of the output recursion y_k = sum_i A_i y_k-i, the A_i
+// the first output_lags x outputs rows of `coefficients`.
+double narx_spectral_radius(const Eigen::MatrixXd& coefficients, int output_lags);
 
 // Throws std::invalid_argument for mismatched sizes, non-finite data or too few samples.
 NarxModel fit_narx(const std::vector<NarxHistory>& histories, const NarxOptions& options);

@@ -32,4 +32,12 @@ struct NumericTable {
 /// or infinity (a table sample must be finite).
 NumericTable read_numeric_csv(std::istream& in, const std::string& source);
 
+/// The comma-separated fields of one line (no quoting), each trimmed of blanks; a trailing comma
+/// ends in an empty field.
+std::vector<std::string> split_csv_fields(const std::string& line);
+
+/// True if the whole field is a number (strtod: decimal or hexadecimal, also "nan" and "inf"),
+/// stored in `value`.
+bool parse_csv_number(const std::string& field, double& value);
+
 } // namespace sloshkit::table
