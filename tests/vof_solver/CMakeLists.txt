@@ -88,7 +88,8 @@ sloshkit_add_test(NAME ns_contact_line_load_test SOURCES ns_contact_line_load_te
   LIBS sloshkit::vof_solver LABELS validation)
 sloshkit_add_test(NAME st_meniscus_test SOURCES st_meniscus_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
-# TIMEOUT per test: the flat start at R/h = 24 takes about 3.5 h of one core.
+# TIMEOUT per test: the flat start at R/h = 24 takes about 15000 steps, 17 min of CPU (from the
+# 231 s of R/h = 18), several times that in wall time on a loaded machine.
 sloshkit_add_test(NAME st_meniscus_long_test SOURCES st_meniscus_test.cpp
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 20000)
 target_compile_definitions(st_meniscus_long_test PRIVATE SLOSHKIT_ST_LONG)

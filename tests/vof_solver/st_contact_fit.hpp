@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace sloshkit::vof::test {
@@ -76,18 +78,32 @@ inline SphereFit fit_sphere_to_interface(const mesher::CutCellGrid& grid,
 
 struct Relaxation {
   int steps = 0;
-  double kinetic_energy_peak = 0.0; ///< J
-  double kinetic_energy_end = 0.0;  ///< J, at the last step
-  double max_velocity_end = 0.0;    ///< m/s
-  double volume_drift = 0.0;        ///< max |V - V0| / V0 over the run
-  PhaseTimes seconds;               ///< summed over the steps
+  double kinetic_energy_peak = 0.0;       ///< J
+  double kinetic_energy_end = 0.0;        ///< J, at the last step
+  double max_velocity_end = 0.0;          ///< m/s
+  double volume_drift = 0.0;              ///< max |V - V0| / V0 over the run
+  bool settled = false;                   ///< the Settling criterion was met before end_time
+  double kinetic_energy_window_max = 0.0; ///< J, max over the last Settling::window of the run
+  PhaseTimes seconds;                     ///< summed over the steps
 };
 
-/// Runs `solver` in zero g from `state` to end_time.
-inline Relaxation relax(FlowSolver& solver, FluidState& state, double end_time) {
+/// When a relaxation counts as at rest: the kinetic energy has stayed below `energy_bound` for
+/// `window` (at least one period of the slowest mode, so that an oscillation passing through a
+/// kinetic-energy zero does not count).
+struct Settling {
+  double energy_bound = 0.0; ///< J
+  double window = 0.0;       ///< s
+};
+
+/// Runs `solver` in zero g from `state` to end_time, or, with `settling`, until the liquid is at
+/// rest by that criterion (Relaxation::settled tells which ended the run).
+inline Relaxation relax(FlowSolver& solver, FluidState& state, double end_time,
+                        const Settling* settling = nullptr) {
   Relaxation out;
   const double volume0 = solver.liquid_volume(state);
   const FrameMotion zero_g;
+  double quiet_since = state.time;
+  std::deque<std::pair<double, double>> recent; // (time, kinetic energy) within the window
   while (state.time < end_time * (1.0 - 1e-12)) {
     const StepReport report = solver.step(state, zero_g, end_time - state.time);
     ++out.steps;
@@ -101,6 +117,22 @@ inline Relaxation relax(FlowSolver& solver, FluidState& state, double end_time) 
     out.seconds.total += report.seconds.total;
     out.volume_drift =
         std::max(out.volume_drift, std::abs(report.liquid_volume - volume0) / volume0);
+    if (settling == nullptr) {
+      continue;
+    }
+    recent.emplace_back(state.time, report.kinetic_energy);
+    while (recent.front().first < state.time - settling->window) {
+      recent.pop_front();
+    }
+    if (report.kinetic_energy >= settling->energy_bound) {
+      quiet_since = state.time;
+    } else if (state.time - quiet_since >= settling->window) {
+      out.settled = true;
+      break;
+    }
+  }
+  for (const auto& sample : recent) {
+    out.kinetic_energy_window_max = std::max(out.kinetic_energy_window_max, sample.second);
   }
   return out;
 }
