@@ -26,3 +26,7 @@ target_link_libraries(identify_fit_bench PRIVATE sloshkit::identify sloshkit_war
 # The grid-convergence table of the CFD slosh loads (bench/grid_convergence.sh): docs/grid_convergence.md.
 add_executable(grid_convergence_table grid_convergence_table.cpp)
 target_link_libraries(grid_convergence_table PRIVATE sloshkit::identify nlohmann_json::nlohmann_json sloshkit_warnings)
+
+# The two load estimates of a CFD run compared (history.csv against wall_loads.csv): docs/coupling.md.
+add_executable(load_closure load_closure.cpp)
+target_link_libraries(load_closure PRIVATE sloshkit::identify sloshkit_warnings)
