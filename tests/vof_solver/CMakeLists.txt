@@ -86,8 +86,10 @@ target_compile_definitions(st_sessile_drop_long_test PRIVATE SLOSHKIT_ST_LONG)
 # Wall loads closed by the contact-line pull: a zero-g meniscus at rest.
 sloshkit_add_test(NAME ns_contact_line_load_test SOURCES ns_contact_line_load_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+# TIMEOUT per test: the flat start at R/h = 18 takes 8357 steps, 231 s of one core, up to three
+# times that beside another test on a loaded 2-core machine.
 sloshkit_add_test(NAME st_meniscus_test SOURCES st_meniscus_test.cpp
-  LIBS sloshkit::vof_solver LABELS validation)
+  LIBS sloshkit::vof_solver LABELS validation TIMEOUT 1500)
 # TIMEOUT per test: the flat start at R/h = 24 takes about 15000 steps, 17 min of CPU (from the
 # 231 s of R/h = 18), several times that in wall time on a loaded machine.
 sloshkit_add_test(NAME st_meniscus_long_test SOURCES st_meniscus_test.cpp

@@ -9,8 +9,8 @@
 // From the exact cap (no-slip walls), the default test checks it stays (0.5 s, water); the long
 // test lets it relax to the numerical equilibrium with the liquid viscosity raised to 0.05 Pa s to
 // damp the oscillation (the equilibrium does not depend on it). From the flat surface holding the
-// same liquid, the cap forms (free slip, 0.1 Pa s) and the run stops at rest: R/h = 12 in the
-// default suite (a quarter-cell band), 18 and 24 in the long suite (the required 1 % and 2 %).
+// same liquid, the cap forms (free slip, 0.1 Pa s) and the run stops at rest: R/h = 12 (a
+// quarter-cell band) and 18 (the required 1 % and 2 %) in the default suite, 24 in the long suite.
 // Measured: a sphere fitted to the PLIC centroids of the interfacial cells not touching a wall
 // (its radius and max deviation), and the mean pressures of the gas and the liquid cells farther
 // than 2 cells from the fitted sphere, against R_m and 2 sigma / R_m. Tolerances and measured
@@ -283,6 +283,13 @@ double quarter_cell_tolerance(int cells_per_radius) {
 TEST(Meniscus, ZeroGFortyDegreesFormsTheCapFromAFlatSurface) {
   check_cap_from_flat_surface(12, quarter_cell_tolerance(12), quarter_cell_tolerance(12));
 }
+// From the flat surface to rest, R/h = 18: the required 1 % (radius) and 2 % (jump). Measured:
+// 8357 steps to the end time 8.42 s (231 s of one core), not at rest by the fifth-of-band bound
+// (2.6e-9 J at the end; max over the last half period 3.3e-9 J, below the half-band 3.7e-9 J),
+// radius 4.51e-3, jump 3.47e-3 (the exact cap relaxed in the long suite: 3.65e-3, 3.34e-3).
+TEST(Meniscus, ZeroGFortyDegreesFormsTheCapFromAFlatSurfaceAtRh18) {
+  check_cap_from_flat_surface(18, 1e-2, 2e-2);
+}
 TEST(Meniscus, ControlAWrongImposedAngleMovesTheCap) {
   const MeniscusResult r = run_meniscus(12, 0.5, false, 60.0 * pi / 180, 1.002e-3);
   std::printf("  control, 60 deg imposed on the 40 deg cap: radius error measured %.3e, jump "
@@ -302,14 +309,7 @@ TEST(Meniscus, ZeroGFortyDegreesRelaxesToTheSphericalCap) {
 TEST(Meniscus, ZeroGFortyDegreesRelaxesToTheCapWithinOnePercentAtRh18) {
   check_meniscus(18, 2.5, false, 0.05, 1e-2, 2e-2);
 }
-// From the flat surface, to the required 1 % (radius) and 2 % (jump) at R/h = 18 and 24.
-// Measured at R/h = 18: 8357 steps to the end time 8.42 s (231 s of one core), not at rest by
-// the fifth-of-band bound (2.6e-9 J at the end; max over the last half period 3.3e-9 J, below
-// the half-band 3.7e-9 J), radius 4.51e-3, jump 3.47e-3 (the exact cap relaxed above: 3.65e-3,
-// 3.34e-3). R/h = 24 not run (about 17 min of one core, estimated).
-TEST(Meniscus, ZeroGFortyDegreesFormsTheCapFromAFlatSurfaceAtRh18) {
-  check_cap_from_flat_surface(18, 1e-2, 2e-2);
-}
+// From the flat surface at R/h = 24, to the same 1 % and 2 %.
 TEST(Meniscus, ZeroGFortyDegreesFormsTheCapFromAFlatSurfaceAtRh24) {
   check_cap_from_flat_surface(24, 1e-2, 2e-2);
 }
