@@ -97,11 +97,13 @@ add_library(sloshkit_campaign STATIC
   src/cmd_campaign.cpp
   src/campaign/plan.cpp
   src/campaign/model_scores.cpp
+  src/campaign/model_steppers.cpp
+  src/campaign/coupled_run.cpp
   src/campaign/report.cpp
   src/campaign/campaign.cpp
 )
 target_link_libraries(sloshkit_campaign PUBLIC sloshkit_cli_ops sloshkit::identify
-  PRIVATE tomlplusplus::tomlplusplus sloshkit_warnings)
+  PRIVATE sloshkit_run tomlplusplus::tomlplusplus sloshkit_warnings)
 target_link_libraries(slosh PRIVATE sloshkit_campaign)
 add_dependencies(slosh sloshkit_git_version)
 add_dependencies(sloshkit_cli_ops sloshkit_git_version)

@@ -293,6 +293,17 @@ FrozenLiquid frozen_liquid_of_case(const Case& the_case, const mesher::CutCellGr
       grid, vof::cell_masses(grid, the_case.fluid.liquid_density, 0.0, liquid_fraction));
 }
 
+Eigen::Matrix3d spacecraft_inertia_of_case(const Case& the_case) {
+  if (the_case.spacecraft.inertia_includes_liquid) {
+    return the_case.spacecraft.inertia;
+  }
+  const mesher::Tank tank = make_tank(the_case);
+  const mesher::CutCellGrid grid = build_case_grid(the_case, tank);
+  const std::vector<double> fraction =
+      initial_liquid_fraction(initial_liquid(the_case, tank), tank, grid);
+  return the_case.spacecraft.inertia + frozen_part_of_case(the_case, grid, fraction).inertia;
+}
+
 void check_simulation(const Case& the_case, const TableReader& read_table) {
   const mesher::Tank tank = make_tank(the_case);
   mesher::CutCellGrid grid = build_case_grid(the_case, tank);

@@ -45,6 +45,11 @@ CaseSimulation build_simulation(const Case& the_case, const TableReader& read_ta
 /// the controller. The same InputError as build_simulation for a case it refuses.
 void check_simulation(const Case& the_case, const TableReader& read_table);
 
+/// I_sat: the spacecraft about O with the liquid frozen at rest that the loop counts in it
+/// (`spacecraft.inertia` itself with inertia_includes_liquid; else plus J_l0 of that liquid, from
+/// the case's grid), kg m^2.
+Eigen::Matrix3d spacecraft_inertia_of_case(const Case& the_case);
+
 /// The case's initial liquid frozen at rest on its cut-cell grid: the liquid of each cell as a
 /// point mass at the cell centre (coupling::frozen_fluid).
 coupling::FrozenLiquid frozen_liquid_of_case(const Case& the_case, const mesher::CutCellGrid& grid,

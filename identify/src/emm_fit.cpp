@@ -543,8 +543,23 @@ Eigen::VectorXd simulate_emm(EmmKind kind, const Eigen::VectorXd& parameters,
   const Eigen::VectorXd initial = fit_initial_state
                                       ? best_initial_state(model, parameters, data)
                                       : Eigen::VectorXd(Eigen::VectorXd::Zero(model.states));
-  const Eigen::MatrixXd states = detail::simulate_collocation(model, parameters, data, initial);
-  return detail::model_output(model, parameters, states, data.inputs);
+  return continue_emm(kind, parameters, initial, data.time, data.inputs).torque;
+}
+
+int emm_state_count(EmmKind kind) {
+  return model_for(kind).states;
+}
+
+EmmRun continue_emm(EmmKind kind, const Eigen::VectorXd& parameters, const Eigen::VectorXd& state,
+                    const Eigen::VectorXd& time, const Eigen::MatrixXd& inputs) {
+  const BilinearModel model = model_for(kind);
+  CollocationHistory data;
+  data.time = time;
+  data.inputs = inputs;
+  EmmRun run;
+  run.states = detail::simulate_collocation(model, parameters, data, state);
+  run.torque = detail::model_output(model, parameters, run.states, data.inputs);
+  return run;
 }
 
 } // namespace sloshkit::identify

@@ -113,10 +113,15 @@ Eigen::MatrixXd HankelDmdcModel::simulate(const Eigen::MatrixXd& u) const {
   Eigen::MatrixXd y(u.rows(), outputs);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(state_matrix.rows()); // x_-1: at rest
   for (Eigen::Index k = 0; k < u.rows(); ++k) {
-    x = state_matrix * x + input_matrix * delayed(u, k, delays + 1); // x_k from x_k-1, v_k-1
+    x = step(x, delayed(u, k, delays + 1));
     y.row(k) = x.head(outputs).transpose();
   }
   return y;
+}
+
+Eigen::VectorXd HankelDmdcModel::step(const Eigen::VectorXd& previous_state,
+                                      const Eigen::VectorXd& stacked_inputs) const {
+  return state_matrix * previous_state + input_matrix * stacked_inputs; // x_k from x_k-1, v_k-1
 }
 
 HankelDmdcModel fit_hankel_dmdc(const std::vector<HankelDmdcHistory>& histories, double dt,

@@ -176,29 +176,53 @@ void NeuralNarxModel::set_parameters(const Eigen::VectorXd& p) {
   }
 }
 
+namespace {
+
+// The network's output for one regressor row (the lagged outputs and inputs): the step that
+// simulate and predict share.
+Eigen::RowVectorXd network_output(const NeuralNarxModel& m, const Eigen::RowVectorXd& row,
+                                  const Eigen::RowVectorXd& mean, const Eigen::RowVectorXd& scale) {
+  const Eigen::VectorXd z = ((row - mean).array() / scale.array()).transpose();
+  const Eigen::VectorXd hidden = (m.hidden_weights * z + m.hidden_bias).array().tanh().matrix();
+  Eigen::VectorXd standardised = m.output_weights * hidden + m.output_bias;
+  if (m.linear_skip) {
+    standardised.noalias() += m.skip_weights * z;
+  }
+  return (m.output_mean + m.output_scale.cwiseProduct(standardised)).transpose();
+}
+
+} // namespace
+
 Eigen::MatrixXd NeuralNarxModel::simulate(const Eigen::MatrixXd& inputs) const {
   Eigen::RowVectorXd mean;
   Eigen::RowVectorXd scale;
   regressor_statistics(*this, mean, scale);
-  const Eigen::Index n_out = output_mean.size();
-  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(inputs.rows(), n_out);
+  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(inputs.rows(), output_mean.size());
   Eigen::RowVectorXd row(mean.size());
-  Eigen::VectorXd z(mean.size());
-  Eigen::VectorXd hidden(hidden_bias.size());
-  Eigen::VectorXd standardised(n_out);
   for (Eigen::Index k = 0; k < inputs.rows(); ++k) {
     detail::fill_narx_row(y, inputs, k, output_lags, input_lags, row);
-    z = ((row - mean).array() / scale.array()).transpose();
-    hidden.noalias() = hidden_weights * z;
-    hidden = (hidden + hidden_bias).array().tanh().matrix();
-    standardised.noalias() = output_weights * hidden;
-    standardised += output_bias;
-    if (linear_skip) {
-      standardised.noalias() += skip_weights * z;
-    }
-    y.row(k) = (output_mean + output_scale.cwiseProduct(standardised)).transpose();
+    y.row(k) = network_output(*this, row, mean, scale);
   }
   return y;
+}
+
+Eigen::RowVectorXd NeuralNarxModel::predict(const Eigen::MatrixXd& past_outputs,
+                                            const Eigen::MatrixXd& recent_inputs) const {
+  if (past_outputs.rows() != output_lags || past_outputs.cols() != output_mean.size() ||
+      recent_inputs.rows() != input_lags || recent_inputs.cols() != input_mean.size()) {
+    throw std::invalid_argument(
+        "neural NARX prediction: past outputs " + std::to_string(past_outputs.rows()) + " x " +
+        std::to_string(past_outputs.cols()) + " and recent inputs " +
+        std::to_string(recent_inputs.rows()) + " x " + std::to_string(recent_inputs.cols()) +
+        "; expected " + std::to_string(output_lags) + " x " + std::to_string(output_mean.size()) +
+        " and " + std::to_string(input_lags) + " x " + std::to_string(input_mean.size()));
+  }
+  Eigen::RowVectorXd mean;
+  Eigen::RowVectorXd scale;
+  regressor_statistics(*this, mean, scale);
+  Eigen::RowVectorXd row(mean.size());
+  detail::fill_narx_window_row(past_outputs, recent_inputs, output_lags, input_lags, row);
+  return network_output(*this, row, mean, scale);
 }
 
 std::string NeuralNarxModel::free_run_failure(const Eigen::MatrixXd& run) const {

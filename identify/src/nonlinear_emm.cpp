@@ -110,7 +110,8 @@ const std::vector<std::string>& NonlinearEmmParameters::names() {
 }
 
 NonlinearEmmResponse simulate_nonlinear_emm(const NonlinearEmmParameters& parameters,
-                                            double total_mass, const NonlinearEmmHistory& history) {
+                                            double total_mass, const NonlinearEmmHistory& history,
+                                            const Vector6d& initial_state) {
   check_history(history);
   if (!(parameters.slosh_mass > 0.0) || !(total_mass > parameters.slosh_mass)) {
     throw std::invalid_argument("nonlinear EMM: needs 0 < slosh mass < total mass, got m_s = " +
@@ -139,7 +140,7 @@ NonlinearEmmResponse simulate_nonlinear_emm(const NonlinearEmmParameters& parame
                                   .transpose();
     out.displacement.row(k) = q.transpose();
   };
-  Vector6d s = Vector6d::Zero();
+  Vector6d s = initial_state;
   FrameInputs u0 = inputs(0);
   record(0, s, u0);
   for (Eigen::Index k = 0; k + 1 < n; ++k) {
@@ -155,6 +156,7 @@ NonlinearEmmResponse simulate_nonlinear_emm(const NonlinearEmmParameters& parame
     record(k + 1, s, u1);
     u0 = u1;
   }
+  out.final_state = s;
   return out;
 }
 

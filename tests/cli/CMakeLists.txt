@@ -25,6 +25,10 @@ endforeach()
 sloshkit_add_test(NAME cli_campaign_test SOURCES campaign_test.cpp
   LIBS sloshkit_campaign tomlplusplus::tomlplusplus LABELS unit TIMEOUT 600 RUNS_SLOSH)
 
+# The campaign's coupled free run and recommendation rule on synthetic histories (no slosh run).
+sloshkit_add_test(NAME cli_campaign_coupled_run_test SOURCES campaign_coupled_run_test.cpp
+  LIBS sloshkit_campaign LABELS unit)
+
 # The SPICEsat reference cases load and validate (no run); their pads fit the tank.
 sloshkit_add_test(NAME cli_spicesat_cases_test SOURCES spicesat_cases_test.cpp
   LIBS sloshkit::case_file sloshkit::vof_solver LABELS unit)

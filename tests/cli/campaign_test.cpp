@@ -148,11 +148,15 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
   double neural_narx_nrmse = kNaN;
   double sindy_nrmse = kNaN;
   double dmdc_nrmse = kNaN;
+  std::string coupled_bounded;
+  double coupled_rate_nrmse = kNaN;
   while (std::getline(csv, line)) {
     const auto fields = split_csv_row(line);
     if (fields[0] == "four_coefficient" && fields[2] == "held_out") {
       held_out_nrmse = std::stod(fields[4]);
       held_out_peak_error = std::stod(fields[5]);
+      coupled_bounded = fields[9];
+      coupled_rate_nrmse = std::stod(fields[11]);
     }
     if (fields[0] == "narx" && fields[2] == "held_out") {
       narx_nrmse = std::stod(fields[4]);
@@ -186,6 +190,14 @@ TEST(Campaign, SameClassEmmIsRecoveredPredictsTheHeldOutSlewAndResumes) {
             << held_out_peak_error << " (bound " << kHeldOutNrmseBound << ")\n";
   EXPECT_LT(held_out_nrmse, kHeldOutNrmseBound);
   EXPECT_LT(std::abs(held_out_peak_error), kHeldOutNrmseBound);
+  // In place of the plant, coupled to the rigid spacecraft on the history's wheel torque, the
+  // fitted model reproduces the plant's rate: what separates them is the torque error above, a
+  // small part of the rate, and the two rate integrations' second-order errors (trapezoidal here,
+  // RK4 in the loop).
+  std::cout << "measured: four-coefficient coupled-run rate NRMSE " << coupled_rate_nrmse
+            << " (bound " << kHeldOutNrmseBound << ")\n";
+  EXPECT_EQ(coupled_bounded, "true");
+  EXPECT_LT(coupled_rate_nrmse, kHeldOutNrmseBound);
 
   const toml::table model = toml::parse_file((report / "four_coefficient_model.toml").string());
   const double fitted[] = {model["x"]["A_s"].value_or(kNaN), model["x"]["B_s"].value_or(kNaN),

@@ -8,9 +8,11 @@
 #include "batch/runner.hpp"
 #include "batch/slurm.hpp"
 #include "batch/summary.hpp"
+#include "campaign/coupled_run.hpp"
 #include "campaign/model_scores.hpp"
 #include "campaign/number_text.hpp"
 #include "campaign/report.hpp"
+#include "case_simulation.hpp"
 #include "sloshkit/cli/case.hpp"
 #include "sloshkit/cli/input_error.hpp"
 #include "sloshkit/cli/mesher_inputs.hpp"
@@ -89,14 +91,16 @@ batch::BatchResult existing_runs(const std::vector<fs::path>& directories, std::
   return result;
 }
 
-// The tank centre, the liquid's mass (its exact initial volume), the total mass and the bounds of
-// the liquid's inertia.
+// The tank centre, the liquid's mass (its exact initial volume), the total mass, the bounds of
+// the liquid's inertia, I_sat and the disturbance torque.
 Spacecraft spacecraft_of(const Case& base) {
   Spacecraft s;
   const mesher::Tank tank = make_tank(base);
   s.tank_centre = base.tank.centre_from_cog;
   s.liquid_mass = base.fluid.liquid_density * initial_liquid(base, tank).volume;
   s.total_mass = base.spacecraft.mass + s.liquid_mass;
+  s.inertia = spacecraft_inertia_of_case(base);
+  s.disturbance_torque = base.spacecraft.disturbance_torque;
   const double half_length = 0.5 * tank.overall_length();
   for (int axis = 0; axis < 3; ++axis) {
     const double reach =
@@ -209,6 +213,11 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
       results.models.push_back(failed);
     }
   }
+  for (const ManoeuvreHistory& h : held_out) {
+    NoSlosh rigid_body;
+    results.rigid_body.push_back(
+        run_coupled(rigid_body, h, spacecraft.inertia, spacecraft.disturbance_torque));
+  }
   results.fit_wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - fit_start).count();
   for (const fs::path& path : write_report(plan, results)) {
@@ -223,10 +232,26 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
       failures += (failures.empty() ? "" : "; ") + failure;
     }
   }
-  if (recommended_model(results.models).empty()) {
+  const Recommendation recommendation = recommend(results.models);
+  if (recommendation.model.empty()) {
+    const std::string see = " (see " + (plan.report_directory / "report.md").string() + ")";
+    if (!recommendation.least_bad.empty()) {
+      throw std::runtime_error("campaign: no model reproduces the held-out loads: the least bad, " +
+                               recommendation.least_bad + ", has a worst-case held-out NRMSE of " +
+                               number_text(recommendation.worst_nrmse, 4) +
+                               " (>= " + number_text(kNoSkillNrmse, 2) + ", no skill)" + see);
+    }
+    std::string unstable;
+    for (const ModelResult& m : results.models) {
+      if (unstable_in_loop(m)) {
+        unstable += (unstable.empty() ? "" : ", ") + m.model;
+      }
+    }
     throw std::runtime_error(
-        "campaign: no model fitted and predicted the held-out manoeuvres: " + failures + " (see " +
-        (plan.report_directory / "report.md").string() + ")");
+        "campaign: no model fitted and predicted the held-out manoeuvres: " + failures +
+        (unstable.empty() ? ""
+                          : (failures.empty() ? "" : "; ") + unstable + " unstable in the loop") +
+        see);
   }
   return CampaignStatus::reported;
 }

@@ -3,6 +3,8 @@
 // SINDy, Hankel DMDc and nonlinear EMM over all training histories at once.
 #include "campaign/model_scores.hpp"
 
+#include "campaign/coupled_run.hpp"
+#include "campaign/model_steppers.hpp"
 #include "campaign/number_text.hpp"
 #include "sloshkit/identify/differentiation.hpp"
 #include "sloshkit/identify/emm_fit.hpp"
@@ -86,6 +88,22 @@ void score_free_runs(ModelResult& result, const std::vector<ManoeuvreHistory>& t
   }
 }
 
+// The coupled run (coupled_run.hpp) of every held-out manoeuvre, the model made fresh for each by
+// make_stepper(history).
+template <class MakeStepper>
+void run_coupled_held_out(ModelResult& result, const std::vector<ManoeuvreHistory>& held_out,
+                          const Spacecraft& spacecraft, const MakeStepper& make_stepper) {
+  for (const ManoeuvreHistory& h : held_out) {
+    const std::unique_ptr<SloshStepper> model = make_stepper(h);
+    result.coupled.push_back(
+        run_coupled(*model, h, spacecraft.inertia, spacecraft.disturbance_torque));
+  }
+}
+
+double sample_step(const ManoeuvreHistory& history) {
+  return id::median_step(history.data, "time");
+}
+
 /// Distance of the tank centre from the body axis through O: the lever of a tangential slosh mass.
 double lever_arm(const Eigen::Vector3d& tank_centre, const std::string& axis) {
   Eigen::Vector3d off_axis = tank_centre;
@@ -125,7 +143,8 @@ template <class Options> Options narx_options() {
 // One model of the three torques driven by the three rates and their derivatives, fitted over all
 // training histories at once, each held-out manoeuvre simulated in free run from rest.
 ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
-                               const std::vector<ManoeuvreHistory>& held_out) {
+                               const std::vector<ManoeuvreHistory>& held_out,
+                               const Spacecraft& spacecraft) {
   ModelResult result;
   result.model = "narx";
   const id::NarxModel narx =
@@ -133,6 +152,8 @@ ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
   score_free_runs(result, training, held_out, "free run", [&](const ManoeuvreHistory& h) {
     return Eigen::MatrixXd(narx.simulate(narx_history(h).inputs));
   });
+  run_coupled_held_out(result, held_out, spacecraft,
+                       [&](const ManoeuvreHistory&) { return narx_stepper(narx); });
   if (!narx.stable()) {
     result.failures.push_back("narx: the output recursion is unstable (spectral radius " +
                               number_text(narx.spectral_radius, 8) + " >= 1)");
@@ -172,7 +193,8 @@ ModelResult fit_and_score_narx(const std::vector<ManoeuvreHistory>& training,
 // fitted over all training histories at once, every history simulated in free run from rest; a
 // free run that diverges, or one of a training history, refuses the model.
 ModelResult fit_and_score_neural_narx(const std::vector<ManoeuvreHistory>& training,
-                                      const std::vector<ManoeuvreHistory>& held_out) {
+                                      const std::vector<ManoeuvreHistory>& held_out,
+                                      const Spacecraft& spacecraft) {
   ModelResult result;
   result.model = "neural_narx";
   const id::NeuralNarxFit fit =
@@ -189,6 +211,8 @@ ModelResult fit_and_score_neural_narx(const std::vector<ManoeuvreHistory>& train
     }
     return run;
   });
+  run_coupled_held_out(result, held_out, spacecraft,
+                       [&](const ManoeuvreHistory&) { return neural_narx_stepper(model); });
   const double dt = id::median_step(training.front().data, "time");
   std::ostringstream tables;
   tables << "Neural NARX, " << model.output_lags << " output lags, " << model.input_lags
@@ -236,7 +260,8 @@ id::SindyHistory sindy_history(const ManoeuvreHistory& history) {
 
 // Fitted on all training histories at once; each history simulated (RK4) from rest.
 ModelResult fit_and_score_sindy(const std::vector<ManoeuvreHistory>& training,
-                                const std::vector<ManoeuvreHistory>& held_out) {
+                                const std::vector<ManoeuvreHistory>& held_out,
+                                const Spacecraft& spacecraft) {
   ModelResult result;
   result.model = "sindy";
   std::vector<id::SindyHistory> histories;
@@ -261,6 +286,9 @@ ModelResult fit_and_score_sindy(const std::vector<ManoeuvreHistory>& training,
                                 "' failed: " + error.what());
       return Eigen::MatrixXd();
     }
+  });
+  run_coupled_held_out(result, held_out, spacecraft, [&](const ManoeuvreHistory& h) {
+    return sindy_stepper(sindy, sample_step(h));
   });
   result.coefficients_markdown = "SINDy with control, threshold " + number_text(sindy.threshold) +
                                  " (normalised), library: monomials of the states and inputs up to "
@@ -300,7 +328,8 @@ std::string complex_text(std::complex<double> z, int digits) {
 
 // Fitted over all training histories at once, every history simulated in free run from rest.
 ModelResult fit_and_score_dmdc(const std::vector<ManoeuvreHistory>& training,
-                               const std::vector<ManoeuvreHistory>& held_out) {
+                               const std::vector<ManoeuvreHistory>& held_out,
+                               const Spacecraft& spacecraft) {
   ModelResult result;
   result.model = "dmdc";
   std::vector<id::HankelDmdcHistory> histories;
@@ -318,6 +347,8 @@ ModelResult fit_and_score_dmdc(const std::vector<ManoeuvreHistory>& training,
   score_free_runs(result, training, held_out, "free run", [&](const ManoeuvreHistory& h) {
     return Eigen::MatrixXd(dmdc.simulate(dmdc_history(h).inputs));
   });
+  run_coupled_held_out(result, held_out, spacecraft,
+                       [&](const ManoeuvreHistory&) { return dmdc_stepper(dmdc); });
   std::ostringstream tables;
   tables << "Hankel DMDc of Gamma_s and F_s (x, y, z), " << dmdc.delays
          << " delays, inputs Omega and Omega' (x, y, z) at " << dmdc.delays + 1
@@ -432,6 +463,9 @@ ModelResult fit_and_score_nonlinear_emm(const std::vector<ManoeuvreHistory>& tra
         id::simulate_nonlinear_emm(fit.parameters, spacecraft.total_mass, nonlinear_emm_history(h))
             .slosh_torque);
   });
+  run_coupled_held_out(result, held_out, spacecraft, [&](const ManoeuvreHistory& h) {
+    return nonlinear_emm_stepper(fit.parameters, spacecraft.total_mass, sample_step(h));
+  });
   std::ostringstream tables;
   tables << "One slosh mass on springs along the body axes in the rotating frame, fitted to "
             "Gamma_s and F_s of the three axes over "
@@ -475,6 +509,11 @@ std::string model_file_name(const std::string& model) {
                                   : model + "_model.toml";
 }
 
+bool unstable_in_loop(const ModelResult& model) {
+  return std::any_of(model.coupled.begin(), model.coupled.end(),
+                     [](const CoupledRun& run) { return !run.bounded; });
+}
+
 std::vector<std::string> excited_axes(const Manoeuvre& manoeuvre) {
   std::vector<std::string> axes;
   for (const char a : manoeuvre.axes) {
@@ -490,16 +529,16 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
     return fit_and_score_nonlinear_emm(training, held_out, spacecraft);
   }
   if (model == "narx") {
-    return fit_and_score_narx(training, held_out);
+    return fit_and_score_narx(training, held_out, spacecraft);
   }
   if (model == "neural_narx") {
-    return fit_and_score_neural_narx(training, held_out);
+    return fit_and_score_neural_narx(training, held_out, spacecraft);
   }
   if (model == "sindy") {
-    return fit_and_score_sindy(training, held_out);
+    return fit_and_score_sindy(training, held_out, spacecraft);
   }
   if (model == "dmdc") {
-    return fit_and_score_dmdc(training, held_out);
+    return fit_and_score_dmdc(training, held_out, spacecraft);
   }
   if (model != "four_coefficient" && model != "spring_mass" && model != "two_mode_spring_mass") {
     throw std::invalid_argument("campaign: unknown model '" + model + "'");
@@ -583,6 +622,9 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
     }
     axes.push_back({axis, fit});
   }
+  run_coupled_held_out(result, held_out, spacecraft, [&](const ManoeuvreHistory& h) {
+    return emm_stepper(axes, sample_step(h));
+  });
   result.coefficients_markdown = tables.str();
   if (result.failures.empty() && !axes.empty()) {
     std::ostringstream file;

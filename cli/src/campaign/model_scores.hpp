@@ -54,6 +54,21 @@ struct Prediction {
   identify::PredictionScore score;
 };
 
+/// A model's coupled (feedback) free run on one held-out manoeuvre (coupled_run.hpp).
+struct CoupledRun {
+  std::string manoeuvre;
+  Eigen::VectorXd time;          ///< s, the samples run (up to the divergence)
+  Eigen::MatrixXd rate;          ///< the simulated Omega, samples x 3, rad/s
+  Eigen::MatrixXd slosh_torque;  ///< the model's Gamma_s, samples x 3, N m
+  double rate_bound = 0.0;       ///< rad/s: kRateBoundFactor x the measured peak |Omega|
+  bool bounded = true;           ///< finite and within rate_bound over the whole history
+  double divergence_time = 0.0;  ///< s, when not bounded
+  std::string divergence;        ///< why, when not bounded
+  std::vector<std::string> axes; ///< the axes the manoeuvre excites
+  /// Per axis: RMS(Omega - Omega measured) / RMS(Omega measured) over the samples run.
+  std::vector<double> rate_nrmse;
+};
+
 struct ModelResult {
   std::string model;
   std::vector<std::string> failures; ///< fits that did not converge or are degenerate
@@ -62,7 +77,12 @@ struct ModelResult {
   std::string model_file_text;
   std::vector<Prediction> training_fit; ///< the fitted output on the training histories
   std::vector<Prediction> held_out;
+  std::vector<CoupledRun>
+      coupled; ///< one per held-out manoeuvre (none for a fit that failed outright)
 };
+
+/// Whether any of the model's coupled runs diverges: a model unstable in the loop.
+bool unstable_in_loop(const ModelResult& model);
 
 /// The file a fitted model is written to: <model>_model.toml for the EMMs (the EMM plant's format),
 /// narx_model.csv for the NARX coefficients, neural_narx_model.txt for the neural NARX weights,
@@ -81,6 +101,9 @@ struct Spacecraft {
   /// the tank centre: a bound of the liquid's inertia about any parallel axis through its centre of
   /// mass, kg m^2.
   Eigen::Vector3d liquid_inertia_bound = Eigen::Vector3d::Zero();
+  /// I_sat: the spacecraft about O with its liquid frozen at rest, kg m^2.
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d disturbance_torque = Eigen::Vector3d::Zero(); ///< constant, body frame, N m
 };
 
 /// Fits `model` (one of known_models()) and scores it. Throws std::invalid_argument for histories

@@ -25,12 +25,29 @@ struct CaseRun {
 struct CampaignResults {
   std::vector<CaseRun> cases;
   std::vector<ModelResult> models;
+  /// The rigid spacecraft alone (Gamma_s = 0) on each held-out manoeuvre: the coupled runs'
+  /// reference.
+  std::vector<CoupledRun> rigid_body;
   double batch_wall_seconds = 0.0; ///< of this invocation's batch (skipped cases take ~0)
   double fit_wall_seconds = 0.0;
 };
 
-/// The model whose worst held-out NRMSE is smallest among the models without failures; empty when
-/// none qualifies.
+/// A worst-case held-out NRMSE at or above this is no better than predicting zero torque (which
+/// scores exactly 1): no skill.
+constexpr double kNoSkillNrmse = 1.0;
+
+struct Recommendation {
+  std::string model;        ///< empty: none recommended
+  std::string least_bad;    ///< the best candidate when it has no skill (empty otherwise)
+  double worst_nrmse = 0.0; ///< that candidate's worst-case held-out NRMSE
+};
+
+/// Among the models without failures whose coupled runs all stay bounded (coupled_run.hpp), the
+/// one whose worst held-out NRMSE is smallest; recommended only when that NRMSE is below
+/// kNoSkillNrmse, else named as the least bad.
+Recommendation recommend(const std::vector<ModelResult>& models);
+
+/// recommend(models).model: empty when no model qualifies.
 std::string recommended_model(const std::vector<ModelResult>& models);
 
 void write_scores_csv(std::ostream& out, const std::vector<ModelResult>& models);

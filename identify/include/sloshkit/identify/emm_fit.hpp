@@ -115,6 +115,21 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
 Eigen::VectorXd simulate_emm(EmmKind kind, const Eigen::VectorXd& parameters,
                              const EmmHistory& history, bool fit_initial_state = false);
 
+// The number of states of a model's ODE: 2 (four_coefficient: Gamma_s, Gamma_s'; spring_mass: z,
+// z'), 4 (two_mode_spring_mass).
+int emm_state_count(EmmKind kind);
+
+// simulate_emm's scheme continued from `state` at time(0), for a caller that receives the inputs a
+// pair of samples at a time (the campaign's coupled run): `time` an odd number of uniformly spaced
+// samples, `inputs` Omega and Omega' at each (samples x 2). Returns the states and Gamma_s at every
+// sample. simulate_emm is this from the history's first sample.
+struct EmmRun {
+  Eigen::MatrixXd states; // samples x emm_state_count(kind)
+  Eigen::VectorXd torque; // Gamma_s, N m
+};
+EmmRun continue_emm(EmmKind kind, const Eigen::VectorXd& parameters, const Eigen::VectorXd& state,
+                    const Eigen::VectorXd& time, const Eigen::MatrixXd& inputs);
+
 // The model file the coupling's EMM plant reads (TOML; format in docs/coupling.md, `slosh run`).
 struct EmmAxisModel {
   std::string axis; // "x", "y" or "z"

@@ -67,6 +67,11 @@ struct HankelDmdcModel {
   Eigen::VectorXd damping_ratios() const;
   // Free run from rest with inputs (samples x m): samples x n outputs.
   Eigen::MatrixXd simulate(const Eigen::MatrixXd& inputs) const;
+  // One step of the free run, for a caller that receives the inputs one sample at a time: x_k from
+  // x_k-1 and the stacked inputs [u_k; u_k-1; ...; u_k-q] (inputs before the start zero); the
+  // outputs y_k are x_k's first n entries.
+  Eigen::VectorXd step(const Eigen::VectorXd& previous_state,
+                       const Eigen::VectorXd& stacked_inputs) const;
 };
 
 // Throws std::invalid_argument for no history, mismatched sizes, non-finite data, outputs that are

@@ -78,6 +78,11 @@ struct NeuralNarxModel {
   void set_parameters(const Eigen::VectorXd& parameters);
   // Free run from rest (the outputs before the first sample are zero): samples x outputs.
   Eigen::MatrixXd simulate(const Eigen::MatrixXd& inputs) const;
+  // One step of the free run, for a caller that receives the inputs one sample at a time: y_k from
+  // the past outputs (output_lags x outputs, row i - 1 holding y_k-i) and the recent inputs
+  // (input_lags x inputs, row i holding u_k-i), rows before the start zero (NarxModel::predict).
+  Eigen::RowVectorXd predict(const Eigen::MatrixXd& past_outputs,
+                             const Eigen::MatrixXd& recent_inputs) const;
   // Empty when `run` (a free run of this model) is finite and within the divergence bound, else
   // what is wrong with it.
   std::string free_run_failure(const Eigen::MatrixXd& run) const;

@@ -77,11 +77,16 @@ struct NonlinearEmmResponse {
   Eigen::MatrixXd slosh_torque; // Gamma_s, N m
   Eigen::MatrixXd slosh_force;  // F_s, N
   Eigen::MatrixXd displacement; // q, m
+  Eigen::Matrix<double, 6, 1> final_state =
+      Eigen::Matrix<double, 6, 1>::Zero(); // (q, q') at the end
 };
 
-// Simulates the model from rest on a history's inputs. total_mass is M, kg (> m_s).
-NonlinearEmmResponse simulate_nonlinear_emm(const NonlinearEmmParameters& parameters,
-                                            double total_mass, const NonlinearEmmHistory& history);
+// Simulates the model on a history's inputs, from rest or (for a caller that receives the inputs
+// a sample at a time, the campaign's coupled run) from the state (q, q') at the first sample.
+// total_mass is M, kg (> m_s).
+NonlinearEmmResponse simulate_nonlinear_emm(
+    const NonlinearEmmParameters& parameters, double total_mass, const NonlinearEmmHistory& history,
+    const Eigen::Matrix<double, 6, 1>& initial_state = Eigen::Matrix<double, 6, 1>::Zero());
 
 struct NonlinearEmmFitOptions {
   double total_mass = 0.0;         // M, kg: spacecraft with its liquid
