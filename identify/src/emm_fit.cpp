@@ -25,6 +25,11 @@ using detail::BilinearTerm;
 using detail::CollocationHistory;
 
 constexpr double kFree = -std::numeric_limits<double>::infinity();
+// A slosh mass within this fraction of its bound ends on it (Ipopt's interior point stops within
+// about its tolerance of an active bound).
+constexpr double kOnBound = 1e-4;
+// A start beyond the slosh-mass bound is scaled to this fraction of it.
+constexpr double kStartInsideBound = 0.9;
 
 // four_coefficient: states (Gamma, Gamma'), inputs (Omega, Omega'), parameters (A, B, C, K).
 BilinearModel four_coefficient_model() {
@@ -182,14 +187,29 @@ Eigen::VectorXd equation_error_start(EmmKind kind, const std::vector<Collocation
 // Ipopt view of the collocation problem.
 class EmmProblem : public Ipopt::TNLP {
  public:
+  // slosh_inertia_weights: per parameter, its scale if it is a slosh inertia M_i, else 0;
+  // slosh_inertia_limit: the upper bound of sum M_i (one linear constraint row after the
+  // collocation's), N m s^2; infinite: no such row.
   EmmProblem(const detail::Collocation& collocation, Eigen::VectorXd start,
-             bool initial_state_at_rest)
+             bool initial_state_at_rest, Eigen::VectorXd slosh_inertia_weights,
+             double slosh_inertia_limit)
       : collocation_(collocation), start_(std::move(start)), solution_(start_),
-        initial_state_at_rest_(initial_state_at_rest) {
+        initial_state_at_rest_(initial_state_at_rest),
+        slosh_inertia_weights_(std::move(slosh_inertia_weights)),
+        slosh_inertia_limit_(slosh_inertia_limit) {
     detail::Triplets triplets;
     collocation_.constraint_jacobian(start_.data(), triplets);
     jacobian_rows_ = triplets.rows;
     jacobian_cols_ = triplets.cols;
+    if (bounded_inertia()) {
+      for (Eigen::Index a = 0; a < slosh_inertia_weights_.size(); ++a) {
+        if (slosh_inertia_weights_(a) != 0.0) {
+          jacobian_rows_.push_back(collocation_.constraints());
+          jacobian_cols_.push_back(static_cast<int>(a));
+          inertia_jacobian_.push_back(slosh_inertia_weights_(a));
+        }
+      }
+    }
     triplets.clear();
     collocation_.hessian(start_.data(), 1.0, nullptr, triplets);
     hessian_rows_ = triplets.rows;
@@ -199,7 +219,7 @@ class EmmProblem : public Ipopt::TNLP {
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = collocation_.variables();
-    m = collocation_.constraints();
+    m = collocation_.constraints() + (bounded_inertia() ? 1 : 0);
     nnz_jac_g = static_cast<Ipopt::Index>(jacobian_rows_.size());
     nnz_h_lag = static_cast<Ipopt::Index>(hessian_rows_.size());
     index_style = C_STYLE;
@@ -227,6 +247,10 @@ class EmmProblem : public Ipopt::TNLP {
     }
     std::fill(g_l, g_l + m, 0.0);
     std::fill(g_u, g_u + m, 0.0);
+    if (bounded_inertia()) {
+      g_l[m - 1] = -infinity; // each M_i >= 0 is a variable bound already
+      g_u[m - 1] = slosh_inertia_limit_;
+    }
     return true;
   }
 
@@ -248,6 +272,10 @@ class EmmProblem : public Ipopt::TNLP {
 
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
     collocation_.constraint_values(x, g);
+    if (bounded_inertia()) {
+      g[collocation_.constraints()] = slosh_inertia_weights_.dot(
+          Eigen::Map<const Eigen::VectorXd>(x, slosh_inertia_weights_.size()));
+    }
     return true;
   }
 
@@ -261,6 +289,7 @@ class EmmProblem : public Ipopt::TNLP {
     triplets_.clear();
     collocation_.constraint_jacobian(x, triplets_);
     std::copy(triplets_.values.begin(), triplets_.values.end(), values);
+    std::copy(inertia_jacobian_.begin(), inertia_jacobian_.end(), values + triplets_.values.size());
     return true;
   }
 
@@ -290,10 +319,15 @@ class EmmProblem : public Ipopt::TNLP {
   Ipopt::SolverReturn status() const { return status_; }
 
  private:
+  // The constraint is linear: it adds nothing to the Hessian of the Lagrangian.
+  bool bounded_inertia() const { return std::isfinite(slosh_inertia_limit_); }
   const detail::Collocation& collocation_;
   Eigen::VectorXd start_;
   Eigen::VectorXd solution_;
   bool initial_state_at_rest_ = false;
+  Eigen::VectorXd slosh_inertia_weights_;
+  double slosh_inertia_limit_;
+  std::vector<double> inertia_jacobian_;
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
   std::vector<int> jacobian_rows_, jacobian_cols_, hessian_rows_, hessian_cols_;
   detail::Triplets triplets_;
@@ -399,6 +433,27 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
   if (options.start.size() != 0) {
     start = given_start(model, options.start);
   }
+  // The slosh inertias M_i = m_i L^2 of a spring-mass model, bounded in sum by the liquid's; a
+  // start beyond the bound is scaled to just inside it.
+  std::vector<Eigen::Index> slosh_inertias;
+  for (Eigen::Index a = 0; a < np && is_spring_mass(options.kind); ++a) {
+    if (model.parameter_names[static_cast<std::size_t>(a)][0] == 'M') {
+      slosh_inertias.push_back(a);
+    }
+  }
+  const double slosh_inertia_limit =
+      is_spring_mass(options.kind)
+          ? options.maximum_slosh_mass * options.lever_arm * options.lever_arm
+          : std::numeric_limits<double>::infinity();
+  double start_inertia = 0.0;
+  for (const Eigen::Index a : slosh_inertias) {
+    start_inertia += start(a);
+  }
+  if (start_inertia > kStartInsideBound * slosh_inertia_limit) {
+    for (const Eigen::Index a : slosh_inertias) {
+      start(a) *= kStartInsideBound * slosh_inertia_limit / start_inertia;
+    }
+  }
   std::vector<Eigen::MatrixXd> start_states;
   Eigen::VectorXd state_square_sum = Eigen::VectorXd::Zero(model.states);
   double output_square_sum = 0.0;
@@ -434,8 +489,12 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = detail::ipopt_application(
       {options.tolerance, options.max_iterations, options.print_level, true}, "EMM fit");
-  Ipopt::SmartPtr<EmmProblem> problem =
-      new EmmProblem(collocation, v0, options.initial_state_at_rest);
+  Eigen::VectorXd slosh_inertia_weights = Eigen::VectorXd::Zero(np);
+  for (const Eigen::Index a : slosh_inertias) {
+    slosh_inertia_weights(a) = parameter_scale(a);
+  }
+  Ipopt::SmartPtr<EmmProblem> problem = new EmmProblem(
+      collocation, v0, options.initial_state_at_rest, slosh_inertia_weights, slosh_inertia_limit);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
   result.ipopt_status = detail::ipopt_status_text(status);
   result.converged =
@@ -504,6 +563,9 @@ EmmFitResult fit_emm(const std::vector<EmmHistory>& histories, const EmmFitOptio
     result.second_mode = mode(3, 4);
     result.second_mode.slosh_mass = result.parameters(5) / (options.lever_arm * options.lever_arm);
   }
+  const double total_slosh_mass = result.slosh_mass + result.second_mode.slosh_mass;
+  result.slosh_mass_on_bound = is_spring_mass(options.kind) &&
+                               total_slosh_mass >= (1.0 - kOnBound) * options.maximum_slosh_mass;
   // Two standard errors: a coefficient that small is not distinguished from zero at about 95 %.
   const std::vector<Eigen::Index> input_gains =
       options.kind == EmmKind::spring_mass            ? std::vector<Eigen::Index>{2}

@@ -99,6 +99,34 @@ TEST(IdentifyEmmFit, SpringMassRecoveredFromAnIndependentIntegrator) {
   EXPECT_EQ(fit.degenerate, "");
 }
 
+// Ipopt relaxes a bound by bound_relax_factor = 1e-8 (absolute for a bound below 1): 2.2e-6 of the
+// bounded slosh inertia m L^2 = 0.0045 N m s^2 of 0.2 kg at 0.15 m, and more below; 1e-5 relative.
+constexpr double kBoundRelaxation = 1e-5;
+
+// The slosh-mass bound (EmmFitOptions::maximum_slosh_mass): on the same exact data, a bound above
+// the true 0.178 kg leaves the fit as it was (not on the bound), one below it (0.1 kg) holds the
+// mass there and says so.
+TEST(IdentifyEmmFit, SpringMassEndsOnItsSloshMassBound) {
+  const test::PhysicalSpringMassSlosh slosh;
+  const std::vector<EmmHistory> histories = {
+      test::integrate_history("bsb_4mNm_10s", {0.004, 10.0, 30.0}, slosh, 70.0, 0.02, 0.0, 1)};
+  EmmFitOptions options;
+  options.kind = EmmKind::spring_mass;
+  options.lever_arm = slosh.lever_arm;
+  options.maximum_slosh_mass = 2.0 * slosh.mass;
+  const EmmFitResult free_fit = fit_emm(histories, options);
+  EXPECT_TRUE(free_fit.converged);
+  EXPECT_NEAR(free_fit.slosh_mass, slosh.mass, 1e-6 * slosh.mass);
+  EXPECT_FALSE(free_fit.slosh_mass_on_bound);
+  options.maximum_slosh_mass = 0.1;
+  const EmmFitResult bounded = fit_emm(histories, options);
+  std::cout << "spring-mass bounded to 0.1 kg: mass " << bounded.slosh_mass << " kg, Ipopt "
+            << bounded.ipopt_status << "\n";
+  EXPECT_NEAR(bounded.slosh_mass, 0.1, 1e-4 * 0.1);
+  EXPECT_LE(bounded.slosh_mass, 0.1 * (1.0 + kBoundRelaxation));
+  EXPECT_TRUE(bounded.slosh_mass_on_bound);
+}
+
 // A spring-mass model cannot answer the four-coefficient model's Omega term (its torque follows
 // Omega' through M s^2 / (s^2 + C s + K)); fitted to such data it ends with M = 0 at its bound,
 // and that must be flagged, not reported as a slosh mass of zero kilograms.
@@ -162,6 +190,26 @@ TEST(IdentifyEmmFit, TwoModeSpringMassRecoversBothModes) {
   EXPECT_TRUE(fit.degenerate.empty());
   EXPECT_NEAR(fit.second_mode.natural_frequency, std::sqrt(truth(3)), 3e-5 * std::sqrt(truth(3)));
   EXPECT_NEAR(fit.second_mode.slosh_mass, truth(5) / (0.15 * 0.15), 3e-5 * truth(5) / 0.0225);
+}
+
+// Bounded in sum: the two modes' true masses are 0.178 + 0.067 kg; with the bound 0.2 kg their sum
+// ends on it (each mode's own mass no longer the truth), flagged.
+TEST(IdentifyEmmFit, TwoModeSpringMassIsBoundedInTheSumOfItsMasses) {
+  Eigen::Matrix<double, 6, 1> truth;
+  truth << 3.553, 0.1885, 0.004, 14.2, 0.3, 0.0015;
+  EmmFitOptions options;
+  options.kind = EmmKind::two_mode_spring_mass;
+  options.lever_arm = 0.15;
+  options.maximum_slosh_mass = 0.2;
+  const EmmFitResult fit = fit_emm(
+      {two_mode_history("slow", 0.3, 0.4, truth), two_mode_history("fast", 0.5, 0.7, truth)},
+      options);
+  const double total = fit.slosh_mass + fit.second_mode.slosh_mass;
+  std::cout << "two-mode spring-mass bounded to 0.2 kg: masses " << fit.slosh_mass << " + "
+            << fit.second_mode.slosh_mass << " kg, Ipopt " << fit.ipopt_status << "\n";
+  EXPECT_NEAR(total, 0.2, 1e-4 * 0.2);
+  EXPECT_LE(total, 0.2 * (1.0 + kBoundRelaxation));
+  EXPECT_TRUE(fit.slosh_mass_on_bound);
 }
 
 TEST(IdentifyEmmFit, SpringMassOnFourCoefficientDataIsFlaggedDegenerate) {

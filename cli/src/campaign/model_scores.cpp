@@ -565,6 +565,7 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
                                                      : id::EmmKind::four_coefficient;
     const bool spring_mass = options.kind != id::EmmKind::four_coefficient;
     if (spring_mass) {
+      options.maximum_slosh_mass = spacecraft.liquid_mass;
       options.lever_arm = lever_arm(spacecraft.tank_centre, axis);
       if (options.lever_arm < kMinimumLeverArm) {
         tables << "Axis " << axis << ": the tank centre lies on the axis (lever arm "
@@ -608,6 +609,13 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
              << number_text(second.slosh_mass, 6) << " kg";
     }
     tables << ".\n\n";
+    if (fit.slosh_mass_on_bound) {
+      result.notes.push_back(model + " axis " + axis + ": the slosh mass (" +
+                             number_text(fit.slosh_mass + fit.second_mode.slosh_mass, 6) +
+                             " kg) ends on its bound, the liquid's " +
+                             number_text(spacecraft.liquid_mass, 6) +
+                             " kg: the data ask for more mass than the tank holds");
+    }
     for (std::size_t h = 0; h < histories.size(); ++h) {
       result.training_fit.push_back(
           prediction(model, *sources[h], axis, fit.fitted_time[h], fit.fitted_torque[h]));

@@ -3,11 +3,13 @@
 // ones. Every model is fitted jointly over all training histories, axis by axis: the histories of
 // axis a are the training manoeuvres that command a torque about a. A held-out manoeuvre is
 // simulated from rest with its measured body rate Omega_a and Omega'_a (the model never sees its
-// torque) and scored on Gamma_s,a: NRMSE, peak error and dominant frequency (identify/scoring.hpp).
+// torque) and scored on Gamma_s,a: NRMSE, peak error and dominant frequency (identify/scoring.hpp);
+// and run coupled to the rigid spacecraft, its torque fed back into the rate (coupled_run.hpp).
 //   four_coefficient  Gamma_s'' = -A_s Omega - B_s Omega' - C_s Gamma_s' - K_s Gamma_s
 //   spring_mass       the slosh mass on a spring at lever arm L, L the distance of the tank centre
 //                     from the axis (from the base case's tank.centre_from_cog)
 //   two_mode_spring_mass  two such masses (two slosh modes) at the same lever arm
+//                     (both: 0 <= slosh mass, the two modes' together, <= the liquid's mass)
 //   narx              one polynomial NARX of Gamma_s about x, y, z driven by Omega and Omega' about
 //                     x, y, z and their products (identify/narx.hpp), fitted over all training
 //                     histories at once and scored in free run; unstable or non-finite: a failure
@@ -72,6 +74,7 @@ struct CoupledRun {
 struct ModelResult {
   std::string model;
   std::vector<std::string> failures; ///< fits that did not converge or are degenerate
+  std::vector<std::string> notes;    ///< e.g. a slosh mass that ends on its bound
   std::string coefficients_markdown; ///< tables of the fitted coefficients with standard errors
   std::string model_file_name;       ///< empty: no model file (a failed fit writes none)
   std::string model_file_text;

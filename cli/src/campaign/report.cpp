@@ -164,6 +164,9 @@ std::string report_markdown(const Plan& plan, const CampaignResults& results) {
     for (const std::string& failure : m.failures) {
       md << "**Failed:** " << failure << "; no model file written.\n\n";
     }
+    for (const std::string& note : m.notes) {
+      md << "**On the bound:** " << note << ".\n\n";
+    }
     md << m.coefficients_markdown << "Fit on the training histories:\n\n"
        << "| manoeuvre | signal | model | NRMSE | peak error | f measured [Hz] | f model [Hz] |\n"
           "|---|---|---|---|---|---|---|\n";

@@ -23,7 +23,8 @@
 // scheme is fourth order. Unknowns: the coefficients (shared by all histories) and the states at
 // every sample of every history (so the initial states are unknown too). Constraints: the
 // collocation equations. Objective: 1/2 sum (Gamma_model - Gamma_measured)^2. Jacobian and Hessian
-// are exact and sparse (the model is bilinear in coefficients and states). Bounds K > 0, C >= 0.
+// are exact and sparse (the model is bilinear in coefficients and states). Bounds K > 0, C >= 0,
+// M >= 0 and, with maximum_slosh_mass, sum M_i <= m_max L^2 (one linear constraint).
 // The starting point is an equation-error least-squares fit on Savitzky-Golay derivatives.
 // Standard errors: Gauss-Newton, cov = s^2 (J^T J)^-1 with J the sensitivity of the fitted torque
 // to (coefficients, initial states) through the collocation equations, s^2 = SSR / (n - p).
@@ -32,6 +33,7 @@
 #include <Eigen/Dense>
 
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,9 @@ struct EmmFitOptions {
   // The states at every history's first sample held at zero (the liquid at rest when the record
   // starts) instead of fitted; the standard errors are then those of the coefficients alone.
   bool initial_state_at_rest = false;
+  // Spring-mass models: the upper bound of the slosh mass (of the sum of both modes' masses,
+  // two_mode_spring_mass), kg; the liquid's mass is the physical limit. Infinite: unbounded.
+  double maximum_slosh_mass = std::numeric_limits<double>::infinity();
 };
 
 // One slosh mode of a fit: frequency and damping with their standard errors, and (spring-mass
@@ -88,6 +93,9 @@ struct EmmFitResult {
   double slosh_mass = 0.0; // spring_mass only: M / L^2, kg
   double lever_arm = 0.0;  // spring_mass only: L, m
   EmmMode second_mode;     // two_mode_spring_mass only: K_2, C_2, M_2
+  // Spring-mass models: the slosh mass (both modes' together) ended on maximum_slosh_mass, within
+  // 1e-4 of it: the data asked for more mass than the bound allows.
+  bool slosh_mass_on_bound = false;
   std::vector<std::string> history_names;
   std::vector<Eigen::VectorXd> fitted_time;   // samples used (an even count drops the last one)
   std::vector<Eigen::VectorXd> fitted_torque; // model output at those samples
