@@ -3,11 +3,13 @@
 // ones. Every model is fitted jointly over all training histories, axis by axis: the histories of
 // axis a are the training manoeuvres that command a torque about a. A held-out manoeuvre is
 // simulated from rest with its measured body rate Omega_a and Omega'_a (the model never sees its
-// torque) and scored on Gamma_s,a: NRMSE, peak error and dominant frequency (identify/scoring.hpp).
+// torque) and scored on Gamma_s,a: NRMSE, peak error and dominant frequency (identify/scoring.hpp);
+// and run coupled to the rigid spacecraft, its torque fed back into the rate (coupled_run.hpp).
 //   four_coefficient  Gamma_s'' = -A_s Omega - B_s Omega' - C_s Gamma_s' - K_s Gamma_s
 //   spring_mass       the slosh mass on a spring at lever arm L, L the distance of the tank centre
 //                     from the axis (from the base case's tank.centre_from_cog)
 //   two_mode_spring_mass  two such masses (two slosh modes) at the same lever arm
+//                     (both: 0 <= slosh mass, the two modes' together, <= the liquid's mass)
 //   narx              one polynomial NARX of Gamma_s about x, y, z driven by Omega and Omega' about
 //                     x, y, z and their products (identify/narx.hpp), fitted over all training
 //                     histories at once and scored in free run; unstable or non-finite: a failure
@@ -54,15 +56,36 @@ struct Prediction {
   identify::PredictionScore score;
 };
 
+/// A model's coupled (feedback) free run on one held-out manoeuvre (coupled_run.hpp).
+struct CoupledRun {
+  std::string manoeuvre;
+  Eigen::VectorXd time;          ///< s, the samples run (up to the divergence)
+  Eigen::MatrixXd rate;          ///< the simulated Omega, samples x 3, rad/s
+  Eigen::MatrixXd slosh_torque;  ///< the model's Gamma_s, samples x 3, N m
+  double rate_bound = 0.0;       ///< rad/s: kRateBoundFactor x the measured peak |Omega|
+  bool bounded = true;           ///< finite and within rate_bound over the whole history
+  double divergence_time = 0.0;  ///< s, when not bounded
+  std::string divergence;        ///< why, when not bounded
+  std::vector<std::string> axes; ///< the axes the manoeuvre excites
+  /// Per axis: RMS(Omega - Omega measured) / RMS(Omega measured) over the samples run.
+  std::vector<double> rate_nrmse;
+};
+
 struct ModelResult {
   std::string model;
   std::vector<std::string> failures; ///< fits that did not converge or are degenerate
+  std::vector<std::string> notes;    ///< e.g. a slosh mass that ends on its bound
   std::string coefficients_markdown; ///< tables of the fitted coefficients with standard errors
   std::string model_file_name;       ///< empty: no model file (a failed fit writes none)
   std::string model_file_text;
   std::vector<Prediction> training_fit; ///< the fitted output on the training histories
   std::vector<Prediction> held_out;
+  std::vector<CoupledRun>
+      coupled; ///< one per held-out manoeuvre (none for a fit that failed outright)
 };
+
+/// Whether any of the model's coupled runs diverges: a model unstable in the loop.
+bool unstable_in_loop(const ModelResult& model);
 
 /// The file a fitted model is written to: <model>_model.toml for the EMMs (the EMM plant's format),
 /// narx_model.csv for the NARX coefficients, neural_narx_model.txt for the neural NARX weights,
@@ -81,6 +104,9 @@ struct Spacecraft {
   /// the tank centre: a bound of the liquid's inertia about any parallel axis through its centre of
   /// mass, kg m^2.
   Eigen::Vector3d liquid_inertia_bound = Eigen::Vector3d::Zero();
+  /// I_sat: the spacecraft about O with its liquid frozen at rest, kg m^2.
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d disturbance_torque = Eigen::Vector3d::Zero(); ///< constant, body frame, N m
 };
 
 /// Fits `model` (one of known_models()) and scores it. Throws std::invalid_argument for histories
