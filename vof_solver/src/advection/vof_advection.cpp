@@ -57,6 +57,10 @@ constexpr double tiny_volume = 1e-300;
 /// Below this many cells a sweep runs on one thread: thread start-up and barriers would cost more
 /// than the work.
 constexpr std::size_t parallel_threshold = 16384;
+/// The same for a whole sweep (plane reconstruction, fluxes, update in one parallel region): the
+/// interface planes make its work several hundred instructions per cell, so one region pays for
+/// its start-up and barriers on far smaller grids (the 6 mm SPICEsat tank, 9720 cells).
+constexpr std::size_t sweep_parallel_threshold = 2048;
 
 void check_direction(int direction, const char* who) {
   if (direction < 0 || direction > 2) {
@@ -604,7 +608,7 @@ void advect_sweep_within_courant_limit(const mesher::CutCellGrid& grid, int dire
     }
     return liquid / group.open_volume;
   };
-#pragma omp parallel if (grid.cell_count() >= parallel_threshold)
+#pragma omp parallel if (grid.cell_count() >= sweep_parallel_threshold)
   {
 #pragma omp for schedule(static)
     for (std::ptrdiff_t g = 0; g < group_count; ++g) {

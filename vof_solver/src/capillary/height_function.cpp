@@ -50,6 +50,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -326,6 +327,8 @@ struct Field {
   const std::vector<double>& c;
   const ContactCells* contact = nullptr;     ///< with a contact angle: ghost values across walls
   const CompletedCells* completed = nullptr; ///< with a contact angle: cut cells completed
+  /// Number of this curvature evaluation, unique in the process (ColumnHeightCache).
+  std::uint64_t evaluation = 0;
 
   /// The column value of open cell n: c, or the completed cube fraction of a cut cell.
   double column_value(std::size_t n) const {
@@ -502,6 +505,53 @@ Eigen::Vector3i mirrored_into_box(const mesher::CutCellGrid& grid, Eigen::Vector
 /// (o1 + 1) + 3 (o2 + 1) for the offsets o1 along (d + 1) % 3 and o2 along (d + 2) % 3.
 using BlockHeights = std::array<std::optional<double>, 9>;
 
+/// The column heights one thread has found in the current curvature evaluation, per (base cell,
+/// d, liquid side). Neighbouring interfacial cells share six of the nine columns of their 3x3
+/// blocks, so without it each column is summed up to nine times per direction. A column height
+/// is a function of the field alone, so a cached value is the one column_height would return:
+/// the curvature has the same bits. One cache per thread (no sharing between the threads of the
+/// dynamic schedule); entries of an earlier evaluation are recognised by their stamp, so nothing
+/// is cleared between evaluations.
+class ColumnHeightCache {
+ public:
+  std::optional<double> height(const Field& field, const Eigen::Vector3i& base, int d,
+                               int liquid_side) {
+    const std::size_t entries = 6 * field.grid.cell_count();
+    if (stamp_.size() != entries) {
+      stamp_.assign(entries, 0);
+      value_.assign(entries, 0.0);
+    }
+    const std::size_t key = 6 * field.grid.cell_index(base.x(), base.y(), base.z()) +
+                            2 * static_cast<std::size_t>(d) + (liquid_side > 0 ? 1 : 0);
+    // Stamps: 2 x evaluation with a height, 2 x evaluation + 1 without one.
+    if (stamp_[key] == 2 * field.evaluation) {
+      return value_[key];
+    }
+    if (stamp_[key] == 2 * field.evaluation + 1) {
+      return std::nullopt;
+    }
+    const std::optional<double> found = column_height(field, base, d, liquid_side);
+    stamp_[key] = 2 * field.evaluation + (found ? 0 : 1);
+    value_[key] = found.value_or(0.0);
+    return found;
+  }
+
+ private:
+  std::vector<std::uint64_t> stamp_;
+  std::vector<double> value_;
+};
+
+ColumnHeightCache& thread_column_cache() {
+  thread_local ColumnHeightCache cache;
+  return cache;
+}
+
+/// A number per curvature evaluation, never 0 (the stamp of a fresh cache).
+std::uint64_t next_evaluation() {
+  static std::atomic<std::uint64_t> count{0};
+  return ++count;
+}
+
 BlockHeights block_heights(const Field& field, const Eigen::Vector3i& cell, int d,
                            int liquid_side) {
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
@@ -516,7 +566,7 @@ BlockHeights block_heights(const Field& field, const Eigen::Vector3i& cell, int 
       }
       if (field.open(base)) {
         height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))] =
-            column_height(field, base, d, liquid_side);
+            thread_column_cache().height(field, base, d, liquid_side);
       }
     }
   }
@@ -733,7 +783,7 @@ CurvatureField curvature_with(const mesher::CutCellGrid& grid, const std::vector
   CurvatureField out;
   out.curvature.assign(grid.cell_count(), 0.0);
   out.method.assign(grid.cell_count(), CurvatureMethod::none);
-  const Field field{grid, c, contact, completed};
+  const Field field{grid, c, contact, completed, next_evaluation()};
   const int nx = grid.cells.x(), ny = grid.cells.y(), nz = grid.cells.z();
   auto interfacial = [&](std::size_t n) {
     return grid.open_volume_fraction[n] > 0.0 && c[n] > interface_tolerance &&

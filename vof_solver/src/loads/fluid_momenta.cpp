@@ -4,6 +4,22 @@
 
 namespace sloshkit::vof::detail {
 
+namespace {
+
+/// sum += p and moment += r x p for p = value e_e, component by component. The same bits as the
+/// vector sums: the terms left out are zeros, and adding a zero leaves a sum that starts at +0
+/// unchanged (in round-to-nearest a sum of such terms is never -0).
+void add_axial(int e, double value, const Eigen::Vector3d& r, Eigen::Vector3d& sum,
+               Eigen::Vector3d& moment) {
+  const int t1 = (e + 1) % 3, t2 = (e + 2) % 3;
+  sum[e] += value;
+  // (r x e_e)_t1 = r_t2, (r x e_e)_t2 = -r_t1.
+  moment[t1] += r[t2] * value;
+  moment[t2] -= r[t1] * value;
+}
+
+} // namespace
+
 FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                            const WallCells& walls, const std::vector<double>& cell_mass,
                            const FaceArray& velocity, const Eigen::Vector3d& w) {
@@ -16,9 +32,7 @@ FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& m
           const double face_mass = 0.5 * (cell_mass[face.left] + cell_mass[face.right]);
           const Eigen::Vector3d r = face_centre(grid, e, face.i, face.j, face.k);
           const double uf = u[face.index];
-          const Eigen::Vector3d p = face_mass * (w.cross(r)[e] + uf) * Eigen::Vector3d::Unit(e);
-          momenta.linear += p;
-          momenta.angular += r.cross(p);
+          add_axial(e, face_mass * (w.cross(r)[e] + uf), r, momenta.linear, momenta.angular);
           momenta.kinetic_energy += 0.5 * face_mass * uf * uf;
         },
         /*in_parallel=*/false);
@@ -33,10 +47,8 @@ FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& m
       if (carried == 0.0) {
         continue;
       }
-      const Eigen::Vector3d p = cell_mass[c] * carried / (open_volume * cell_volume) * rigid[e] *
-                                Eigen::Vector3d::Unit(e);
-      momenta.linear += p;
-      momenta.angular += wall_moment_arm(grid, wall, e).cross(p);
+      add_axial(e, cell_mass[c] * carried / (open_volume * cell_volume) * rigid[e],
+                wall_moment_arm(grid, wall, e), momenta.linear, momenta.angular);
     }
   }
   return momenta;

@@ -3,6 +3,8 @@
 
 #include "body_acceleration.hpp"
 
+#include "parallel_copy.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -28,12 +30,15 @@ struct Strides {
   }
 };
 
-// result_f = (C v)_f = -(2 w x (m_L U_L + m_R U_R))_e / (m_L + m_R) on open faces, U_c the cell
-// means of v (closed faces carry 0).
-void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                    const Eigen::Vector3d& two_w, const std::vector<double>& cell_mass,
-                    const Strides& strides, const FaceArray& v,
-                    std::vector<Eigen::Vector3d>& cell_momentum, FaceArray& result) {
+// One pass of the Cayley iteration m <- u + tau C m: (C m)_f = -(2 w x (m_L U_L + m_R U_R))_e /
+// (m_L + m_R) on open faces, U_c the cell means of m (closed faces carry 0), and the update of m
+// in the same loop over the faces (the faces read only the cell momenta of the pass start, so m
+// can be overwritten there). Returns max_f |m_new - m_old| (a max: the same with any thread
+// count).
+double cayley_pass(const mesher::CutCellGrid& grid, const MacGeometry& mac,
+                   const Eigen::Vector3d& two_w, double tau, const std::vector<double>& cell_mass,
+                   const Strides& strides, const FaceArray& velocity,
+                   std::vector<Eigen::Vector3d>& cell_momentum, FaceArray& midpoint) {
   const Eigen::Vector3i& cells = grid.cells;
   cell_momentum.resize(grid.cell_count());
 #pragma omp parallel for schedule(static)
@@ -45,33 +50,39 @@ void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
         for (int d = 0; d < 3; ++d) {
           const auto ud = static_cast<std::size_t>(d);
           const std::size_t lower = grid.face_index(d, i, j, k);
-          u[d] = 0.5 * (v[ud][lower] + v[ud][lower + strides.face[ud]]);
+          u[d] = 0.5 * (midpoint[ud][lower] + midpoint[ud][lower + strides.face[ud]]);
         }
         cell_momentum[c] = cell_mass[c] * u; // m_c U_c (0 in closed cells)
       }
     }
   }
+  double change = 0.0;
   for (int e = 0; e < 3; ++e) {
     const auto ue = static_cast<std::size_t>(e);
-    result[ue].resize(grid.face_count(e));
     const Eigen::Vector3i n = grid.face_extent(e);
-#pragma omp parallel for schedule(static)
+    std::vector<double>& m = midpoint[ue];
+    const std::vector<double>& u = velocity[ue];
+#pragma omp parallel for schedule(static) reduction(max : change)
     for (int k = 0; k < n.z(); ++k) {
       for (int j = 0; j < n.y(); ++j) {
         for (int i = 0; i < n.x(); ++i) {
           const std::size_t f = grid.face_index(e, i, j, k);
-          if (!mac.open[ue][f]) {
-            result[ue][f] = 0.0;
-            continue;
+          double next = 0.0;
+          if (mac.open[ue][f]) {
+            const std::size_t right = grid.cell_index(i, j, k);
+            const std::size_t left = right - strides.cell[ue];
+            const Eigen::Vector3d momentum = cell_momentum[left] + cell_momentum[right];
+            const double coriolis =
+                -two_w.cross(momentum)[e] / (cell_mass[left] + cell_mass[right]);
+            next = u[f] + tau * coriolis;
           }
-          const std::size_t right = grid.cell_index(i, j, k);
-          const std::size_t left = right - strides.cell[ue];
-          const Eigen::Vector3d momentum = cell_momentum[left] + cell_momentum[right];
-          result[ue][f] = -two_w.cross(momentum)[e] / (cell_mass[left] + cell_mass[right]);
+          change = std::max(change, std::abs(next - m[f]));
+          m[f] = next;
         }
       }
     }
   }
+  return change;
 }
 
 } // namespace
@@ -79,7 +90,7 @@ void apply_coriolis(const mesher::CutCellGrid& grid, const MacGeometry& mac,
 void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                                     const FrameMotion& frame, const FaceArray& velocity,
                                     const std::vector<double>& cell_mass, double dt,
-                                    FaceArray& acceleration) {
+                                    FaceArray& acceleration, FaceArray* position_part) {
   // Without rotation a(x) is the uniform g - a_O (the same bits as position_acceleration).
   const bool uniform = frame.angular_velocity.squaredNorm() == 0.0 &&
                        frame.angular_acceleration.squaredNorm() == 0.0;
@@ -103,6 +114,12 @@ void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGe
         },
         closed);
   }
+  if (position_part != nullptr) {
+    for (int e = 0; e < 3; ++e) {
+      const auto ue = static_cast<std::size_t>(e);
+      parallel_copy(acceleration[ue], (*position_part)[ue]);
+    }
+  }
   const double spin = frame.angular_velocity.norm();
   if (!(spin > 0.0)) {
     return;
@@ -122,22 +139,10 @@ void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGe
   const Strides strides(grid);
   std::vector<Eigen::Vector3d> cell_momentum;
   FaceArray midpoint = velocity;
-  FaceArray coriolis;
   constexpr int max_passes = 100;
   for (int pass = 0;; ++pass) {
-    apply_coriolis(grid, mac, two_w, cell_mass, strides, midpoint, cell_momentum, coriolis);
-    double change = 0.0; // a max: the same with any thread count
-    for (int e = 0; e < 3; ++e) {
-      const auto ue = static_cast<std::size_t>(e);
-      const auto count = static_cast<std::ptrdiff_t>(coriolis[ue].size());
-#pragma omp parallel for schedule(static) reduction(max : change)
-      for (std::ptrdiff_t m = 0; m < count; ++m) {
-        const auto f = static_cast<std::size_t>(m);
-        const double next = mac.open[ue][f] ? velocity[ue][f] + tau * coriolis[ue][f] : 0.0;
-        change = std::max(change, std::abs(next - midpoint[ue][f]));
-        midpoint[ue][f] = next;
-      }
-    }
+    const double change =
+        cayley_pass(grid, mac, two_w, tau, cell_mass, strides, velocity, cell_momentum, midpoint);
     if (change <= 4e-16 * scale) {
       break;
     }

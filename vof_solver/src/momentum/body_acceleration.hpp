@@ -40,11 +40,13 @@ inline Eigen::Vector3d position_acceleration(const FrameMotion& frame, const Eig
 /// Normal component on every open face (0 on wall faces), m/s^2, of the position part of a at the
 /// face centre plus the Coriolis increment (u^+ - u^n) / dt of the Cayley step above, from the
 /// step-start velocity `velocity` and cell masses `cell_mass` (kg). Throws std::invalid_argument
-/// for |w| dt >= 0.5 (a rotation of the frame by more than half a radian per step).
+/// for |w| dt >= 0.5 (a rotation of the frame by more than half a radian per step). With
+/// `position_part`, that holds the position part alone afterwards (the loads take the Coriolis
+/// part as the difference, without evaluating a(r) on every face again).
 void compute_face_body_acceleration(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                                     const FrameMotion& frame, const FaceArray& velocity,
                                     const std::vector<double>& cell_mass, double dt,
-                                    FaceArray& acceleration);
+                                    FaceArray& acceleration, FaceArray* position_part = nullptr);
 
 /// max over the grid's bounding box of |g - a_O - w' x r - w x (w x r)|, m/s^2 (corners bound it).
 double max_position_acceleration(const mesher::CutCellGrid& grid, const FrameMotion& frame);

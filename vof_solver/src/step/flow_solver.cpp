@@ -110,6 +110,7 @@ struct FlowSolver::Impl {
   FaceArray velocity;           ///< u~, then u*, then u^{n+1}
   FaceArray viscous_force;
   FaceArray acceleration;
+  FaceArray position_acceleration; ///< the position part of `acceleration` (no Coriolis)
   FaceArray capillary;
   FaceArray beta;
   FaceArray edge_viscosity;
@@ -175,7 +176,7 @@ struct FlowSolver::Impl {
                          double& seconds) {
     const detail::ScopedTimer timer(seconds);
     detail::compute_face_body_acceleration(grid, mac, frame, state.face_velocity, mass_n, dt,
-                                           acceleration);
+                                           acceleration, &position_acceleration);
   }
 
   // 5. c^{n+1}, M^{n+1} and u~ from copies of c^n, u^n.
@@ -264,8 +265,8 @@ struct FlowSolver::Impl {
     const detail::ScopedTimer timer(report.seconds.properties);
     const double dt = report.dt;
     report.fluid_momentum = detail::total_momentum(grid, face_mass_np1, velocity);
-    report.body_force =
-        detail::total_body_force(grid, mac, frame, mass_np1, face_mass_np1, acceleration);
+    report.body_force = detail::total_body_force(grid, mac, frame, mass_np1, face_mass_np1,
+                                                 acceleration, position_acceleration);
     report.momentum_balance_force =
         report.body_force - (report.fluid_momentum - start.momentum) / dt;
     report.wall_loads =

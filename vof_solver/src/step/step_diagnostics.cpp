@@ -104,7 +104,8 @@ std::string find_bad_value(const mesher::CutCellGrid& grid, const std::vector<do
 
 Eigen::Vector3d total_body_force(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                                  const FrameMotion& frame, const std::vector<double>& cell_mass,
-                                 const FaceArray& face_mass, const FaceArray& acceleration) {
+                                 const FaceArray& face_mass, const FaceArray& acceleration,
+                                 const FaceArray& position_part) {
   Eigen::Vector3d body_force = Eigen::Vector3d::Zero();
   const Eigen::Vector3i& cells = grid.cells;
   if (frame.angular_velocity.squaredNorm() == 0.0 &&
@@ -135,9 +136,7 @@ Eigen::Vector3d total_body_force(const mesher::CutCellGrid& grid, const MacGeome
       const auto ue = static_cast<std::size_t>(e);
       std::vector<double> face_slab(static_cast<std::size_t>(grid.face_extent(e).z()), 0.0);
       for_each_open_face(grid, mac, e, [&](const OpenFace& face) {
-        const double coriolis =
-            acceleration[ue][face.index] -
-            position_acceleration(frame, face_centre(grid, e, face.i, face.j, face.k))[e];
+        const double coriolis = acceleration[ue][face.index] - position_part[ue][face.index];
         face_slab[static_cast<std::size_t>(face.k)] += face_mass[ue][face.index] * coriolis;
       });
       body_force[e] = ordered_sum(face_slab, body_force[e]);

@@ -26,10 +26,12 @@ std::string find_bad_value(const mesher::CutCellGrid& grid, const std::vector<do
                            double max_velocity);
 
 /// F_body as above, N: `cell_mass` and `face_mass` of c^{n+1}, `acceleration` the face body
-/// accelerations of the step.
+/// accelerations of the step and `position_part` their position part
+/// (compute_face_body_acceleration), whose difference is the Coriolis part.
 Eigen::Vector3d total_body_force(const mesher::CutCellGrid& grid, const MacGeometry& mac,
                                  const FrameMotion& frame, const std::vector<double>& cell_mass,
-                                 const FaceArray& face_mass, const FaceArray& acceleration);
+                                 const FaceArray& face_mass, const FaceArray& acceleration,
+                                 const FaceArray& position_part);
 
 struct KineticSummary {
   double kinetic_energy = 0.0; ///< J
