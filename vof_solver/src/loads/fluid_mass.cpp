@@ -27,6 +27,9 @@ FluidMassProperties fluid_mass_properties(const mesher::CutCellGrid& grid,
     for (int j = 0; j < grid.cells.y(); ++j) {
       for (int i = 0; i < grid.cells.x(); ++i) {
         const double m = cell_mass[grid.cell_index(i, j, k)];
+        if (m == 0.0) {
+          continue; // a closed cell: its terms are zeros, which leave the sums unchanged
+        }
         const Eigen::Vector3d r = grid.cell_centre(i, j, k);
         p.mass += m;
         first_moment += m * r;

@@ -46,13 +46,16 @@ double cayley_pass(const mesher::CutCellGrid& grid, const MacGeometry& mac,
     for (int j = 0; j < cells.y(); ++j) {
       for (int i = 0; i < cells.x(); ++i) {
         const std::size_t c = grid.cell_index(i, j, k);
+        if (!(grid.open_volume_fraction[c] > 0.0)) {
+          continue; // no open face reads a closed cell
+        }
         Eigen::Vector3d u = Eigen::Vector3d::Zero();
         for (int d = 0; d < 3; ++d) {
           const auto ud = static_cast<std::size_t>(d);
           const std::size_t lower = grid.face_index(d, i, j, k);
           u[d] = 0.5 * (midpoint[ud][lower] + midpoint[ud][lower + strides.face[ud]]);
         }
-        cell_momentum[c] = cell_mass[c] * u; // m_c U_c (0 in closed cells)
+        cell_momentum[c] = cell_mass[c] * u; // m_c U_c
       }
     }
   }
