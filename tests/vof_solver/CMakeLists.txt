@@ -44,6 +44,9 @@ sloshkit_add_test(NAME ns_frame_test SOURCES ns_frame_test.cpp LIBS sloshkit::vo
   LABELS validation)
 sloshkit_add_test(NAME curvature_sphere_test SOURCES curvature_sphere_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+# Both faces of a thin tilted sheet flat to round-off (columns read from either liquid side).
+sloshkit_add_test(NAME curvature_thin_sheet_test SOURCES curvature_thin_sheet_test.cpp
+  LIBS sloshkit::vof_solver LABELS unit)
 sloshkit_add_test(NAME plic_interface_vtk_test SOURCES plic_interface_vtk_test.cpp
   LIBS sloshkit::vof_solver LABELS unit)
 sloshkit_add_test(NAME plic_accuracy_test SOURCES plic_accuracy_test.cpp LIBS sloshkit::vof_solver
