@@ -4,7 +4,7 @@
 // timing is held out. The four-coefficient fit is of the same model class as the data, so it must
 // recover the coefficients and reproduce the held-out torque up to the difference between the two
 // discretisations (see kHeldOutNrmseBound). Also: the report files, a resumed campaign that runs
-// nothing again, and bad plans (exit 2, file:line:column and key).
+// nothing again, and bad plans or base cases (exit 2, file:line:column and key).
 #include "campaign/campaign.hpp"
 #include "campaign/plan.hpp"
 #include "support/run_slosh.hpp"
@@ -303,4 +303,18 @@ TEST(Campaign, BadPlanExitsWithStatus2NamingFileAndKey) {
   EXPECT_EQ(model.exit_code, 2);
   EXPECT_NE(model.err.find("plan.toml:2:31: models: 'narx9' is not a model"), std::string::npos)
       << model.err;
+
+  // A base case whose total centre of mass is not at O: the coupled check of the models turns the
+  // body about O, so the campaign refuses it before running anything.
+  write_plan(plan, kManoeuvres);
+  const fs::path base_case = scratch.path() / "base" / "case.toml";
+  std::string text = read_file(base_case);
+  const std::string section = "[spacecraft]\n";
+  text.insert(text.find(section) + section.size(), "dry_com_offset = [0.0, -0.0141, 0.0]\n");
+  write_file(base_case, text);
+  const CommandResult offset = run_slosh({"campaign", plan.string(), "--dry-run"});
+  EXPECT_EQ(offset.exit_code, 2) << offset.output();
+  EXPECT_NE(offset.err.find("case.toml:38:18: spacecraft.dry_com_offset = [0, -0.0141, 0] m"),
+            std::string::npos)
+      << offset.err;
 }

@@ -110,10 +110,28 @@ Spacecraft spacecraft_of(const Case& base) {
   return s;
 }
 
+// The coupled check integrates the rigid body about O as the total centre of mass (c = 0 in
+// docs/rigid_body.md, eq. 3). With the dry centre of mass placed elsewhere it would leave out
+// c x a_O and turn the body about the wrong point, so such a base case is refused rather than
+// checked against the wrong spacecraft.
+void check_centre_of_mass_at_origin(const Case& base) {
+  if (base.spacecraft.dry_com_offset) {
+    const Eigen::Vector3d& r = *base.spacecraft.dry_com_offset;
+    std::ostringstream value;
+    value << "[" << r.x() << ", " << r.y() << ", " << r.z() << "] m";
+    throw InputError(key_location(base, "spacecraft.dry_com_offset") +
+                     ": spacecraft.dry_com_offset = " + value.str() +
+                     " in the campaign's base case; the campaign's coupled check of each model "
+                     "turns the spacecraft about its total centre of mass at O; allowed: no "
+                     "dry_com_offset (the dry centre of mass placed so that O is the wet one)");
+  }
+}
+
 } // namespace
 
 CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, std::ostream& out) {
   const Case base = load_case(plan.base);
+  check_centre_of_mass_at_origin(base);
   if (options.dry_run) {
     // The cases are generated into a scratch directory and read by the case loader, so a dry run
     // reports every error the real run would, and writes nothing where the plan points.
