@@ -181,7 +181,7 @@ campaign::ModelResult scored(const std::string& name, double worst_nrmse, bool b
   return m;
 }
 
-TEST(CampaignRecommendation, NoModelWithoutSkillOrUnstableInTheLoopIsRecommended) {
+TEST(CampaignRecommendation, NoModelWithoutSkillUnstableInTheLoopOrOnTheMassBoundIsRecommended) {
   // Skill: the smallest worst-case NRMSE among the models stable in the loop.
   campaign::Recommendation r = campaign::recommend(
       {scored("narx", 0.1, false), scored("dmdc", 0.4, true), scored("sindy", 0.6, true)});
@@ -196,6 +196,13 @@ TEST(CampaignRecommendation, NoModelWithoutSkillOrUnstableInTheLoopIsRecommended
   EXPECT_DOUBLE_EQ(r.worst_nrmse, 1.49);
   EXPECT_EQ(campaign::recommended_model({scored("narx", 1.0, true)}), "");
   EXPECT_EQ(campaign::recommended_model({scored("narx", 0.999, true)}), "narx");
+  // A spring-mass fit whose slosh mass ends on the liquid's mass is not a physical model, however
+  // well it scores.
+  campaign::ModelResult on_bound = scored("spring_mass", 0.3, true);
+  on_bound.slosh_mass_on_bound = true;
+  r = campaign::recommend({on_bound, scored("nonlinear_emm", 0.9, true)});
+  EXPECT_EQ(r.model, "nonlinear_emm");
+  EXPECT_EQ(campaign::recommended_model({on_bound}), "");
 }
 
 } // namespace

@@ -260,16 +260,24 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
                                " (>= " + number_text(kNoSkillNrmse, 2) + ", no skill)" + see);
     }
     std::string unstable;
+    std::string on_bound;
     for (const ModelResult& m : results.models) {
       if (unstable_in_loop(m)) {
         unstable += (unstable.empty() ? "" : ", ") + m.model;
       }
+      if (m.slosh_mass_on_bound) {
+        on_bound += (on_bound.empty() ? "" : ", ") + m.model;
+      }
+    }
+    std::string reasons = failures;
+    if (!unstable.empty()) {
+      reasons += (reasons.empty() ? "" : "; ") + unstable + " unstable in the loop";
+    }
+    if (!on_bound.empty()) {
+      reasons += (reasons.empty() ? "" : "; ") + on_bound + " with the slosh mass on the liquid's";
     }
     throw std::runtime_error(
-        "campaign: no model fitted and predicted the held-out manoeuvres: " + failures +
-        (unstable.empty() ? ""
-                          : (failures.empty() ? "" : "; ") + unstable + " unstable in the loop") +
-        see);
+        "campaign: no model fitted and predicted the held-out manoeuvres: " + reasons + see);
   }
   return CampaignStatus::reported;
 }

@@ -610,6 +610,7 @@ ModelResult fit_and_score(const std::string& model, const std::vector<ManoeuvreH
     }
     tables << ".\n\n";
     if (fit.slosh_mass_on_bound) {
+      result.slosh_mass_on_bound = true;
       result.notes.push_back(model + " axis " + axis + ": the slosh mass (" +
                              number_text(fit.slosh_mass + fit.second_mode.slosh_mass, 6) +
                              " kg) ends on its bound, the liquid's " +

@@ -75,6 +75,9 @@ struct ModelResult {
   std::string model;
   std::vector<std::string> failures; ///< fits that did not converge or are degenerate
   std::vector<std::string> notes;    ///< e.g. a slosh mass that ends on its bound
+  /// The fitted slosh mass of some axis ends on the liquid's mass: the data ask for more liquid
+  /// than the tank holds, so the model is not a physical one and is not recommended.
+  bool slosh_mass_on_bound = false;
   std::string coefficients_markdown; ///< tables of the fitted coefficients with standard errors
   std::string model_file_name;       ///< empty: no model file (a failed fit writes none)
   std::string model_file_text;

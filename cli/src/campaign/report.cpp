@@ -88,7 +88,8 @@ std::string recommendation_text(const std::vector<ModelResult>& models) {
   if (!r.model.empty()) {
     text << "`" << r.model << "` (smallest worst-case held-out NRMSE, "
          << number_text(r.worst_nrmse, 4)
-         << ", among the models that fitted and stay bounded in the coupled run), model file `"
+         << ", among the models that fitted with a slosh mass the tank holds and stay bounded "
+            "in the coupled run), model file `"
          << model_file_name(r.model) << "`.";
   } else if (!r.least_bad.empty()) {
     text << "none. No model reproduces the held-out CFD loads: the least bad, `" << r.least_bad
@@ -96,10 +97,15 @@ std::string recommendation_text(const std::vector<ModelResult>& models) {
          << " (>= " << number_text(kNoSkillNrmse, 2)
          << ": no better than predicting zero torque on that manoeuvre).";
   } else {
-    text << "none (every model failed or is unstable in the coupled run).";
+    text << "none (every model failed, needs more slosh mass than the tank holds or is unstable "
+            "in the coupled run).";
   }
   text << "\n\n";
   for (const ModelResult& m : models) {
+    if (m.slosh_mass_on_bound) {
+      text << "`" << m.model
+           << "` is not recommended: its slosh mass ends on the liquid's mass (see its notes).\n\n";
+    }
     for (const CoupledRun& run : m.coupled) {
       if (!run.bounded) {
         text << "`" << m.model << "` is not recommended: unstable in the loop (its coupled run of '"
@@ -217,7 +223,7 @@ Recommendation recommend(const std::vector<ModelResult>& models) {
   double best_nrmse = std::numeric_limits<double>::infinity();
   for (const ModelResult& m : models) {
     if (m.failures.empty() && !m.held_out.empty() && !unstable_in_loop(m) &&
-        worst_held_out_nrmse(m) < best_nrmse) {
+        !m.slosh_mass_on_bound && worst_held_out_nrmse(m) < best_nrmse) {
       best_nrmse = worst_held_out_nrmse(m);
       best = m.model;
     }
