@@ -274,7 +274,8 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
       reasons += (reasons.empty() ? "" : "; ") + unstable + " unstable in the loop";
     }
     if (!on_bound.empty()) {
-      reasons += (reasons.empty() ? "" : "; ") + on_bound + " with the slosh mass on the liquid's";
+      reasons +=
+          (reasons.empty() ? "" : "; ") + on_bound + " with a slosh mass on the liquid's bound";
     }
     throw std::runtime_error(
         "campaign: no model fitted and predicted the held-out manoeuvres: " + reasons + see);
