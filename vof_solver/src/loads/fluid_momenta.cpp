@@ -26,16 +26,21 @@ FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& m
   FluidMomenta momenta;
   for (int e = 0; e < 3; ++e) {
     const std::vector<double>& u = velocity[static_cast<std::size_t>(e)];
-    for_each_open_face(
-        grid, mac, e,
-        [&](const OpenFace& face) {
-          const double face_mass = 0.5 * (cell_mass[face.left] + cell_mass[face.right]);
-          const Eigen::Vector3d r = face_centre(grid, e, face.i, face.j, face.k);
-          const double uf = u[face.index];
-          add_axial(e, face_mass * (w.cross(r)[e] + uf), r, momenta.linear, momenta.angular);
-          momenta.kinetic_energy += 0.5 * face_mass * uf * uf;
-        },
-        /*in_parallel=*/false);
+    // Per k slab in parallel, the slabs then added in order: the same bits with any thread count.
+    std::vector<FluidMomenta> slab(static_cast<std::size_t>(grid.face_extent(e).z()));
+    for_each_open_face(grid, mac, e, [&](const OpenFace& face) {
+      const double face_mass = 0.5 * (cell_mass[face.left] + cell_mass[face.right]);
+      const Eigen::Vector3d r = face_centre(grid, e, face.i, face.j, face.k);
+      const double uf = u[face.index];
+      FluidMomenta& part = slab[static_cast<std::size_t>(face.k)];
+      add_axial(e, face_mass * (w.cross(r)[e] + uf), r, part.linear, part.angular);
+      part.kinetic_energy += 0.5 * face_mass * uf * uf;
+    });
+    for (const FluidMomenta& part : slab) {
+      momenta.linear += part.linear;
+      momenta.angular += part.angular;
+      momenta.kinetic_energy += part.kinetic_energy;
+    }
   }
   const double cell_volume = grid.cell_volume();
   for (const WallCell& wall : walls.cells) {
