@@ -31,17 +31,12 @@ sloshkit_add_test(NAME coupling_slosh_run_cfd_test SOURCES slosh_run_cfd_test.cp
 sloshkit_add_test(NAME coupling_pad_pressure_test SOURCES pad_pressure_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
 
-# CFD in the loop against analytic answers on zero-g tanks (docs/benchmarks.md 4.3, 4.4):
-# the steady-spin force and the box slosh frequency in the default suite (7 s CPU); the cylinder
-# slosh frequency (6 s CPU) as `long` while it fails on the 90 deg contact angle on cut walls
-# (docs/coupling.md, "Validation of the CFD plant in the loop").
-foreach(variant validation long)
-  set(name coupling_cfd_loop_${variant}_test)
-  sloshkit_add_test(NAME ${name} SOURCES cfd_loop_validation_test.cpp
-    LIBS sloshkit::coupling sloshkit::identify LABELS ${variant})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/vof_solver)
-endforeach()
-target_compile_definitions(coupling_cfd_loop_long_test PRIVATE SLOSHKIT_CFD_LOOP_LONG)
+# CFD in the loop against analytic answers on zero-g tanks (docs/benchmarks.md 4.3, 4.4): the
+# steady-spin force and the box and cylinder slosh frequencies (20 s CPU).
+sloshkit_add_test(NAME coupling_cfd_loop_validation_test SOURCES cfd_loop_validation_test.cpp
+  LIBS sloshkit::coupling sloshkit::identify LABELS validation)
+target_include_directories(coupling_cfd_loop_validation_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/vof_solver)
 
 # The nonlinear EMM plant in the loop against identify's simulation of the same model.
 sloshkit_add_test(NAME coupling_nonlinear_emm_plant_test SOURCES nonlinear_emm_plant_test.cpp

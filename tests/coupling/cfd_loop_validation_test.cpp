@@ -50,7 +50,6 @@ std::unique_ptr<CfdPlant> make_plant(const mesher::CutCellGrid& grid, std::vecto
   return std::make_unique<CfdPlant>(vof::FlowSolver(grid, fluids, options), std::move(liquid));
 }
 
-#ifndef SLOSHKIT_CFD_LOOP_LONG
 TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
   const test::CylinderTank tank = spin_tank();
   const mesher::CutCellGrid grid = tank.grid();
@@ -73,10 +72,12 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
     balance_force.push_back(cfd.last_mean_loads().force);
   });
   const double dt = config.time_step;
-  double worst = 0.0;          // |F_wall + m a_c| / (m w^2 r_perp), max over steps
-  double worst_plain = 0.0;    // |F_wall + m w x (w x r_c)| / (m w^2 r_perp)
-  double worst_relative = 0.0; // |m (2 w x r_c' + r_c'')| / (m w^2 r_perp)
-  double worst_balance = 0.0;  // the momentum-balance estimate against m a_c
+  double worst = 0.0;                  // |F_wall + m a_c|_xy / (m w^2 r_perp), max over steps
+  double worst_axial = 0.0;            // the same along the tank's axis z (printed)
+  double worst_plain = 0.0;            // |F_wall + m w x (w x r_c)| / (m w^2 r_perp)
+  double worst_relative = 0.0;         // |m (2 w x r_c' + r_c'')| / (m w^2 r_perp)
+  double worst_lateral_relative = 0.0; // its x, y part
+  double worst_balance = 0.0;          // the momentum-balance estimate against m a_c
   double centripetal = 0.0;
   for (std::size_t n = 2; n + 1 < centre.size(); ++n) {
     // Means over step n, [t_n-1, t_n], as the loads are: w x (w x r_c) at the mean r_c, r_c' as
@@ -89,9 +90,12 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
     const Eigen::Vector3d relative = mass * (2.0 * spin.cross(rate) + acceleration);
     const double scale = centripetal_force.norm();
     centripetal = scale;
-    worst = std::max(worst, (wall_force[n] + centripetal_force + relative).norm() / scale);
+    const Eigen::Vector3d error = wall_force[n] + centripetal_force + relative;
+    worst = std::max(worst, error.head<2>().norm() / scale);
+    worst_axial = std::max(worst_axial, std::abs(error.z()) / scale);
     worst_plain = std::max(worst_plain, (wall_force[n] + centripetal_force).norm() / scale);
     worst_relative = std::max(worst_relative, relative.norm() / scale);
+    worst_lateral_relative = std::max(worst_lateral_relative, relative.head<2>().norm() / scale);
     worst_balance =
         std::max(worst_balance, (balance_force[n] + centripetal_force + relative).norm() / scale);
   }
@@ -103,22 +107,27 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
   // pressure offset over the half cell. The relative terms are measured from r_c, not from the
   // loads; 1e-9 is the round-off of a rigid state (Poisson solve to 1e-11 relative). The steady
   // phase must be steady: the relative terms a small part of the load (< 5 %).
+  // The bound is asserted across the axis (x, y), where the relative motion is the lateral slosh
+  // of the whole liquid. Along the axis the relative motion is the axisymmetric mode of the
+  // meniscus, whose motion sits at the surface and the contact line (the wall band itself), so
+  // the band fraction of the volume does not bound it: the wall force does not follow it (docs/
+  // coupling.md, "Steady spin"); it is printed, and the plain check below covers all components.
   const double band = 0.5 * (tank.radius / tank.cells_per_radius) * tank.wetted_area_per_volume();
-  const double tolerance = 2.0 * band * worst_relative + 1e-9;
+  const double tolerance = 2.0 * band * worst_lateral_relative + 1e-9;
   std::printf("steady spin 0.3 rad/s, fluid %.4f kg at %.4f m from the axis, 1 s: centripetal "
               "force %.4e N, relative terms m |2 w x r_c' + r_c''| up to %.3e of it (tolerance "
-              "5e-2); measured max |F_wall + m a_c| / (m w^2 r) %.3e, tolerance 2 band x "
-              "relative = 2 x %.3f x %.3e = %.3e; without the relative terms %.3e, tolerance "
-              "%.3e; the momentum-balance loads %.3e (not asserted)\n",
+              "5e-2), across the axis %.3e; measured max |F_wall + m a_c|_xy / (m w^2 r) %.3e, "
+              "tolerance 2 band x relative_xy = 2 x %.3f x %.3e = %.3e; along the axis %.3e (not "
+              "asserted); without the relative terms %.3e, tolerance %.3e; the momentum-balance "
+              "loads %.3e (not asserted)\n",
               mass, std::hypot(frozen.centre.x(), frozen.centre.z()), centripetal, worst_relative,
-              worst, band, worst_relative, tolerance, worst_plain, worst_relative + tolerance,
-              worst_balance);
+              worst_lateral_relative, worst, band, worst_lateral_relative, tolerance, worst_axial,
+              worst_plain, worst_relative + tolerance, worst_balance);
   EXPECT_LT(worst_relative, 5e-2);
   EXPECT_LT(worst, tolerance);
   EXPECT_LT(worst_plain, worst_relative + tolerance);
 }
 
-#endif
 
 // A rest-to-rest slew about y, then the tank at rest: w' = +alpha for half the analytic period,
 // then -alpha for half a period, so the liquid, 0.255 m below O, sees a lateral acceleration
@@ -187,7 +196,6 @@ void check_slosh_frequency_after_a_slew(const char* what, const mesher::CutCellG
   EXPECT_LT(error, 3e-2);
 }
 
-#ifndef SLOSHKIT_CFD_LOOP_LONG
 TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequencyOfABox) {
   // A square box, 90 mm wide (L), water to d = 90 mm, walls on grid faces (no cut cells), 16 cells
   // across: the first lateral mode cos(k x'), k = pi / L, omega^2 = sigma k^3 / rho tanh(k d)
@@ -208,7 +216,6 @@ TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequencyOfABox) {
       (2.0 * pi);
   check_slosh_frequency_after_a_slew("box 90 mm", grid, liquid, exact);
 }
-#else
 TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequencyOfACylinder) {
   // The cylinder tank: omega^2 = sigma xi^3 / (rho R^3) tanh(xi h / R), xi = 1.8412.
   const test::CylinderTank tank = spin_tank();
@@ -220,7 +227,6 @@ TEST(CfdLoop, SlewThenRestSloshesAtTheCapillaryFrequencyOfACylinder) {
   const mesher::CutCellGrid grid = tank.grid();
   check_slosh_frequency_after_a_slew("cylinder R = 45 mm", grid, tank.flat_liquid(grid), exact);
 }
-#endif
 
 } // namespace
 } // namespace sloshkit::coupling

@@ -109,6 +109,8 @@ sloshkit_add_test(NAME st_contact_spicesat_long_test SOURCES st_contact_spicesat
   LIBS sloshkit::vof_solver LABELS long TIMEOUT 6000)
 sloshkit_add_test(NAME st_zero_g_energy_test SOURCES st_zero_g_energy_test.cpp
   LIBS sloshkit::vof_solver LABELS validation)
+sloshkit_add_test(NAME st_ninety_degree_cut_wall_test SOURCES st_ninety_degree_cut_wall_test.cpp
+  LIBS sloshkit::vof_solver LABELS unit)
 sloshkit_add_test(NAME st_cut_wall_curvature_test SOURCES st_cut_wall_curvature_test.cpp
   LIBS sloshkit::vof_solver LABELS unit)
 

@@ -5,11 +5,11 @@
 // antisymmetric one has
 //
 //   omega_1^2 = sigma xi^3 / (rho R^3) tanh(xi h / R),  xi = 1.8412 (J1'(xi) = 0),
-//   f_1 = 0.3555 Hz for sigma = 0.072 N/m.
+//   f_1 = 0.3536 Hz for sigma = 0.072 N/m (0.3555 Hz for the 0.0728 N/m of docs/benchmarks.md).
 //
 // Started from eta = a J1(xi r / R) cos(phi), a = 0.1 R, the liquid centroid x_c(t) follows
 // a cos(omega t); the period is the time between its first and third zero crossings. The 90 deg
-// ghost heights give the free contact line the theory assumes. Tolerance 3 %
+// mirror ghost heights on the cut wall give the free contact line the theory assumes. Tolerance 3 %
 // (docs/contact_angle.md); the discrete mode is slower by the O(h^2) curvature error and the
 // inertia of the air (0.1 %). Default suite R/h = 8; SLOSHKIT_ST_LONG R/h = 16.
 

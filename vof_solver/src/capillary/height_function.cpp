@@ -641,6 +641,233 @@ void add_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
   }
 }
 
+/// A wall plane in the coordinates of a height block: cell units from the middle column's centre.
+struct BlockWall {
+  Eigen::Vector2d point;    ///< where the wall crosses the level of the middle height, (t1, t2)
+  Eigen::Vector2d normal;   ///< unit, the wall normal projected on (t1, t2), out of the fluid
+  double rise_per_distance; ///< n_wd / |n_wt|: the 90 degree slope of H along `normal`
+};
+
+/// The wall patch of the cut cells at the (nominal) column bases `bases` (area-weighted mean) in
+/// block coordinates, if it meets the columns at a usable angle (|n_wt| >= 1/2; a wall facing the
+/// columns has no 90 degree crossing in this direction). A base outside the grid box stands for
+/// its mirror image in the box (mirrored_into_box), whose patch is reflected back across the box
+/// face.
+std::optional<BlockWall> block_wall(const Field& field, const Eigen::Vector3i& cell, int d,
+                                    double middle_height,
+                                    const FixedList<Eigen::Vector3i, 8>& bases) {
+  const mesher::CutCellGrid& grid = field.grid;
+  Eigen::Vector3d area_normal = Eigen::Vector3d::Zero();
+  Eigen::Vector3d area_centroid = Eigen::Vector3d::Zero();
+  double area = 0.0;
+  for (const Eigen::Vector3i& base : bases) {
+    const Eigen::Vector3i real = mirrored_into_box(grid, base);
+    const std::size_t n = grid.cell_index(real.x(), real.y(), real.z());
+    Eigen::Vector3d normal = grid.wall_normal[n];
+    Eigen::Vector3d centroid = grid.wall_centroid[n];
+    for (int e = 0; e < 3; ++e) {
+      if (real[e] != base[e]) {
+        const double face = grid.origin[e] + (base[e] < 0 ? 0.0 : grid.cells[e] * grid.spacing);
+        normal[e] = -normal[e];
+        centroid[e] = 2.0 * face - centroid[e];
+      }
+    }
+    area_normal += grid.wall_area[n] * normal;
+    area_centroid += grid.wall_area[n] * centroid;
+    area += grid.wall_area[n];
+  }
+  if (!(area > 0.0)) {
+    return std::nullopt;
+  }
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  const Eigen::Vector3d wall_normal = area_normal.normalized();
+  const Eigen::Vector2d tangential(wall_normal[t1], wall_normal[t2]);
+  if (tangential.norm() < 0.5) {
+    return std::nullopt;
+  }
+  const Eigen::Vector3d centre =
+      grid.origin + grid.spacing * (cell.cast<double>().array() + 0.5).matrix();
+  const Eigen::Vector3d point = (area_centroid / area - centre) / grid.spacing;
+  const Eigen::Vector2d normal = tangential.normalized();
+  const double rise = wall_normal[d] / tangential.norm();
+  // n_w . (x - p) = 0 at x_d = H: the line moves by -rise (H - p_d) along `normal`.
+  return BlockWall{Eigen::Vector2d(point[t1], point[t2]) -
+                       rise * (middle_height - point[d]) * normal,
+                   normal, rise};
+}
+
+/// Centroid (block coordinates) of the part of the column footprint at offset o, the unit square
+/// around it, on the fluid side of `wall`: the point a cut column's height belongs to, since it is
+/// the mean interface height over that part. The square's centre if the part is empty.
+Eigen::Vector2d footprint_centroid(const Eigen::Vector2d& o, const BlockWall& wall) {
+  FixedList<Eigen::Vector2d, 8> clipped;
+  const std::array<Eigen::Vector2d, 4> square{
+      o + Eigen::Vector2d(-0.5, -0.5), o + Eigen::Vector2d(0.5, -0.5),
+      o + Eigen::Vector2d(0.5, 0.5), o + Eigen::Vector2d(-0.5, 0.5)};
+  auto side = [&](const Eigen::Vector2d& x) { return wall.normal.dot(x - wall.point); };
+  for (std::size_t v = 0; v < square.size(); ++v) {
+    const Eigen::Vector2d& a = square[v];
+    const Eigen::Vector2d& b = square[(v + 1) % square.size()];
+    const double sa = side(a), sb = side(b);
+    if (sa <= 0.0) {
+      clipped.push_back(a);
+    }
+    if ((sa < 0.0) != (sb < 0.0) && sa != sb) {
+      clipped.push_back(a + sa / (sa - sb) * (b - a));
+    }
+  }
+  double area = 0.0;
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  for (std::size_t v = 0; v < clipped.size(); ++v) {
+    const Eigen::Vector2d& a = clipped[v];
+    const Eigen::Vector2d& b = clipped[(v + 1) % clipped.size()];
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    area += 0.5 * cross;
+    moment += cross * (a + b) / 6.0;
+  }
+  return area > 1e-12 ? Eigen::Vector2d(moment / area) : o;
+}
+
+/// At 90 degrees on cut walls (the plain curvature), the heights of a block missing across the
+/// wall (closed columns) are the mirror image of the interface: the height at the column's
+/// reflection across the wall line, plus the rise the contact condition imposes. n . n_w = 0 with
+/// n ~ (-grad H, 1) reads grad H . m = n_wd / |n_wt| (m the wall normal projected on the block's
+/// plane, BlockWall), so
+///   H(x_o) = H(x_m) + 2 delta n_wd / |n_wt|,  x_m = x_o - 2 delta m,  delta = m . (x_o - x_w).
+/// H(x_m) is the quadratic H = a + b x + c y + d x^2 + e x y + f y^2 fitted to the column heights
+/// within two cells, weighted towards x_m (exact for a quadratic: the ghost carries an O(h^3)
+/// error, the curvature O(h); a bilinear value is off by ~ H''/8, an O(1) curvature error). A cut
+/// column's height is the mean interface height over the open part of its footprint, so the fit
+/// places it at that part's centroid, not at the column's centre (up to half a cell along m).
+/// This is the cut-wall form of the box walls' mirror planes (mirrored_into_box) and of Afkhami &
+/// Bussmann's ghost heights at 90 degrees: a tilted plane meeting the wall gets the curvature that
+/// pushes it back to 90 degrees, a plane meeting a wall parallel to the columns at 90 degrees gets
+/// none. The wall of a closed column is that of the open cut cells beside it in the block (faces
+/// first, else corners); without a usable wall, or with too few heights for the fit, the height
+/// stays missing (the mixed-height fit then takes over).
+void add_mirror_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
+                              int liquid_side, BlockHeights& height) {
+  if (!height[4]) {
+    return;
+  }
+  const mesher::CutCellGrid& grid = field.grid;
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  const double middle = *height[4];
+  auto base_of = [&](int o1, int o2) {
+    Eigen::Vector3i base = cell;
+    base[t1] += o1;
+    base[t2] += o2;
+    return base;
+  };
+  // A base outside the grid box reads its mirror image (mirrored_into_box, as block_heights).
+  auto open = [&](const Eigen::Vector3i& base) {
+    return field.open(mirrored_into_box(grid, base));
+  };
+  auto cut = [&](const Eigen::Vector3i& base) {
+    const Eigen::Vector3i p = mirrored_into_box(grid, base);
+    return field.open(p) && grid.wall_area[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
+  };
+  bool column_closed = false;
+  for (int o2 = -1; o2 <= 1; ++o2) {
+    for (int o1 = -1; o1 <= 1; ++o1) {
+      const Eigen::Vector3i base = base_of(o1, o2);
+      column_closed = column_closed || !open(base);
+    }
+  }
+  if (!column_closed) {
+    return;
+  }
+  // The heights within two cells, each at its footprint centroid.
+  struct Sample {
+    Eigen::Vector2d position;
+    double height;
+  };
+  FixedList<Sample, 25> samples;
+  for (int o2 = -2; o2 <= 2; ++o2) {
+    for (int o1 = -2; o1 <= 2; ++o1) {
+      const Eigen::Vector3i base = base_of(o1, o2);
+      if (!open(base)) {
+        continue;
+      }
+      const std::optional<double> h =
+          std::abs(o1) <= 1 && std::abs(o2) <= 1
+              ? height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))]
+              : thread_column_cache().height(field, mirrored_into_box(grid, base), d, liquid_side);
+      if (!h) {
+        continue;
+      }
+      Eigen::Vector2d position(o1, o2);
+      if (cut(base)) {
+        FixedList<Eigen::Vector3i, 8> own;
+        own.push_back(base);
+        if (const std::optional<BlockWall> wall = block_wall(field, cell, d, middle, own)) {
+          position = footprint_centroid(position, *wall);
+        }
+      }
+      samples.push_back({position, *h});
+    }
+  }
+  if (samples.size() < 6) {
+    return;
+  }
+  auto quadratic_height_at = [&](const Eigen::Vector2d& x) -> std::optional<double> {
+    Eigen::Matrix<double, 6, 6> normal_matrix = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+    for (const Sample& sample : samples) {
+      const double u = sample.position.x() - x.x(), v = sample.position.y() - x.y();
+      Eigen::Matrix<double, 6, 1> basis;
+      basis << 1.0, u, v, u * u, u * v, v * v;
+      const double weight = 1.0 / (1.0 + u * u + v * v);
+      normal_matrix += weight * basis * basis.transpose();
+      rhs += weight * sample.height * basis;
+    }
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(normal_matrix);
+    if (solver.info() != Eigen::Success || solver.rcond() < 1e-8) {
+      return std::nullopt;
+    }
+    return solver.solve(rhs)(0);
+  };
+  // The ghosts (the samples above hold the block's own heights only).
+  for (int o2 = -1; o2 <= 1; ++o2) {
+    for (int o1 = -1; o1 <= 1; ++o1) {
+      const Eigen::Vector3i base = base_of(o1, o2);
+      std::optional<double>& entry = height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))];
+      if (entry || open(base)) {
+        continue;
+      }
+      const Eigen::Vector2d x_o(o1, o2);
+      // The wall beside the closed column: the open cut cells sharing a face with it in the
+      // block, else a corner.
+      std::optional<BlockWall> wall;
+      for (const int distance : {1, 2}) {
+        FixedList<Eigen::Vector3i, 8> beside;
+        for (int b2 = std::max(o2 - 1, -1); b2 <= std::min(o2 + 1, 1); ++b2) {
+          for (int b1 = std::max(o1 - 1, -1); b1 <= std::min(o1 + 1, 1); ++b1) {
+            if (std::abs(b1 - o1) + std::abs(b2 - o2) == distance && cut(base_of(b1, b2))) {
+              beside.push_back(base_of(b1, b2));
+            }
+          }
+        }
+        if (beside.size() > 0) {
+          wall = block_wall(field, cell, d, middle, beside);
+          break;
+        }
+      }
+      if (!wall) {
+        continue;
+      }
+      const double delta = wall->normal.dot(x_o - wall->point);
+      if (!(delta > 0.0)) {
+        continue;
+      }
+      const Eigen::Vector2d x_m = x_o - 2.0 * delta * wall->normal;
+      if (const std::optional<double> mirrored = quadratic_height_at(x_m)) {
+        entry = *mirrored + 2.0 * delta * wall->rise_per_distance;
+      }
+    }
+  }
+}
+
 /// The directions 0, 1, 2 in decreasing order of |normal_d|.
 std::array<int, 3> directions_by_normal(const Eigen::Vector3d& normal) {
   std::array<int, 3> order{0, 1, 2};
@@ -759,7 +986,11 @@ CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& ce
   for (const int d : directions_by_normal(normal)) {
     const int liquid_side = liquid_side_along(normal, d);
     BlockHeights height = block_heights(field, cell, d, liquid_side);
-    add_ghost_heights(field, cell, d, normal, height);
+    if (field.contact == nullptr) {
+      add_mirror_ghost_heights(field, cell, d, liquid_side, height);
+    } else {
+      add_ghost_heights(field, cell, d, normal, height);
+    }
     if (const std::optional<double> kappa = height_function_curvature(height, liquid_side)) {
       return {*kappa, CurvatureMethod::height_function};
     }
