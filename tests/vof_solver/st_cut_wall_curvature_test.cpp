@@ -30,6 +30,9 @@ struct CutWallCurvature {
   double contact_max_error = 0.0;
   double contact_mean_ratio = 0.0; ///< mean of kappa / kappa_exact over contact cells
   double other_max_error = 0.0;    ///< max |kappa / kappa_exact - 1| over the other cells
+  /// max |kappa / kappa_exact - 1| over the interior cells, whose blocks meet no wall (r below
+  /// R - 3 h): the plain height functions on the same cap, a code path without the wall
+  double interior_max_error = 0.0;
 };
 
 CutWallCurvature cut_wall_curvature(int cells_per_radius, double theta) {
@@ -62,6 +65,12 @@ CutWallCurvature cut_wall_curvature(int cells_per_radius, double theta) {
     }
     const double ratio = field.curvature[n] / exact;
     const double error = std::abs(ratio - 1.0);
+    const Eigen::Vector3d x = grid.cell_centre(
+        static_cast<int>(n % grid.cells.x()), static_cast<int>(n / grid.cells.x() % grid.cells.y()),
+        static_cast<int>(n / grid.cells.x() / grid.cells.y()));
+    if (std::hypot(x.x(), x.y()) < radius - 3.0 * grid.spacing) {
+      out.interior_max_error = std::max(out.interior_max_error, error);
+    }
     if (contact.plane(n) != nullptr) {
       ++out.contact_cells;
       out.contact_mean_error += error;
@@ -77,30 +86,33 @@ CutWallCurvature cut_wall_curvature(int cells_per_radius, double theta) {
 }
 
 TEST(CutWallCurvature, ExactMeniscusCapHasUniformCurvatureAtTheCutWall) {
-  // Measured: mean |error| 4.50e-1 / 3.81e-1, mean kappa / exact 0.843 / 0.941 at R/h
-  // = 12 / 24, with the neighbour fill limited to pure cut cells open >= 0.3 (height_function.cpp:
-  // filling all of them gave 7.6e-2 / 1.79e-1 and 0.937 / 0.945 here, but a gas jet in the SPICEsat
-  // zero-g test). Without the completion of the cut cells (c summed as a fraction of the cube) the
-  // mean |error| was 1.05 / 2.1.
+  // The bound is the cap's: the demand on the relaxed meniscus is a radius within 1 % at
+  // R/h = 18. The contact ring is about 2 pi R / h of the (pi R^2 / h^2) interfacial cells, a
+  // fraction 2 h / R, so its mean curvature may be off by at most 1 % / (2 h / R) = R / (200 h)
+  // (0.06 at R/h = 12, 0.12 at 24) for the cap's mean curvature to be within 1 %. The scatter
+  // (mean |error|) is printed: no reference bounds it; the interior cells' error (plain height
+  // functions on the same cap, no wall in their blocks) shows what the method reaches away from
+  // the wall.
+  // Measured (2026-12-25): with the mirror heights of the plain columns (height_function.cpp,
+  // add_mirror_heights) mean kappa / exact 0.993 / 1.052, mean |error| 7.1e-2 / 8.8e-2, interior
+  // max 3.6e-3 / 1.2e-3 at R/h = 12 / 24. With the contact-plane ghost heights and completed cut
+  // cells alone 1.157 / 1.059 and 0.45 / 0.38 (the ring's mean passes the bound at 24 only); with
+  // the mirror heights but the cut columns' heights kept at the column centres 3.0 / 5.1 (their
+  // mean over the open footprint is off by the 40 deg slope times up to half a cell).
   const double theta = 40.0 * pi / 180.0;
-  const struct {
-    int cells_per_radius;
-    double mean_error_tolerance;
-    double mean_ratio_tolerance;
-  } cases[] = {{12, 0.55, 0.2}, {24, 0.45, 0.08}};
-  for (const auto& test_case : cases) {
-    const CutWallCurvature r = cut_wall_curvature(test_case.cells_per_radius, theta);
+  for (const int cells_per_radius : {12, 24}) {
+    const CutWallCurvature r = cut_wall_curvature(cells_per_radius, theta);
+    const double tolerance = cells_per_radius / 200.0;
     std::printf("40 deg meniscus cap in the cut cylinder, R/h = %d: %d contact cells, kappa / "
-                "exact mean %.4f; contact-cell error mean %.3e, max %.3e; other cells max %.3e\n",
-                test_case.cells_per_radius, r.contact_cells, r.contact_mean_ratio,
-                r.contact_mean_error, r.contact_max_error, r.other_max_error);
-    std::printf("  contact-cell mean |error|: measured %.3e, tolerance %.3g; |mean kappa / exact - "
-                "1|: measured %.3e, tolerance %.3g\n",
-                r.contact_mean_error, test_case.mean_error_tolerance,
-                std::abs(r.contact_mean_ratio - 1.0), test_case.mean_ratio_tolerance);
-    EXPECT_GT(r.contact_cells, 4 * test_case.cells_per_radius);
-    EXPECT_LT(r.contact_mean_error, test_case.mean_error_tolerance);
-    EXPECT_LT(std::abs(r.contact_mean_ratio - 1.0), test_case.mean_ratio_tolerance);
+                "exact mean %.4f; contact-cell error mean %.3e, max %.3e; other cells max %.3e; "
+                "interior max %.3e\n",
+                cells_per_radius, r.contact_cells, r.contact_mean_ratio, r.contact_mean_error,
+                r.contact_max_error, r.other_max_error, r.interior_max_error);
+    std::printf("  |mean kappa / exact - 1| over the contact cells: measured %.3e, tolerance "
+                "R / (200 h) = %.3g\n",
+                std::abs(r.contact_mean_ratio - 1.0), tolerance);
+    EXPECT_GT(r.contact_cells, 4 * cells_per_radius);
+    EXPECT_LT(std::abs(r.contact_mean_ratio - 1.0), tolerance);
   }
 }
 

@@ -1,18 +1,18 @@
 // The 90 degree contact condition on cut walls in the plain curvature (height_function.hpp,
-// add_mirror_ghost_heights), unit tests on a planar wall cutting the grid, the geometry invariant
+// add_mirror_heights), unit tests on a planar wall cutting the grid, the geometry invariant
 // along y so that every volume and aperture is an exact polygon area in (x, z).
 //
 // 1. A vertical wall a fraction w into the cells of column 1 (column 0 closed) and a plane
 //    z = z_0 + s (x - x_w) across it (it meets the wall at 90 deg + atan s). In cell units from
-//    the wall column's centre, with H_0 = the plane there: its own height is the mean over its
-//    open part, H_0 + s w / 2; the next column H_0 + s; the closed column the mirror image across
-//    the wall at x_w = w - 1/2, H(2 x_w + 1) = H_0 + 2 w s. So the wall cell has
-//      kappa h = -s (1 + w) / (1 + (s (1 - 2 w) / 2)^2)^(3/2),
-//    the push back towards 90 deg; the cells of column 2 read column 1's mean at its centre,
-//      kappa h = -s (w / 2) / (1 + (s (1 - w / 4))^2)^(3/2);
-//    the box face at the far end is a mirror plane, H(1) = H(0), kappa h = s / (1 + s^2 / 4)^(3/2);
-//    every other cell has kappa = 0. Derived by hand from the method; compared to round-off (1e-9
-//    relative: the quadratic fit's normal equations lose a few digits).
+//    the wall column's centre, with H_0 = the plane there: its own height (the mean over its open
+//    part) is replaced by the interface at its centre, H_0; the next column is H_0 + s; the closed
+//    column is the mirror image across the wall at x_w = w - 1/2, H(2 x_w + 1) = H_0 + 2 w s. So
+//    the wall cell has
+//      kappa h = -s (1 + 2 w) / (1 + (s (1 - 2 w) / 2)^2)^(3/2),
+//    the push back towards 90 deg; the box face at the far end is a mirror plane, H(1) = H(0),
+//    kappa h = s / (1 + s^2 / 4)^(3/2); every other cell has kappa = 0 (column 2 reads column 1 at
+//    its centre too). Derived by hand from the method; compared to round-off (1e-9 relative: the
+//    quadratic fit's normal equations lose a few digits).
 // 2. A wall sloped by beta from the vertical, with the plane that meets it at exactly 90 deg,
 //    z = z_0 - tan(beta) x: the mirror image plus the rise 2 delta tan(beta) is the plane again,
 //    so the wall cell must read it as 90 deg: its curvature below that of a beta violation.
@@ -181,14 +181,13 @@ TEST(NinetyDegreeCutWall, TiltedPlaneGetsTheMirrorCurvatureAtAVerticalWall) {
                        {Eigen::Vector2d(-slope, 1.0), z0 - slope * x_wall});
   const CurvatureField kappa = curvature(setup.grid, setup.c, 0.5 * pi);
   const double wall_slope = slope * (1.0 - 2.0 * w) / 2.0;
-  const double expected = -slope * (1.0 + w) / std::pow(1.0 + wall_slope * wall_slope, 1.5) / h;
-  const double next_slope = slope * (1.0 - 0.25 * w);
-  const double expected_next = -slope * 0.5 * w / std::pow(1.0 + next_slope * next_slope, 1.5) / h;
+  const double expected =
+      -slope * (1.0 + 2.0 * w) / std::pow(1.0 + wall_slope * wall_slope, 1.5) / h;
   // Column 9 meets the box's face at x = 10 h, a mirror plane: H(1) = H(0), so kappa h =
   // s / (1 + (s / 2)^2)^(3/2) there (the same push back, from the grid-aligned wall).
   const double expected_box = slope / std::pow(1.0 + 0.25 * slope * slope, 1.5) / h;
-  double worst_wall = 0.0, worst_next = 0.0, worst_box = 0.0, worst_other = 0.0;
-  int wall_cells = 0, next_cells = 0, box_cells = 0, other_cells = 0;
+  double worst_wall = 0.0, worst_box = 0.0, worst_other = 0.0;
+  int wall_cells = 0, box_cells = 0, other_cells = 0;
   for (int k = 0; k < 9; ++k) {
     for (int j = 0; j < 4; ++j) {
       for (int i = 1; i < 10; ++i) {
@@ -199,9 +198,6 @@ TEST(NinetyDegreeCutWall, TiltedPlaneGetsTheMirrorCurvatureAtAVerticalWall) {
         if (i == 1) {
           worst_wall = std::max(worst_wall, std::abs(kappa.curvature[n] / expected - 1.0));
           ++wall_cells;
-        } else if (i == 2) {
-          worst_next = std::max(worst_next, std::abs(kappa.curvature[n] / expected_next - 1.0));
-          ++next_cells;
         } else if (i == 9) {
           worst_box = std::max(worst_box, std::abs(kappa.curvature[n] / expected_box - 1.0));
           ++box_cells;
@@ -213,15 +209,13 @@ TEST(NinetyDegreeCutWall, TiltedPlaneGetsTheMirrorCurvatureAtAVerticalWall) {
     }
   }
   std::printf("vertical wall at w = %.2f, plane of slope %.2f: %d cut-wall cells, kappa h %.6f "
-              "expected, max relative error measured %.2e; %d next cells, kappa h %.6f expected, "
-              "%.2e; %d box-wall cells, kappa h %.6f expected, %.2e; tolerance 1e-9; %d other "
-              "cells, max |kappa| h measured %.2e, tolerance 1e-9\n",
-              w, slope, wall_cells, expected * h, worst_wall, next_cells, expected_next * h,
-              worst_next, box_cells, expected_box * h, worst_box, other_cells, worst_other);
+              "expected, max relative error measured %.2e; %d box-wall cells, kappa h %.6f "
+              "expected, %.2e; tolerance 1e-9; %d other cells, max |kappa| h measured %.2e, "
+              "tolerance 1e-9\n",
+              w, slope, wall_cells, expected * h, worst_wall, box_cells, expected_box * h,
+              worst_box, other_cells, worst_other);
   EXPECT_EQ(wall_cells, 4);
   EXPECT_LT(worst_wall, 1e-9);
-  EXPECT_EQ(next_cells, 4);
-  EXPECT_LT(worst_next, 1e-9);
   EXPECT_EQ(box_cells, 4);
   EXPECT_LT(worst_box, 1e-9);
   EXPECT_GT(other_cells, 0);
@@ -250,9 +244,10 @@ TEST(NinetyDegreeCutWall, PlaneAtNinetyDegreesToASlopedWallReadsAsNinetyDegrees)
   // The bound is physical, not this scheme's error: a plane that meets a vertical wall at
   // 90 deg + beta gets |kappa| h ~ (1 + w) tan(beta) at the wall (first test), so a wall cell below
   // tan(beta) reads the plane as nearer 90 deg than a beta violation. Without the rise term the
-  // wall cell gets 1.6 tan(beta), with its sign flipped 3.1 tan(beta). What remains with it is the
-  // bias of heights read through cut cells whose open fraction changes along the column (c is the
-  // liquid per open volume).
+  // wall cell gets 2.0 tan(beta), with its sign flipped 3.5 tan(beta). What remains with it
+  // is the bias of heights read through cut cells whose open fraction changes along the column
+  // (c is the liquid per open volume), which the footprint centroid of the mid-level section does
+  // not remove.
   std::printf("wall %.0f deg from the vertical, the plane at 90 deg to it: %d cut interfacial "
               "cells, max |kappa| h measured %.4f, tolerance tan(beta) = %.4f\n",
               beta * 180.0 / pi, wall_cells, worst_wall, std::tan(beta));

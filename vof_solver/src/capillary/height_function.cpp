@@ -37,7 +37,10 @@
 // read cut cells as whole cubes completed by their plane extended into the wall (Tavares et al.
 // 2024; CompletedCells below), since c is the liquid per open volume. Columns of the 3x3
 // block outside the grid box are mirrored into it: without a contact angle the box walls are
-// symmetry planes (90 degrees on grid-aligned walls).
+// symmetry planes (90 degrees on grid-aligned walls). A block that meets a cut wall (at 90 degrees
+// always; with another angle in a contact cell on a cut wall and in the blocks around it) instead
+// reads the plain columns and completes them across the wall by the interface's mirror image at
+// the slope the angle imposes (add_mirror_heights, docs/contact_angle.md item 6).
 
 #include "sloshkit/vof_solver/height_function.hpp"
 
@@ -329,6 +332,13 @@ struct Field {
   const CompletedCells* completed = nullptr; ///< with a contact angle: cut cells completed
   /// Number of this curvature evaluation, unique in the process (ColumnHeightCache).
   std::uint64_t evaluation = 0;
+  /// With a contact angle: the angle (rad), and the same c without the contact model (no ghost
+  /// values, no completed cells), whose columns the cut-wall mirror heights read.
+  double contact_angle = 0.5 * 3.14159265358979323846;
+  const Field* plain = nullptr;
+  /// Box faces as mirror planes (90 degrees on grid-aligned walls): in the plain curvature, not
+  /// in the plain columns read under a contact angle, whose box faces are walls at that angle.
+  bool box_faces_mirror = true;
 
   /// The column value of open cell n: c, or the completed cube fraction of a cut cell.
   double column_value(std::size_t n) const {
@@ -541,9 +551,12 @@ class ColumnHeightCache {
   std::vector<double> value_;
 };
 
-ColumnHeightCache& thread_column_cache() {
-  thread_local ColumnHeightCache cache;
-  return cache;
+/// One cache per thread and per kind of field: with a contact angle the step reads both the
+/// contact model's columns and the plain ones (Field::plain), whose entries would evict each other.
+ColumnHeightCache& thread_column_cache(const Field& field) {
+  thread_local ColumnHeightCache with_contact_model;
+  thread_local ColumnHeightCache plain;
+  return field.contact != nullptr ? with_contact_model : plain;
 }
 
 /// A number per curvature evaluation, never 0 (the stamp of a fresh cache).
@@ -561,12 +574,12 @@ BlockHeights block_heights(const Field& field, const Eigen::Vector3i& cell, int 
       Eigen::Vector3i base = cell;
       base[t1] += o1;
       base[t2] += o2;
-      if (field.contact == nullptr) { // with a contact angle: the contact plane's ghost heights
+      if (field.box_faces_mirror) { // with a contact angle: the contact plane's ghost heights
         base = mirrored_into_box(field.grid, base);
       }
       if (field.open(base)) {
         height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))] =
-            thread_column_cache().height(field, base, d, liquid_side);
+            thread_column_cache(field).height(field, base, d, liquid_side);
       }
     }
   }
@@ -728,27 +741,56 @@ Eigen::Vector2d footprint_centroid(const Eigen::Vector2d& o, const BlockWall& wa
   return area > 1e-12 ? Eigen::Vector2d(moment / area) : o;
 }
 
-/// At 90 degrees on cut walls (the plain curvature), the heights of a block missing across the
-/// wall (closed columns) are the mirror image of the interface: the height at the column's
-/// reflection across the wall line, plus the rise the contact condition imposes. n . n_w = 0 with
-/// n ~ (-grad H, 1) reads grad H . m = n_wd / |n_wt| (m the wall normal projected on the block's
-/// plane, BlockWall), so
-///   H(x_o) = H(x_m) + 2 delta n_wd / |n_wt|,  x_m = x_o - 2 delta m,  delta = m . (x_o - x_w).
-/// H(x_m) is the quadratic H = a + b x + c y + d x^2 + e x y + f y^2 fitted to the column heights
-/// within two cells, weighted towards x_m (exact for a quadratic: the ghost carries an O(h^3)
-/// error, the curvature O(h); a bilinear value is off by ~ H''/8, an O(1) curvature error). A cut
-/// column's height is the mean interface height over the open part of its footprint, so the fit
-/// places it at that part's centroid, not at the column's centre (up to half a cell along m).
-/// This is the cut-wall form of the box walls' mirror planes (mirrored_into_box) and of Afkhami &
-/// Bussmann's ghost heights at 90 degrees: a tilted plane meeting the wall gets the curvature that
-/// pushes it back to 90 degrees, a plane meeting a wall parallel to the columns at 90 degrees gets
-/// none. The wall of a closed column is that of the open cut cells beside it in the block (faces
-/// first, else corners); without a usable wall, or with too few heights for the fit, the height
-/// stays missing (the mixed-height fit then takes over).
-void add_mirror_ghost_heights(const Field& field, const Eigen::Vector3i& cell, int d,
-                              int liquid_side, BlockHeights& height) {
+/// The slope g = grad H . m at a wall that the contact condition n . n_w = -cos(theta) asks for
+/// (m the wall normal projected on the block's plane, BlockWall), given the slope q along the wall
+/// and the side s of the liquid: with n = s (-grad H, 1) / sqrt(1 + g^2 + q^2) the condition reads
+///   g - b = s cos(theta) sqrt(1 + b^2) sqrt(1 + g^2 + q^2),  b = n_wd / |n_wt|,
+/// a quadratic in g whose root with the sign of s cos(theta) on the left is taken; b at 90 deg.
+/// None where the interface would meet the wall steeper than the columns can follow.
+std::optional<double> contact_slope(double rise_per_distance, double q, int liquid_side,
+                                    double contact_angle) {
+  const double b = rise_per_distance;
+  const double cos_theta = liquid_side * std::cos(contact_angle);
+  if (std::abs(cos_theta) < 1e-12) {
+    return b;
+  }
+  const double c2 = cos_theta * cos_theta * (1.0 + b * b);
+  const double leading = 1.0 - c2;
+  const double discriminant = b * b - leading * (b * b - c2 * (1.0 + q * q));
+  if (!(leading > 0.0) || discriminant < 0.0) {
+    return std::nullopt;
+  }
+  const double root = std::sqrt(discriminant);
+  const double g = (b + root) / leading;
+  return (g - b) * cos_theta > 0.0 ? g : (b - root) / leading;
+}
+
+/// The heights of a block that meets a cut wall (the mirror heights): the interface on both sides
+/// of the wall from the column heights of the fluid side.
+///  * A closed column (outside the wall) gets the mirror image of the interface: the height at its
+///    reflection across the wall line plus the slope the contact angle imposes there,
+///      H(x_o) = H(x_m) + 2 delta g,  x_m = x_o - 2 delta m,  delta = m . (x_o - x_w),
+///    g from contact_slope (at 90 deg the rise n_wd / |n_wt| of a sloped wall, 0 on a wall
+///    parallel to the columns). With H smooth across the wall, H(x_o) - H(x_m) is its change over
+///    2 delta at the wall's slope, to O(delta^3): a second-order form of Afkhami & Bussmann's ghost
+///    heights (2008, eq. 9-10), and on a box wall at 90 deg the mirror plane of mirrored_into_box.
+///  * An open cut column's height is the mean interface height over the open part of its
+///    footprint, off the column's centre by up to half a cell along m; it is replaced by the
+///    interface at the centre. Where the interface meets the wall at a slope (40 deg: g = 1.19)
+///    that offset is an O(1/h) curvature error: on the exact 40 deg meniscus cap in the cut
+///    cylinder the contact-cell curvature is off by 3-6 in small cut cells without it
+///    (st_cut_wall_curvature_test).
+/// Both read the interface as the quadratic H = a + b x + c y + d x^2 + e x y + f y^2 fitted to
+/// the column heights within two cells, each cut column at its footprint centroid, weighted
+/// towards the middle column (exact for a quadratic: the heights carry O(h^3) errors, the
+/// curvature O(h); a bilinear value is off by ~ H''/8, an O(1) curvature error). The wall of a
+/// closed column is that of the open cut cells beside it in the block (faces first, else corners);
+/// without a usable wall, without a slope for the angle, or with too few heights for the fit, a
+/// height stays missing (the next direction, or the mixed-height fit, then takes over).
+bool add_mirror_heights(const Field& field, const Eigen::Vector3i& cell, int d, int liquid_side,
+                        double contact_angle, BlockHeights& height) {
   if (!height[4]) {
-    return;
+    return false;
   }
   const mesher::CutCellGrid& grid = field.grid;
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
@@ -759,23 +801,25 @@ void add_mirror_ghost_heights(const Field& field, const Eigen::Vector3i& cell, i
     base[t2] += o2;
     return base;
   };
-  // A base outside the grid box reads its mirror image (mirrored_into_box, as block_heights).
-  auto open = [&](const Eigen::Vector3i& base) {
-    return field.open(mirrored_into_box(grid, base));
+  // A base outside the grid box reads its mirror image where box faces are mirror planes (as
+  // block_heights), else it is closed.
+  auto in_box = [&](const Eigen::Vector3i& base) {
+    return field.box_faces_mirror ? mirrored_into_box(grid, base) : base;
   };
+  auto open = [&](const Eigen::Vector3i& base) { return field.open(in_box(base)); };
   auto cut = [&](const Eigen::Vector3i& base) {
-    const Eigen::Vector3i p = mirrored_into_box(grid, base);
+    const Eigen::Vector3i p = in_box(base);
     return field.open(p) && grid.wall_area[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
   };
-  bool column_closed = false;
+  bool meets_wall = false;
   for (int o2 = -1; o2 <= 1; ++o2) {
     for (int o1 = -1; o1 <= 1; ++o1) {
       const Eigen::Vector3i base = base_of(o1, o2);
-      column_closed = column_closed || !open(base);
+      meets_wall = meets_wall || !open(base) || cut(base);
     }
   }
-  if (!column_closed) {
-    return;
+  if (!meets_wall) {
+    return false;
   }
   // The heights within two cells, each at its footprint centroid.
   struct Sample {
@@ -792,7 +836,7 @@ void add_mirror_ghost_heights(const Field& field, const Eigen::Vector3i& cell, i
       const std::optional<double> h =
           std::abs(o1) <= 1 && std::abs(o2) <= 1
               ? height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))]
-              : thread_column_cache().height(field, mirrored_into_box(grid, base), d, liquid_side);
+              : thread_column_cache(field).height(field, in_box(base), d, liquid_side);
       if (!h) {
         continue;
       }
@@ -808,34 +852,46 @@ void add_mirror_ghost_heights(const Field& field, const Eigen::Vector3i& cell, i
     }
   }
   if (samples.size() < 6) {
-    return;
+    return false;
   }
-  auto quadratic_height_at = [&](const Eigen::Vector2d& x) -> std::optional<double> {
-    Eigen::Matrix<double, 6, 6> normal_matrix = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
-    for (const Sample& sample : samples) {
-      const double u = sample.position.x() - x.x(), v = sample.position.y() - x.y();
-      Eigen::Matrix<double, 6, 1> basis;
-      basis << 1.0, u, v, u * u, u * v, v * v;
-      const double weight = 1.0 / (1.0 + u * u + v * v);
-      normal_matrix += weight * basis * basis.transpose();
-      rhs += weight * sample.height * basis;
-    }
-    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(normal_matrix);
-    if (solver.info() != Eigen::Success || solver.rcond() < 1e-8) {
-      return std::nullopt;
-    }
-    return solver.solve(rhs)(0);
+  // The quadratic fitted once per block, weighted towards the middle column; H and its gradient
+  // at x.
+  Eigen::Matrix<double, 6, 6> normal_matrix = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const Sample& sample : samples) {
+    const double u = sample.position.x(), v = sample.position.y();
+    Eigen::Matrix<double, 6, 1> basis;
+    basis << 1.0, u, v, u * u, u * v, v * v;
+    const double weight = 1.0 / (1.0 + u * u + v * v);
+    normal_matrix += weight * basis * basis.transpose();
+    rhs += weight * sample.height * basis;
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(normal_matrix);
+  if (solver.info() != Eigen::Success || solver.rcond() < 1e-8) {
+    return false;
+  }
+  const Eigen::Matrix<double, 6, 1> coefficient = solver.solve(rhs);
+  auto fitted = [&](const Eigen::Vector2d& x) {
+    const double u = x.x(), v = x.y();
+    return Eigen::Vector3d(coefficient(0) + coefficient(1) * u + coefficient(2) * v +
+                               coefficient(3) * u * u + coefficient(4) * u * v +
+                               coefficient(5) * v * v,
+                           coefficient(1) + 2.0 * coefficient(3) * u + coefficient(4) * v,
+                           coefficient(2) + coefficient(4) * u + 2.0 * coefficient(5) * v);
   };
-  // The ghosts (the samples above hold the block's own heights only).
+  // The block's entries (the samples above hold its own heights only).
   for (int o2 = -1; o2 <= 1; ++o2) {
     for (int o1 = -1; o1 <= 1; ++o1) {
       const Eigen::Vector3i base = base_of(o1, o2);
       std::optional<double>& entry = height[static_cast<std::size_t>((o1 + 1) + 3 * (o2 + 1))];
+      const Eigen::Vector2d x_o(o1, o2);
+      if (entry && cut(base)) {
+        entry = fitted(x_o)(0);
+        continue;
+      }
       if (entry || open(base)) {
         continue;
       }
-      const Eigen::Vector2d x_o(o1, o2);
       // The wall beside the closed column: the open cut cells sharing a face with it in the
       // block, else a corner.
       std::optional<BlockWall> wall;
@@ -861,19 +917,45 @@ void add_mirror_ghost_heights(const Field& field, const Eigen::Vector3i& cell, i
         continue;
       }
       const Eigen::Vector2d x_m = x_o - 2.0 * delta * wall->normal;
-      if (const std::optional<double> mirrored = quadratic_height_at(x_m)) {
-        entry = *mirrored + 2.0 * delta * wall->rise_per_distance;
+      const Eigen::Vector3d mirrored = fitted(x_m);
+      const Eigen::Vector2d along_wall(-wall->normal.y(), wall->normal.x());
+      const std::optional<double> slope = contact_slope(
+          wall->rise_per_distance, along_wall.dot(mirrored.tail<2>()), liquid_side, contact_angle);
+      if (slope) {
+        entry = mirrored(0) + 2.0 * delta * *slope;
       }
     }
   }
+  return true;
 }
 
 /// The directions 0, 1, 2 in decreasing order of |normal_d|.
-std::array<int, 3> directions_by_normal(const Eigen::Vector3d& normal) {
+FixedList<int, 3> directions_by_normal(const Eigen::Vector3d& normal) {
   std::array<int, 3> order{0, 1, 2};
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return std::abs(normal[a]) > std::abs(normal[b]); });
-  return order;
+  FixedList<int, 3> out;
+  for (const int d : order) {
+    out.push_back(d);
+  }
+  return out;
+}
+
+/// The directions whose normal component is at least 0.3 (a steeper interface leaves the
+/// columns' reach), in increasing order of |wall_normal_d|.
+FixedList<int, 3> directions_along_wall(const Eigen::Vector3d& normal,
+                                        const Eigen::Vector3d& wall_normal) {
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return std::abs(wall_normal[a]) < std::abs(wall_normal[b]); });
+  const double largest = normal.cwiseAbs().maxCoeff();
+  FixedList<int, 3> out;
+  for (const int d : order) {
+    if (std::abs(normal[d]) >= 0.3 * largest) {
+      out.push_back(d);
+    }
+  }
+  return out;
 }
 
 int liquid_side_along(const Eigen::Vector3d& normal, int d) {
@@ -980,14 +1062,40 @@ struct CellCurvature {
   CurvatureMethod method;
 };
 
-/// Pass 1: heights along the directions in the order of the normal, else mixed heights.
+/// Pass 1: heights along the directions in the order of the normal, else mixed heights. With a
+/// contact angle, a block that meets a cut wall takes the mirror heights of the plain columns
+/// (add_mirror_heights); in a contact cell on a cut wall the directions most nearly parallel to
+/// the wall come first, since the mirror needs the wall across the block. Measured on the exact
+/// 40 deg meniscus cap in the cut cylinder (st_cut_wall_curvature_test, R/h = 12 / 24): the mean
+/// contact-cell error 7.1e-2 / 8.8e-2 against 0.45 / 0.38 with the contact-plane ghost heights
+/// that the other blocks keep (box walls among them).
 CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& cell) {
   const Eigen::Vector3d normal = cell_normal(field, cell);
+  if (field.plain != nullptr) {
+    const std::size_t n = field.grid.cell_index(cell.x(), cell.y(), cell.z());
+    const bool on_cut_wall = field.contact->plane(n) != nullptr && field.grid.wall_area[n] > 0.0;
+    const FixedList<int, 3> order = on_cut_wall
+                                        ? directions_along_wall(normal, field.grid.wall_normal[n])
+                                        : directions_by_normal(normal);
+    for (const int d : order) {
+      const int liquid_side = liquid_side_along(normal, d);
+      BlockHeights height = block_heights(*field.plain, cell, d, liquid_side);
+      if (!add_mirror_heights(*field.plain, cell, d, liquid_side, field.contact_angle, height)) {
+        if (on_cut_wall) {
+          continue;
+        }
+        break; // a block off the wall: the contact model's heights
+      }
+      if (const std::optional<double> kappa = height_function_curvature(height, liquid_side)) {
+        return {*kappa, CurvatureMethod::height_function};
+      }
+    }
+  }
   for (const int d : directions_by_normal(normal)) {
     const int liquid_side = liquid_side_along(normal, d);
     BlockHeights height = block_heights(field, cell, d, liquid_side);
     if (field.contact == nullptr) {
-      add_mirror_ghost_heights(field, cell, d, liquid_side, height);
+      add_mirror_heights(field, cell, d, liquid_side, field.contact_angle, height);
     } else {
       add_ghost_heights(field, cell, d, normal, height);
     }
@@ -1007,14 +1115,23 @@ namespace {
 
 CurvatureField curvature_with(const mesher::CutCellGrid& grid, const std::vector<double>& c,
                               const ContactCells* contact,
-                              const CompletedCells* completed = nullptr) {
+                              const CompletedCells* completed = nullptr,
+                              double contact_angle = 0.5 * 3.14159265358979323846) {
   if (c.size() != grid.cell_count() || grid.open_volume_fraction.size() != grid.cell_count()) {
     throw std::invalid_argument("curvature: c must have one value per grid cell");
   }
   CurvatureField out;
   out.curvature.assign(grid.cell_count(), 0.0);
   out.method.assign(grid.cell_count(), CurvatureMethod::none);
-  const Field field{grid, c, contact, completed, next_evaluation()};
+  const Field plain{grid, c, nullptr, nullptr, next_evaluation(), contact_angle, nullptr, false};
+  const Field field{grid,
+                    c,
+                    contact,
+                    completed,
+                    next_evaluation(),
+                    contact_angle,
+                    contact != nullptr ? &plain : nullptr,
+                    contact == nullptr};
   const int nx = grid.cells.x(), ny = grid.cells.y(), nz = grid.cells.z();
   auto interfacial = [&](std::size_t n) {
     return grid.open_volume_fraction[n] > 0.0 && c[n] > interface_tolerance &&
@@ -1100,7 +1217,7 @@ CurvatureField curvature(const mesher::CutCellGrid& grid, const std::vector<doub
   }
   const ContactCells contact = find_contact_cells(grid, c, contact_angle);
   const CompletedCells completed = complete_cut_cells(grid, c, contact);
-  return curvature_with(grid, c, &contact, &completed);
+  return curvature_with(grid, c, &contact, &completed, contact_angle);
 }
 
 } // namespace sloshkit::vof
