@@ -128,7 +128,6 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
   EXPECT_LT(worst_plain, worst_relative + tolerance);
 }
 
-
 // A rest-to-rest slew about y, then the tank at rest: w' = +alpha for half the analytic period,
 // then -alpha for half a period, so the liquid, 0.255 m below O, sees a lateral acceleration
 // a = 0.255 alpha one way and then the other, which leaves the first lateral mode with 4 times

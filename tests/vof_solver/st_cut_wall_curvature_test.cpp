@@ -86,13 +86,12 @@ CutWallCurvature cut_wall_curvature(int cells_per_radius, double theta) {
 }
 
 TEST(CutWallCurvature, ExactMeniscusCapHasUniformCurvatureAtTheCutWall) {
-  // The bound is the cap's: the demand on the relaxed meniscus is a radius within 1 % at
-  // R/h = 18. The contact ring is about 2 pi R / h of the (pi R^2 / h^2) interfacial cells, a
+  // The bound is the cap's: the demand on the zero-g meniscus (docs/benchmarks.md 2.3) is R_m
+  // within 1 %. The contact ring is about 2 pi R / h of the (pi R^2 / h^2) interfacial cells, a
   // fraction 2 h / R, so its mean curvature may be off by at most 1 % / (2 h / R) = R / (200 h)
-  // (0.06 at R/h = 12, 0.12 at 24) for the cap's mean curvature to be within 1 %. The scatter
-  // (mean |error|) is printed: no reference bounds it; the interior cells' error (plain height
-  // functions on the same cap, no wall in their blocks) shows what the method reaches away from
-  // the wall.
+  // (0.06 at R/h = 12, 0.12 at 24) for the cap's mean curvature to be within 1 %. The scatter (mean
+  // |error|) is printed: no reference bounds it; the interior cells' error (plain height functions
+  // on the same cap, no wall in their blocks) shows what the method reaches away from the wall.
   // Measured (2026-12-25): with the mirror heights of the plain columns (height_function.cpp,
   // add_mirror_heights) mean kappa / exact 0.993 / 1.052, mean |error| 7.1e-2 / 8.8e-2, interior
   // max 3.6e-3 / 1.2e-3 at R/h = 12 / 24. With the contact-plane ghost heights and completed cut
