@@ -765,6 +765,28 @@ std::optional<double> contact_slope(double rise_per_distance, double q, int liqu
   return (g - b) * cos_theta > 0.0 ? g : (b - root) / leading;
 }
 
+/// Whether the 3x3 block of columns around `cell` normal to d meets a wall: a closed or cut base
+/// (outside the grid box, a base is its mirror image where box faces are mirror planes, as in
+/// block_heights, else closed).
+bool block_meets_wall(const Field& field, const Eigen::Vector3i& cell, int d) {
+  const mesher::CutCellGrid& grid = field.grid;
+  for (int o2 = -1; o2 <= 1; ++o2) {
+    for (int o1 = -1; o1 <= 1; ++o1) {
+      Eigen::Vector3i base = cell;
+      base[(d + 1) % 3] += o1;
+      base[(d + 2) % 3] += o2;
+      if (field.box_faces_mirror) {
+        base = mirrored_into_box(grid, base);
+      }
+      if (!field.open(base) ||
+          grid.wall_area[grid.cell_index(base.x(), base.y(), base.z())] > 0.0) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 /// The heights of a block that meets a cut wall (the mirror heights): the interface on both sides
 /// of the wall from the column heights of the fluid side.
 ///  * A closed column (outside the wall) gets the mirror image of the interface: the height at its
@@ -811,14 +833,7 @@ bool add_mirror_heights(const Field& field, const Eigen::Vector3i& cell, int d, 
     const Eigen::Vector3i p = in_box(base);
     return field.open(p) && grid.wall_area[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
   };
-  bool meets_wall = false;
-  for (int o2 = -1; o2 <= 1; ++o2) {
-    for (int o1 = -1; o1 <= 1; ++o1) {
-      const Eigen::Vector3i base = base_of(o1, o2);
-      meets_wall = meets_wall || !open(base) || cut(base);
-    }
-  }
-  if (!meets_wall) {
+  if (!block_meets_wall(field, cell, d)) {
     return false;
   }
   // The heights within two cells, each at its footprint centroid.
@@ -1077,16 +1092,27 @@ CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& ce
     const FixedList<int, 3> order = on_cut_wall
                                         ? directions_along_wall(normal, field.grid.wall_normal[n])
                                         : directions_by_normal(normal);
-    for (const int d : order) {
-      const int liquid_side = liquid_side_along(normal, d);
+    // The mirror heights along d, if the block meets a wall (checked before any column is read).
+    auto mirror_heights = [&](int d, int liquid_side) -> std::optional<BlockHeights> {
+      if (!block_meets_wall(*field.plain, cell, d)) {
+        return std::nullopt;
+      }
       BlockHeights height = block_heights(*field.plain, cell, d, liquid_side);
       if (!add_mirror_heights(*field.plain, cell, d, liquid_side, field.contact_angle, height)) {
+        return std::nullopt;
+      }
+      return height;
+    };
+    for (const int d : order) {
+      const int liquid_side = liquid_side_along(normal, d);
+      const std::optional<BlockHeights> height = mirror_heights(d, liquid_side);
+      if (!height) {
         if (on_cut_wall) {
           continue;
         }
         break; // a block off the wall: the contact model's heights
       }
-      if (const std::optional<double> kappa = height_function_curvature(height, liquid_side)) {
+      if (const std::optional<double> kappa = height_function_curvature(*height, liquid_side)) {
         return {*kappa, CurvatureMethod::height_function};
       }
     }
