@@ -51,6 +51,29 @@ TEST(SvgPlot, MapsDataToPixelsAndWidensTheLegendForLongLabels) {
   EXPECT_NE(wide.find("points=\"78.0,218.0 420.0,26.0 \""), std::string::npos) << wide;
 }
 
+// With y_range_series = 1 the first series, y in [0, 1], sets the axis: widened by a quarter of
+// its span to [-0.25, 1.25], ticks every 0.5 from -0.5 to 1.5, so y = 0 is at 26 + 0.75 x 192 =
+// 170 px and y = 1.5 at the top, 26 px. A second series rising to 3.5 at x = 0.5 and back to 0 at
+// x = 1 leaves the band at x = 0.5 x 1.5 / 3.5 = 0.2143 (78 + 0.2143 x 492 = 183.4 px; the labels
+// are short, so the plot is 492 px wide) and comes back at x = 0.7857 (464.6 px): two polylines
+// ending on the edge, and its legend says so. A third series inside the band is drawn whole,
+// without the mark.
+TEST(SvgPlot, SeriesBeyondTheRangeOfTheFirstAreCutAtTheEdgeAndMarkedOffScale) {
+  PlotOptions options;
+  options.y_range_series = 1;
+  const std::string svg = svg_line_plot({{"m", {0.0, 1.0}, {0.0, 1.0}, "", false},
+                                         {"d", {0.0, 0.5, 1.0}, {0.0, 3.5, 0.0}, "", true},
+                                         {"c", {0.0, 1.0}, {0.1, 0.9}, "", true}},
+                                        options);
+  EXPECT_NE(svg.find("points=\"78.0,170.0 570.0,74.0 \""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("points=\"78.0,170.0 183.4,26.0 \""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("points=\"464.6,26.0 570.0,170.0 \""), std::string::npos) << svg;
+  EXPECT_EQ(count_of(svg, "<polyline"), 4U);
+  EXPECT_NE(svg.find(">d (off scale)<"), std::string::npos);
+  EXPECT_NE(svg.find(">c<"), std::string::npos);
+  EXPECT_NE(svg.find(">m<"), std::string::npos);
+}
+
 TEST(SvgPlot, LogarithmicAxisHasDecadeTicksAndRejectsNonPositiveValues) {
   PlotOptions options;
   options.log_y = true;

@@ -32,8 +32,11 @@ double worst_held_out_nrmse(const ModelResult& model) {
 
 // One colour per model in plan order; measured data always blue and solid.
 const char* model_colour(std::size_t index) {
-  static const char* colours[] = {"#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
-  return colours[index % 5];
+  // The Tableau 10 palette without the measured history's blue: one colour per model of the
+  // eight a plan can name, so no two curves of a panel share one.
+  static const char* colours[] = {"#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
+                                  "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  return colours[index % 9];
 }
 
 const CoupledRun* coupled_run_of(const std::vector<CoupledRun>& runs,
@@ -201,11 +204,13 @@ std::vector<report::LinePlot> held_out_panels(const Manoeuvre& manoeuvre,
         panel.options.title = manoeuvre.name + " (held out): " + p.signal;
         panel.options.x_label = "time [s]";
         panel.options.y_label = p.signal + " [" + p.unit + "]";
+        panel.options.y_range_series = 1; // the measured history sets the scale
         panel.series.push_back(report::series_of("measured", p.time, p.measured, "#1f77b4"));
       }
       panel.series.push_back(
-          report::series_of(p.model + " (NRMSE " + number_text(p.score.nrmse, 3) + ")", p.time,
-                            p.predicted, model_colour(m), true));
+          report::series_of(p.model + " (NRMSE " + number_text(p.score.nrmse, 3) +
+                                (models[m].failures.empty() ? ")" : ", failed fit)"),
+                            p.time, p.predicted, model_colour(m), true));
     }
   }
   std::vector<report::LinePlot> list;

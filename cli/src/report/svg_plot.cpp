@@ -4,6 +4,7 @@
 #include "report/svg_plot.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -60,6 +61,56 @@ std::vector<std::size_t> thin(const std::vector<double>& y, std::size_t buckets)
   std::sort(keep.begin(), keep.end());
   keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
   return keep;
+}
+
+using Point = std::array<double, 2>;
+
+/// The polyline through `points` cut to the band y0 <= y <= y1 (Liang & Barsky 1984 in y alone):
+/// the runs that lie inside, each begun where a segment enters the band (a run ended by leaving it
+/// is closed when the next one begins). Sets `cut`
+/// when any part lay outside.
+std::vector<std::vector<Point>> runs_within_band(const std::vector<Point>& points, double y0,
+                                                 double y1, bool& cut) {
+  std::vector<std::vector<Point>> runs;
+  std::vector<Point> run;
+  const auto inside = [&](const Point& p) { return p[1] >= y0 && p[1] <= y1; };
+  if (points.size() == 1 && inside(points.front())) {
+    runs.push_back(points);
+  }
+  cut = points.size() == 1 && !inside(points.front());
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Point& a = points[i - 1];
+    const Point& b = points[i];
+    const double dy = b[1] - a[1];
+    double t0 = 0.0;
+    double t1 = 1.0;
+    if (dy == 0.0) {
+      t1 = inside(a) ? 1.0 : -1.0;
+    } else {
+      const double ta = (y0 - a[1]) / dy;
+      const double tb = (y1 - a[1]) / dy;
+      t0 = std::max(t0, std::min(ta, tb));
+      t1 = std::min(t1, std::max(ta, tb));
+    }
+    const auto at = [&](double t) { return Point{a[0] + t * (b[0] - a[0]), a[1] + t * dy}; };
+    if (t0 > 0.0 || t1 < 1.0) {
+      cut = true;
+    }
+    if (t0 > t1) {
+      continue;
+    }
+    if (run.empty() || t0 > 0.0) {
+      if (!run.empty()) {
+        runs.push_back(std::move(run));
+      }
+      run = {at(t0)};
+    }
+    run.push_back(at(t1));
+  }
+  if (!run.empty()) {
+    runs.push_back(std::move(run));
+  }
+  return runs;
 }
 
 } // namespace
@@ -163,23 +214,35 @@ void draw_line_plot(std::ostringstream& svg, const std::vector<Series>& given,
   double x1 = -x0;
   double y0 = x0;
   double y1 = -x0;
+  const std::size_t ranging =
+      options.y_range_series > 0 ? std::min(options.y_range_series, series.size()) : series.size();
+  const std::string off_scale = " (off scale)";
   std::size_t longest_label = 0;
-  for (const Series& s : series) {
-    longest_label = std::max(longest_label, s.label.size());
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Series& s = series[k];
+    longest_label = std::max(longest_label, s.label.size() + (k < ranging ? 0 : off_scale.size()));
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
         x0 = std::min(x0, s.x[i]);
         x1 = std::max(x1, s.x[i]);
-        y0 = std::min(y0, s.y[i]);
-        y1 = std::max(y1, s.y[i]);
+        if (k < ranging) {
+          y0 = std::min(y0, s.y[i]);
+          y1 = std::max(y1, s.y[i]);
+        }
       }
     }
   }
   if (!std::isfinite(x0)) {
     x0 = 0.0;
     x1 = 1.0;
+  }
+  if (!std::isfinite(y0)) {
     y0 = -1.0;
     y1 = 1.0;
+  } else if (ranging < series.size()) {
+    const double margin = 0.25 * std::max(y1 - y0, 1e-300);
+    y0 -= margin;
+    y1 += margin;
   }
   const std::vector<double> xticks = nice_ticks(x0, x1, 8);
   const std::vector<double> yticks = options.log_y ? decade_ticks(y0, y1) : nice_ticks(y0, y1, 6);
@@ -220,19 +283,29 @@ void draw_line_plot(std::ostringstream& svg, const std::vector<Series>& given,
   for (std::size_t k = 0; k < series.size(); ++k) {
     const Series& s = series[k];
     const std::string color = s.color.empty() ? kPalette[k % 6] : s.color;
-    svg << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.4\""
-        << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << " points=\"";
+    std::vector<Point> points;
     for (const std::size_t i : thin(s.y, 500)) {
       if (i < s.x.size() && std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
-        svg << number(px(s.x[i]), "%.1f") << "," << number(py(s.y[i]), "%.1f") << " ";
+        points.push_back({s.x[i], s.y[i]});
       }
     }
-    svg << "\"/>\n";
+    bool cut = false;
+    const std::vector<std::vector<Point>> runs = k < ranging
+                                                     ? std::vector<std::vector<Point>>{points}
+                                                     : runs_within_band(points, y0, y1, cut);
+    for (const std::vector<Point>& run : runs) {
+      svg << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.4\""
+          << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << " points=\"";
+      for (const Point& p : run) {
+        svg << number(px(p[0]), "%.1f") << "," << number(py(p[1]), "%.1f") << " ";
+      }
+      svg << "\"/>\n";
+    }
     const double ly = top + 14.0 + 16.0 * static_cast<double>(k);
     svg << "<line x1=\"" << left + pw + 10 << "\" x2=\"" << left + pw + 30 << "\" y1=\"" << ly - 4
         << "\" y2=\"" << ly - 4 << "\" stroke=\"" << color << "\" stroke-width=\"2\""
         << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << "/><text x=\"" << left + pw + 34
-        << "\" y=\"" << ly << "\">" << html_escape(s.label) << "</text>\n";
+        << "\" y=\"" << ly << "\">" << html_escape(s.label + (cut ? off_scale : "")) << "</text>\n";
   }
 }
 

@@ -30,6 +30,11 @@ struct PlotOptions {
   int width = 720;
   int height = 260;
   bool log_y = false; ///< logarithmic y axis; every finite y value must then be positive
+  /// The y axis spans the first `y_range_series` series only, widened by a quarter of their span
+  /// on each side (0: every series); the others are clipped to it and their legend entries say
+  /// "off scale" where they leave it, so one diverging model does not flatten the measured
+  /// history it is drawn against.
+  std::size_t y_range_series = 0;
 };
 
 /// One line plot: its options and its series.
