@@ -273,6 +273,7 @@ std::vector<report::LinePlot> plot_panels(const std::vector<Scored>& scored) {
                           "): NRMSE " + fixed(s.score.nrmse, 3);
     panel.options.x_label = "time [s]";
     panel.options.y_label = s.signal + (s.unit.empty() ? "" : " [" + s.unit + "]");
+    panel.options.y_range_series = 1; // the measured history sets the scale
     panel.series.push_back(report::series_of("measured", s.time, s.measured, "#1f77b4"));
     panel.series.push_back(report::series_of("model", s.time, s.predicted, "#d62728", true));
     panels.push_back(panel);
