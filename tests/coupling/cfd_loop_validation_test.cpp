@@ -5,7 +5,8 @@
 //    to h = 2 R, R/h_cell = 8): the force of the fluid on the tank, integrated over the walls
 //    (pressure, viscous, contact line), is minus the mass times the acceleration of the fluid's
 //    centre of mass, m [w x (w x r_c) + 2 w x r_c' + r_c''], with r_c(t) from the volume
-//    fractions (not from the loads); the first term alone is the centripetal force;
+//    fractions (not from the loads); the first term alone is the centripetal force; and the
+//    momentum-balance loads of the history against the same;
 //  * a rest-to-rest slew, then the tank at rest: the dominant frequency of the slosh force
 //    (identify::amplitude_spectrum, the `slosh spectrum` estimator) is the flat-meniscus capillary
 //    frequency, omega^2 = sigma k^3 / rho tanh(k h) with k = pi / L in a square box of width L
@@ -77,7 +78,8 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
   double worst_plain = 0.0;            // |F_wall + m w x (w x r_c)| / (m w^2 r_perp)
   double worst_relative = 0.0;         // |m (2 w x r_c' + r_c'')| / (m w^2 r_perp)
   double worst_lateral_relative = 0.0; // its x, y part
-  double worst_balance = 0.0;          // the momentum-balance estimate against m a_c
+  double worst_balance = 0.0;          // the momentum-balance estimate against m a_c, x and y
+  double worst_balance_axial = 0.0;    // and along z (printed)
   double centripetal = 0.0;
   for (std::size_t n = 2; n + 1 < centre.size(); ++n) {
     // Means over step n, [t_n-1, t_n], as the loads are: w x (w x r_c) at the mean r_c, r_c' as
@@ -96,8 +98,9 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
     worst_plain = std::max(worst_plain, (wall_force[n] + centripetal_force).norm() / scale);
     worst_relative = std::max(worst_relative, relative.norm() / scale);
     worst_lateral_relative = std::max(worst_lateral_relative, relative.head<2>().norm() / scale);
-    worst_balance =
-        std::max(worst_balance, (balance_force[n] + centripetal_force + relative).norm() / scale);
+    const Eigen::Vector3d balance_error = balance_force[n] + centripetal_force + relative;
+    worst_balance = std::max(worst_balance, balance_error.head<2>().norm() / scale);
+    worst_balance_axial = std::max(worst_balance_axial, std::abs(balance_error.z()) / scale);
   }
   // Tolerance, from the grid: at rest the wall integral is sum m_c a(x_c) to round-off
   // (docs/vof_solver.md, "Wall loads"), so it is exact for the rigid part. What it misses is the
@@ -119,13 +122,20 @@ TEST(CfdLoop, SteadySpinWallForceIsTheCentripetalForceOfTheLiquid) {
               "5e-2), across the axis %.3e; measured max |F_wall + m a_c|_xy / (m w^2 r) %.3e, "
               "tolerance 2 band x relative_xy = 2 x %.3f x %.3e = %.3e; along the axis %.3e (not "
               "asserted); without the relative terms %.3e, tolerance %.3e; the momentum-balance "
-              "loads %.3e (not asserted)\n",
+              "loads across the axis %.3e, tolerance %.3e, along it %.3e (not asserted)\n",
               mass, std::hypot(frozen.centre.x(), frozen.centre.z()), centripetal, worst_relative,
               worst_lateral_relative, worst, band, worst_lateral_relative, tolerance, worst_axial,
-              worst_plain, worst_relative + tolerance, worst_balance);
+              worst_plain, worst_relative + tolerance, worst_balance, tolerance,
+              worst_balance_axial);
   EXPECT_LT(worst_relative, 5e-2);
   EXPECT_LT(worst, tolerance);
   EXPECT_LT(worst_plain, worst_relative + tolerance);
+  // The momentum-balance loads (the history's), an independent path through the face momentum:
+  // across the axis the same bound as the wall's; along it, where the centripetal force lies,
+  // they may miss the relative terms as the wall integral does but not the rigid part (their
+  // rigid rotation summed over the faces fell short of m w x r_c by the wall cells' mass: 2.4e-2).
+  EXPECT_LT(worst_balance, tolerance);
+  EXPECT_LT(worst_balance_axial, worst_relative + tolerance);
 }
 
 // A rest-to-rest slew about y, then the tank at rest: w' = +alpha for half the analytic period,

@@ -8,9 +8,9 @@
 //    with J_O + m h^2/6 I against the solid's inertia and a grid error bound computed from the cut
 //    cells (in a full cell the point mass and its h^2/6 are exact; in a cut cell the liquid's
 //    centroid lies within h/2 of the centre per axis);
-//  * the fluid at rest in B turning at w: the angular momentum as the solver carries it (faces and
-//    wall-carried parts, FlowSolver::momenta) is J_O w exactly on box grids, which is why J_O has
-//    no h^2/6 term (the frozen fluid of the CFD plant must move with the momentum J_0 w).
+//  * the fluid at rest in B turning at w on a cut-cell grid: FlowSolver::momenta carries the
+//    rigid rotation of these point masses, m w x r_c and J_O w, so the slosh loads of a fluid at
+//    rest are zero whatever the grid.
 #include "sloshkit/mesher/cut_cell_builder.hpp"
 #include "sloshkit/mesher/cut_cell_grid.hpp"
 #include "sloshkit/mesher/tank.hpp"
@@ -209,13 +209,24 @@ TEST(FluidMass, FullAndHalfCylinderAreTheSolidCylinderAndHalfCylinder) {
                "half cylinder (z < 0)");
 }
 
-TEST(FluidMass, RigidRotationCarriesTheLatticeInertia) {
-  const double h = 0.01;
-  const mesher::CutCellGrid grid =
-      mesher::make_box_grid(Eigen::Vector3i(6, 5, 4), h, Eigen::Vector3d(0.05, 0.10, -0.03));
+TEST(FluidMass, RigidRotationIsThatOfThePointMassesOnACutCellGrid) {
+  // A flat-ended cylinder tank 0.15 m off O, as the SPICEsat tank is, 6 mm cells, half full (the
+  // liquid below z = 0), at rest in B turning at w.
+  mesher::TankSpec spec;
+  spec.inside_diameter = 0.09;
+  spec.straight_length = 0.12;
+  spec.lower_head = mesher::flat_head();
+  spec.upper_head = mesher::flat_head();
+  spec.axis = mesher::TankAxis::x;
+  spec.centre = Eigen::Vector3d(0.0, 0.15, 0.0);
+  const mesher::CutCellGrid grid = mesher::build_cut_cell_grid(mesher::Tank(spec), 0.006);
   std::vector<double> lower(grid.cell_count(), 0.0);
-  for (std::size_t n = 0; n < lower.size() / 2; ++n) {
-    lower[n] = 1.0;
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) {
+        lower[grid.cell_index(i, j, k)] = grid.cell_centre(i, j, k).z() < 0.0 ? 1.0 : 0.0;
+      }
+    }
   }
   const FlowSolver solver(grid, Fluids{});
   const FluidState state = solver.make_state(lower);
@@ -223,15 +234,15 @@ TEST(FluidMass, RigidRotationCarriesTheLatticeInertia) {
   const FluidMassProperties p = fluid_mass_properties(grid, mass);
   const Eigen::Vector3d w(0.3, -0.2, 0.5); // rad/s
   const FluidMomenta momenta = solver.momenta(state, mass, w);
-  // Exact but for the round-off of ~400 face and wall terms.
+  // Round-off of the sums: the slosh loads of a fluid at rest (the total less the frozen fluid's,
+  // which is this m, r_c, J_O) vanish. Summed over the face masses and the wall cells instead,
+  // the rigid part falls 1.4e-2 short of J_O w and of m w x r_c here (measured; docs/equations.md).
   const double angular_error = (momenta.angular - p.inertia * w).norm() / (p.inertia * w).norm();
   const Eigen::Vector3d linear = w.cross(p.mass * p.centre);
   const double linear_error = (momenta.linear - linear).norm() / linear.norm();
-  const double self = p.mass * h * h / 6.0 * w.norm() / (p.inertia * w).norm();
-  std::printf("fluid at rest turning at w: |L_O - J_O w| / |J_O w| %.2e, |P - w x m r_c| / |P| "
-              "%.2e (tolerance 1e-13); with the cells' own inertia J_O + m h^2/6 I it would be "
-              "off by %.2e\n",
-              angular_error, linear_error, self);
+  std::printf("fluid at rest turning at w on a cut-cell grid: |L_O - J_O w| / |J_O w| %.2e, "
+              "|P - w x m r_c| / |P| %.2e (tolerance 1e-13)\n",
+              angular_error, linear_error);
   EXPECT_LT(angular_error, 1e-13);
   EXPECT_LT(linear_error, 1e-13);
   EXPECT_EQ(momenta.kinetic_energy, 0.0);

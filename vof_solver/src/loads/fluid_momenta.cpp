@@ -1,4 +1,5 @@
-// The fluid's momenta on the faces and in the wall cells; the definition is in fluid_mass.hpp.
+// The fluid's momenta: relative to B on the faces, the rigid rotation from the cells; the
+// definition is in fluid_mass.hpp.
 
 #include "fluid_momenta.hpp"
 
@@ -21,8 +22,8 @@ void add_axial(int e, double value, const Eigen::Vector3d& r, Eigen::Vector3d& s
 } // namespace
 
 FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                           const WallCells& walls, const std::vector<double>& cell_mass,
-                           const FaceArray& velocity, const Eigen::Vector3d& w) {
+                           const std::vector<double>& cell_mass, const FaceArray& velocity,
+                           const Eigen::Vector3d& w) {
   FluidMomenta momenta;
   for (int e = 0; e < 3; ++e) {
     const std::vector<double>& u = velocity[static_cast<std::size_t>(e)];
@@ -33,7 +34,7 @@ FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& m
       const Eigen::Vector3d r = face_centre(grid, e, face.i, face.j, face.k);
       const double uf = u[face.index];
       FluidMomenta& part = slab[static_cast<std::size_t>(face.k)];
-      add_axial(e, face_mass * (w.cross(r)[e] + uf), r, part.linear, part.angular);
+      add_axial(e, face_mass * uf, r, part.linear, part.angular);
       part.kinetic_energy += 0.5 * face_mass * uf * uf;
     });
     for (const FluidMomenta& part : slab) {
@@ -42,20 +43,11 @@ FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& m
       momenta.kinetic_energy += part.kinetic_energy;
     }
   }
-  const double cell_volume = grid.cell_volume();
-  for (const WallCell& wall : walls.cells) {
-    const std::size_t c = wall.cell;
-    const double open_volume = grid.open_volume_fraction[c];
-    const Eigen::Vector3d rigid = w.cross(wall.centre);
-    for (int e = 0; e < 3; ++e) {
-      const double carried = wall.carried_volume[e];
-      if (carried == 0.0) {
-        continue;
-      }
-      add_axial(e, cell_mass[c] * carried / (open_volume * cell_volume) * rigid[e],
-                wall_moment_arm(grid, wall, e), momenta.linear, momenta.angular);
-    }
-  }
+  // The rigid rotation with the tank, from the point masses whose m, r_c and J_O are also the
+  // frozen fluid's, so that a fluid at rest in B has the slosh loads zero on any grid.
+  const FluidMassProperties rigid = fluid_mass_properties(grid, cell_mass);
+  momenta.linear += rigid.mass * w.cross(rigid.centre);
+  momenta.angular += rigid.inertia * w;
   return momenta;
 }
 

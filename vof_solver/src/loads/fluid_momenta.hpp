@@ -3,7 +3,6 @@
 // definition is FluidMomenta in sloshkit/vof_solver/fluid_mass.hpp).
 
 #include "mac_geometry.hpp"
-#include "wall_loads.hpp"
 
 #include "sloshkit/vof_solver/fluid_mass.hpp"
 
@@ -11,9 +10,9 @@ namespace sloshkit::vof::detail {
 
 /// P, L_O and the kinetic energy of `velocity` (relative to B) in a frame turning at `w`, with the
 /// masses `cell_mass` (m_c), summed in a fixed order whatever the thread count (the faces of each
-/// direction per k slab, in parallel, the slabs in order; then the wall cells in (k, j, i) order).
+/// direction per k slab, in parallel, the slabs in order; then the cells in (k, j, i) order).
 FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& mac,
-                           const WallCells& walls, const std::vector<double>& cell_mass,
-                           const FaceArray& velocity, const Eigen::Vector3d& w);
+                           const std::vector<double>& cell_mass, const FaceArray& velocity,
+                           const Eigen::Vector3d& w);
 
 } // namespace sloshkit::vof::detail

@@ -407,8 +407,8 @@ std::vector<double> FlowSolver::cell_masses(const FluidState& state) const {
 
 FluidMomenta FlowSolver::momenta(const FluidState& state, const std::vector<double>& cell_mass,
                                  const Eigen::Vector3d& angular_velocity) const {
-  return detail::fluid_momenta(impl_->grid, impl_->mac, impl_->walls, cell_mass,
-                               state.face_velocity, angular_velocity);
+  return detail::fluid_momenta(impl_->grid, impl_->mac, cell_mass, state.face_velocity,
+                               angular_velocity);
 }
 
 StepReport FlowSolver::step(FluidState& state, const FrameMotion& frame, double dt_max) {

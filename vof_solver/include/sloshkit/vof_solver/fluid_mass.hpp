@@ -35,11 +35,15 @@ std::vector<double> cell_masses(const mesher::CutCellGrid& grid, double liquid_d
 FluidMassProperties fluid_mass_properties(const mesher::CutCellGrid& grid,
                                           const std::vector<double>& cell_mass);
 
-/// The fluid's momentum as the solver carries it, in B, relative to O (FlowSolver::momenta): on
-/// each open face (normal to e_d, between cells L and R) component d of the velocity w x x_f + u_f
-/// with the face mass M_f = (m_L + m_R)/2, and per wall cell and axis d the part of the cell's
-/// mass that no face control volume holds, m_c W_c,d / (a_v h^3) with the wall-carried volume
-/// W_c,d of the wall loads (wall_loads.hpp), rigid with the tank, at the wall loads' moment arm.
+/// The fluid's momentum in B about O (FlowSolver::momenta), the motion relative to B as the
+/// solver carries it plus the rigid rotation with the tank as the point masses above have it:
+///   P = sum_f M_f u_f e_d + m w x r_c,   L_O = sum_f x_f x M_f u_f e_d + J_O w,
+/// on each open face (normal to e_d, between cells L and R) with the face mass M_f = (m_L + m_R)/2.
+/// The rigid part is the frozen fluid's own, so the slosh loads (the total less the frozen fluid's)
+/// of a fluid at rest in B are zero on any grid. Summed over the faces instead, the rigid part
+/// falls short of m w x r_c and J_O w on a cut-cell grid by the wall cells' mass that no face
+/// holds (2.6e-2 of J w about x at 6 mm on the SPICEsat tank, first order in h), and with the tank
+/// 0.15 m off the axis that shortfall showed as 18 % of the slosh force (docs/equations.md).
 struct FluidMomenta {
   Eigen::Vector3d linear = Eigen::Vector3d::Zero();  ///< P, kg m/s
   Eigen::Vector3d angular = Eigen::Vector3d::Zero(); ///< L_O, N m s
