@@ -67,8 +67,7 @@ using Point = std::array<double, 2>;
 
 /// The polyline through `points` cut to the band y0 <= y <= y1 (Liang & Barsky 1984 in y alone):
 /// the runs that lie inside, each begun where a segment enters the band (a run ended by leaving it
-/// is closed when the next one begins). Sets `cut`
-/// when any part lay outside.
+/// is closed when the next one begins). Sets `cut` when any part lay outside.
 std::vector<std::vector<Point>> runs_within_band(const std::vector<Point>& points, double y0,
                                                  double y1, bool& cut) {
   std::vector<std::vector<Point>> runs;
