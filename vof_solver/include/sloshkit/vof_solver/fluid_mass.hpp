@@ -42,8 +42,9 @@ FluidMassProperties fluid_mass_properties(const mesher::CutCellGrid& grid,
 /// The rigid part is the frozen fluid's own, so the slosh loads (the total less the frozen fluid's)
 /// of a fluid at rest in B are zero on any grid. Summed over the faces instead, the rigid part
 /// falls short of m w x r_c and J_O w on a cut-cell grid by the wall cells' mass that no face
-/// holds (2.6e-2 of J w about x at 6 mm on the SPICEsat tank, first order in h), and with the tank
-/// 0.15 m off the axis that shortfall showed as 18 % of the slosh force (docs/equations.md).
+/// holds (2.6e-2 of J w about x at 6 mm on the SPICEsat tank, first order in h); with the tank
+/// 0.15 m off the axis, the liquid's centre-of-mass kinematics then gave 1.15 (3 mm) to 1.18
+/// (6 mm) times the radial slosh force of the loads (docs/equations.md).
 struct FluidMomenta {
   Eigen::Vector3d linear = Eigen::Vector3d::Zero();  ///< P, kg m/s
   Eigen::Vector3d angular = Eigen::Vector3d::Zero(); ///< L_O, N m s
