@@ -27,6 +27,7 @@
 #include <cstring>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -61,15 +62,22 @@ std::uint64_t state_hash(const sloshkit::vof::FluidState& state) {
   return hash;
 }
 
-} // namespace
+constexpr const char* kUsage =
+    "usage: vof_step_bench [--zero-g] [spacings in mm, default 3,1.5] [threads, default 1,2] "
+    "[steps, default 100] [small_cell_merge_fraction, default the solver's]\n";
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   using namespace sloshkit;
   std::vector<const char*> positional;
   bool zero_g = false;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--zero-g") == 0) {
       zero_g = true;
+    } else if (std::strcmp(argv[a], "--help") == 0 || std::strcmp(argv[a], "-h") == 0) {
+      std::printf("%s", kUsage);
+      return 0;
+    } else if (argv[a][0] == '-' && argv[a][1] == '-') {
+      throw std::invalid_argument(std::string("unknown option ") + argv[a]);
     } else {
       positional.push_back(argv[a]);
     }
@@ -153,4 +161,15 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::invalid_argument& e) { // std::stod / stoi on a malformed list
+    std::fprintf(stderr, "vof_step_bench: bad argument (%s)\n%s", e.what(), kUsage);
+    return 2;
+  }
 }
