@@ -787,8 +787,9 @@ bool block_meets_wall(const Field& field, const Eigen::Vector3i& cell, int d) {
   return false;
 }
 
-/// The heights of a block that meets a cut wall (the mirror heights): the interface on both sides
-/// of the wall from the column heights of the fluid side.
+/// The heights of a block that meets a cut wall (the mirror heights; the callers test that with
+/// block_meets_wall before reading any column): the interface on both sides of the wall from the
+/// column heights of the fluid side.
 ///  * A closed column (outside the wall) gets the mirror image of the interface: the height at its
 ///    reflection across the wall line plus the slope the contact angle imposes there,
 ///      H(x_o) = H(x_m) + 2 delta g,  x_m = x_o - 2 delta m,  delta = m . (x_o - x_w),
@@ -833,9 +834,6 @@ bool add_mirror_heights(const Field& field, const Eigen::Vector3i& cell, int d, 
     const Eigen::Vector3i p = in_box(base);
     return field.open(p) && grid.wall_area[grid.cell_index(p.x(), p.y(), p.z())] > 0.0;
   };
-  if (!block_meets_wall(field, cell, d)) {
-    return false;
-  }
   // The heights within two cells, each at its footprint centroid.
   struct Sample {
     Eigen::Vector2d position;
@@ -1121,7 +1119,9 @@ CellCurvature first_pass_curvature(const Field& field, const Eigen::Vector3i& ce
     const int liquid_side = liquid_side_along(normal, d);
     BlockHeights height = block_heights(field, cell, d, liquid_side);
     if (field.contact == nullptr) {
-      add_mirror_heights(field, cell, d, liquid_side, field.contact_angle, height);
+      if (block_meets_wall(field, cell, d)) {
+        add_mirror_heights(field, cell, d, liquid_side, field.contact_angle, height);
+      }
     } else {
       add_ghost_heights(field, cell, d, normal, height);
     }
