@@ -68,15 +68,18 @@ bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0;
 }
 
-} // namespace
-
-FrozenLiquid frozen_fluid(const mesher::CutCellGrid& grid, const std::vector<double>& cell_mass) {
-  const vof::FluidMassProperties p = vof::fluid_mass_properties(grid, cell_mass);
+FrozenLiquid frozen_of(const vof::FluidMassProperties& p) {
   FrozenLiquid frozen;
   frozen.mass = p.mass;
   frozen.centre = p.centre;
   frozen.inertia = p.inertia;
   return frozen;
+}
+
+} // namespace
+
+FrozenLiquid frozen_fluid(const mesher::CutCellGrid& grid, const std::vector<double>& cell_mass) {
+  return frozen_of(vof::fluid_mass_properties(grid, cell_mass));
 }
 
 void FlowStepStatistics::add_accepted(const FlowStepStatistics& other) {
@@ -113,8 +116,8 @@ CfdPlant::mass_and_momenta(const vof::FluidState& state,
   const std::vector<double> mass = solver_.cell_masses(state);
   FluidMassAndMomenta fluid;
   fluid.angular_velocity = angular_velocity;
-  fluid.mass_properties = frozen_fluid(solver_.grid(), mass);
   fluid.momenta = solver_.momenta(state, mass, angular_velocity);
+  fluid.mass_properties = frozen_of(fluid.momenta.mass_properties);
   return fluid;
 }
 

@@ -45,7 +45,8 @@ FluidMomenta fluid_momenta(const mesher::CutCellGrid& grid, const MacGeometry& m
   }
   // The rigid rotation with the tank, from the point masses whose m, r_c and J_O are also the
   // frozen fluid's, so that a fluid at rest in B has the slosh loads zero on any grid.
-  const FluidMassProperties rigid = fluid_mass_properties(grid, cell_mass);
+  momenta.mass_properties = fluid_mass_properties(grid, cell_mass);
+  const FluidMassProperties& rigid = momenta.mass_properties;
   momenta.linear += rigid.mass * w.cross(rigid.centre);
   momenta.angular += rigid.inertia * w;
   return momenta;

@@ -49,6 +49,8 @@ struct FluidMomenta {
   Eigen::Vector3d linear = Eigen::Vector3d::Zero();  ///< P, kg m/s
   Eigen::Vector3d angular = Eigen::Vector3d::Zero(); ///< L_O, N m s
   double kinetic_energy = 0.0; ///< of the velocity relative to B, sum M_f u_f^2 / 2, J
+  /// m, r_c and J_O of the point masses, whose rigid rotation P and L_O hold
+  FluidMassProperties mass_properties;
 };
 
 } // namespace sloshkit::vof
