@@ -30,6 +30,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Appends `item` to the list `list`, `separator` between items.
+void append_item(std::string& list, const std::string& item, const std::string& separator) {
+  list += (list.empty() ? "" : separator) + item;
+}
+
 void list_cases(const Plan& plan, std::ostream& out) {
   out << std::left << std::setw(28) << "manoeuvre" << std::setw(10) << "role" << std::setw(6)
       << "axes" << std::setw(12) << "torque[Nm]" << std::setw(10) << "t_dur[s]" << std::setw(12)
@@ -247,7 +252,7 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
   for (const ModelResult& m : results.models) {
     for (const std::string& failure : m.failures) {
       out << "failed: " << failure << "\n";
-      failures += (failures.empty() ? "" : "; ") + failure;
+      append_item(failures, failure, "; ");
     }
   }
   const Recommendation recommendation = recommend(results.models);
@@ -263,19 +268,18 @@ CampaignStatus run_campaign(const Plan& plan, const CampaignOptions& options, st
     std::string on_bound;
     for (const ModelResult& m : results.models) {
       if (unstable_in_loop(m)) {
-        unstable += (unstable.empty() ? "" : ", ") + m.model;
+        append_item(unstable, m.model, ", ");
       }
       if (m.slosh_mass_on_bound) {
-        on_bound += (on_bound.empty() ? "" : ", ") + m.model;
+        append_item(on_bound, m.model, ", ");
       }
     }
     std::string reasons = failures;
     if (!unstable.empty()) {
-      reasons += (reasons.empty() ? "" : "; ") + unstable + " unstable in the loop";
+      append_item(reasons, unstable + " unstable in the loop", "; ");
     }
     if (!on_bound.empty()) {
-      reasons +=
-          (reasons.empty() ? "" : "; ") + on_bound + " with a slosh mass on the liquid's bound";
+      append_item(reasons, on_bound + " with a slosh mass on the liquid's bound", "; ");
     }
     throw std::runtime_error(
         "campaign: no model fitted and predicted the held-out manoeuvres: " + reasons + see);
