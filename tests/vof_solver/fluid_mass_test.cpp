@@ -246,6 +246,11 @@ TEST(FluidMass, RigidRotationIsThatOfThePointMassesOnACutCellGrid) {
   EXPECT_LT(angular_error, 1e-13);
   EXPECT_LT(linear_error, 1e-13);
   EXPECT_EQ(momenta.kinetic_energy, 0.0);
+  // The mass properties the momenta carry (the CFD plant's frozen fluid) are these, bit for bit:
+  // the same sums over the same cells.
+  EXPECT_EQ(momenta.mass_properties.mass, p.mass);
+  EXPECT_EQ(momenta.mass_properties.centre, p.centre);
+  EXPECT_EQ(momenta.mass_properties.inertia, p.inertia);
 }
 
 } // namespace
